@@ -1,0 +1,10 @@
+# The otgen command line tool, built on runtime + generated only.
+file(GLOB OTGEN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER OTGEN_CLI_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+find_package(fmt REQUIRED)
+add_library(otgen_cli_lib STATIC ${OTGEN_CLI_SOURCES})
+target_include_directories(otgen_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(otgen_cli_lib PUBLIC otgen_runtime fmt::fmt)
+target_compile_definitions(otgen_cli_lib PRIVATE OTGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(otgen main.cpp)
+target_link_libraries(otgen PRIVATE otgen_cli_lib)

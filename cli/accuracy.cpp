@@ -1,0 +1,164 @@
+#include "accuracy.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cli_error.hpp"
+#include "problem_solver.hpp"
+#include "profile_check.hpp"
+
+namespace otgen::cli {
+
+namespace {
+
+void compare_duration(SetAccuracy& set, const std::string& id, double duration, double reference) {
+  ++set.compared;
+  const double scale = std::max(1.0, std::fabs(reference));
+  const double error = std::fabs(duration - reference) / scale;
+  if (!(error <= set.max_duration_error)) {  // also catches NaN
+    set.max_duration_error = std::isnan(error) ? INFINITY : error;
+    set.worst_duration_id = id;
+  }
+  if (error <= kDurationTolerance) {
+    ++set.match;
+  } else if (duration < reference) {
+    ++set.shorter;
+  } else {
+    ++set.longer;
+  }
+}
+
+void check_profiles(SetAccuracy& set, const Problem& problem, const ProblemResult& result) {
+  for (std::size_t k = 0; k < problem.axes.size(); ++k) {
+    const ProfileCheck c = check_profile(problem.axes[k], result.profiles[k]);
+    const long double worst_final = std::max({set.max_p_error, set.max_v_error, set.max_a_error});
+    set.max_p_error = std::max(set.max_p_error, c.final_p_error);
+    set.max_v_error = std::max(set.max_v_error, c.final_v_error);
+    set.max_a_error = std::max(set.max_a_error, c.final_a_error);
+    if (std::max({c.final_p_error, c.final_v_error, c.final_a_error}) > worst_final) {
+      set.worst_final_id = problem.id;
+    }
+    if (c.limit_violation > set.max_limit_violation) {
+      set.max_limit_violation = c.limit_violation;
+      set.worst_limit_id = problem.id;
+    }
+    if (c.malformed) ++set.malformed;
+  }
+}
+
+std::string count_list(const std::map<std::string, std::size_t>& counts) {
+  std::vector<std::string> parts;
+  for (const auto& [status, n] : counts) parts.push_back(fmt::format("{} {}", status, n));
+  return fmt::format("{}", fmt::join(parts, ", "));
+}
+
+std::string sci(long double x) { return fmt::format("{:.3g}", static_cast<double>(x)); }
+
+}  // namespace
+
+SetAccuracy evaluate_reference_set(const std::string& name, const std::vector<Problem>& problems,
+                                   const std::vector<ReferenceResult>& reference,
+                                   const std::string& reference_source) {
+  if (reference.size() != problems.size()) {
+    throw CliError(fmt::format("{}: {} results for {} problems", reference_source, reference.size(),
+                               problems.size()));
+  }
+  const std::vector<ProblemResult> results = solve_all(problems);
+  SetAccuracy set;
+  set.name = name;
+  set.problems = problems.size();
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const Problem& problem = problems[i];
+    const ReferenceResult& ref = reference[i];
+    if (ref.id != problem.id) {
+      throw CliError(fmt::format("{}:{}: field 'id': '{}' does not match problem '{}'",
+                                 reference_source, ref.line, ref.id, problem.id));
+    }
+    const ProblemResult& result = results[i];
+    const bool ok = !is_error(result.status);
+    ++set.statuses[result_name(result.status)];
+    ++set.reference_statuses[ref.status];
+    set.reference_ok += ref.ok() ? 1 : 0;
+    if (ok) {
+      ++set.ok;
+    } else if (result.status == Result::ErrorUnsupported) {
+      ++set.unsupported;
+    } else {
+      ++set.errors;
+    }
+    if (ok && ref.ok()) compare_duration(set, problem.id, result.duration, ref.duration);
+    if (ok && !ref.ok()) ++set.ok_reference_failed;
+    // An unsupported problem is not a failure of the solver: it was never attempted.
+    if (!ok && ref.ok() && result.status != Result::ErrorUnsupported) ++set.failed_reference_ok;
+    if (ok) check_profiles(set, problem, result);
+  }
+  return set;
+}
+
+void write_accuracy_markdown(std::ostream& os, std::span<const SetAccuracy> sets,
+                             const std::string& data_source) {
+  fmt::print(os, "# Accuracy against the reference sets\n\n");
+  fmt::print(os,
+             "Reference sets from `{}`: Ruckig 0.17.3's durations for the same problems. "
+             "*match*: |T − T_ref| ≤ {:g}·max(1, T_ref); *shorter*/*longer*: otgen's duration "
+             "beyond that tolerance (over the problems both solved). *ok, ref. failed*: otgen "
+             "solved a problem Ruckig did not; *failed, ref. ok*: otgen returned an error "
+             "(other than unsupported) where Ruckig found a trajectory. Final-state errors "
+             "are absolute, from integrating each otgen profile in long double from the "
+             "problem's start state; the limit excess is relative to the limit (0: all "
+             "limits hold, checked at phase ends and at velocity extrema inside phases). "
+             "*malformed*: axis profiles with a negative or non-finite phase duration or "
+             "durations that do not sum to T.\n\n",
+             data_source, kDurationTolerance);
+  if (sets.empty()) {
+    fmt::print(os, "No reference sets (NAME.problems.csv with NAME.reference.csv) found.\n");
+    return;
+  }
+  fmt::print(os,
+             "| set | problems | unsupported | errors | ok | ref. ok | match | shorter | longer "
+             "| ok, ref. failed | failed, ref. ok | max rel. ΔT | max Δp | max Δv | max Δa "
+             "| max limit excess | malformed |\n");
+  fmt::print(os,
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+             "---:|---:|\n");
+  for (const SetAccuracy& s : sets) {
+    if (s.all_unsupported()) {
+      fmt::print(os, "| {} | {} | {} | — | — | {} | — | — | — | — | — | — | — | — | — | — | — |\n",
+                 s.name, s.problems, s.unsupported, s.reference_ok);
+      continue;
+    }
+    const bool compared = s.compared > 0;
+    const bool checked = s.ok > 0;
+    fmt::print(os,
+               "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} "
+               "| {} | {} |\n",
+               s.name, s.problems, s.unsupported, s.errors, s.ok, s.reference_ok, s.match,
+               s.shorter, s.longer, s.ok_reference_failed, s.failed_reference_ok,
+               compared ? sci(s.max_duration_error) : "—", checked ? sci(s.max_p_error) : "—",
+               checked ? sci(s.max_v_error) : "—", checked ? sci(s.max_a_error) : "—",
+               checked ? sci(s.max_limit_violation) : "—", s.malformed);
+  }
+
+  fmt::print(os, "\n## Status counts\n\n| set | otgen | Ruckig |\n|---|---|---|\n");
+  for (const SetAccuracy& s : sets) {
+    fmt::print(os, "| {} | {} | {} |\n", s.name, count_list(s.statuses),
+               count_list(s.reference_statuses));
+  }
+
+  fmt::print(os,
+             "\n## Worst problems\n\n| set | largest ΔT | largest final-state error "
+             "| largest limit excess |\n|---|---|---|---|\n");
+  for (const SetAccuracy& s : sets) {
+    if (s.all_unsupported()) continue;
+    const auto id = [](const std::string& text) {
+      return text.empty() ? std::string("—") : fmt::format("`{}`", text);
+    };
+    fmt::print(os, "| {} | {} | {} | {} |\n", s.name, id(s.worst_duration_id), id(s.worst_final_id),
+               id(s.worst_limit_id));
+  }
+}
+
+}  // namespace otgen::cli

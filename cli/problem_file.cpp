@@ -1,0 +1,102 @@
+#include "problem_file.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+
+#include "csv_reader.hpp"
+
+namespace otgen::cli {
+
+namespace {
+
+constexpr std::array<std::string_view, 15> kColumns = {"id",   "sync", "interface", "dof",  "p0",
+                                                       "v0",   "a0",   "pf",        "vf",   "af",
+                                                       "vmax", "vmin", "amax",      "amin", "jmax"};
+
+Sync parse_sync(const CsvReader& reader, std::string_view word) {
+  if (word == "time") return Sync::Time;
+  if (word == "phase") return Sync::Phase;
+  if (word == "none") return Sync::None;
+  reader.fail_field("sync", fmt::format("unknown word '{}' (expected time, phase or none)", word));
+}
+
+Interface parse_interface(const CsvReader& reader, std::string_view word) {
+  if (word == "position") return Interface::Position;
+  if (word == "velocity") return Interface::Velocity;
+  reader.fail_field("interface",
+                    fmt::format("unknown word '{}' (expected position or velocity)", word));
+}
+
+AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_view>& f) {
+  const auto num = [&](std::size_t column) { return reader.number(f[column], kColumns[column]); };
+  AxisProblem axis;
+  axis.start = {num(4), num(5), num(6)};
+  axis.target = {num(7), num(8), num(9)};
+  axis.limits = {num(10), num(11), num(12), num(13), num(14)};
+  return axis;
+}
+
+}  // namespace
+
+std::string_view sync_name(Sync sync) {
+  switch (sync) {
+    case Sync::Time:
+      return "time";
+    case Sync::Phase:
+      return "phase";
+    case Sync::None:
+      return "none";
+  }
+  return "?";
+}
+
+std::string_view interface_name(Interface interface) {
+  return interface == Interface::Position ? "position" : "velocity";
+}
+
+std::vector<Problem> read_problem_file(const std::filesystem::path& path) {
+  CsvReader reader(path);
+  reader.read_header(kColumns, /*allow_extra=*/false);
+  std::vector<Problem> problems;
+  std::vector<std::string_view> fields;
+  while (reader.next_row(fields)) {
+    reader.check_field_count(fields, kColumns);
+    const std::string_view id = fields[0];
+    if (id.empty()) reader.fail_field("id", "empty");
+    const Sync sync = parse_sync(reader, fields[1]);
+    const Interface interface = parse_interface(reader, fields[2]);
+    const std::size_t dof = reader.index(fields[3], "dof");
+    const AxisProblem axis = parse_axis(reader, fields);
+
+    const bool continues = !problems.empty() && problems.back().id == id;
+    if (!continues) {
+      if (dof != 0) {
+        reader.fail_field(
+            "dof", fmt::format("the first row of problem '{}' must be axis 0, not {}", id, dof));
+      }
+      problems.push_back(Problem{std::string(id), sync, interface, {}, reader.line()});
+    }
+    Problem& problem = problems.back();
+    if (continues) {
+      // Rows of one problem must agree on the problem-wide columns and list axes in order.
+      if (dof != problem.axes.size()) {
+        reader.fail_field("dof", fmt::format("expected axis {} of problem '{}', got {}",
+                                             problem.axes.size(), id, dof));
+      }
+      if (sync != problem.sync) {
+        reader.fail_field("sync", fmt::format("'{}' differs from '{}' of line {} (same problem)",
+                                              fields[1], sync_name(problem.sync), problem.line));
+      }
+      if (interface != problem.interface) {
+        reader.fail_field("interface",
+                          fmt::format("'{}' differs from '{}' of line {} (same problem)", fields[2],
+                                      interface_name(problem.interface), problem.line));
+      }
+    }
+    problem.axes.push_back(axis);
+  }
+  return problems;
+}
+
+}  // namespace otgen::cli

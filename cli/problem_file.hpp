@@ -1,0 +1,37 @@
+// The problem CSV format of the reference sets (see /work/shared/reference/README.md):
+//   id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax
+// one row per axis; consecutive rows with the same id form one problem.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "otgen/axis.hpp"
+
+namespace otgen::cli {
+
+enum class Sync { Time, Phase, None };
+enum class Interface { Position, Velocity };
+
+struct Problem {
+  std::string id;
+  Sync sync = Sync::Time;
+  Interface interface = Interface::Position;
+  std::vector<AxisProblem> axes;  // indexed by the `dof` column
+  std::size_t line = 0;           // line of the problem's first row
+};
+
+// Reads and checks a whole problem file. File-level errors (cannot open, empty, wrong
+// header, short row, a field that is not a number, an unknown sync/interface word, axis
+// rows out of order) throw CliError naming file, line and field. Values that parse but
+// are invalid (NaN, inf, bad limits) are kept: they are problem-level errors for the
+// solver to report.
+std::vector<Problem> read_problem_file(const std::filesystem::path& path);
+
+std::string_view sync_name(Sync sync);
+std::string_view interface_name(Interface interface);
+
+}  // namespace otgen::cli

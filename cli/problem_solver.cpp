@@ -1,0 +1,76 @@
+#include "problem_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace otgen::cli {
+
+ProblemSolver::ProblemSolver() : scratch_(std::make_unique<AxisSolution>()) {}
+
+void ProblemSolver::prepare(const Problem& problem, ProblemResult& result) {
+  result.axis_durations.assign(problem.axes.size(), 0.0);
+  result.profiles.assign(problem.axes.size(), Profile{});
+}
+
+void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
+  const std::size_t axes = problem.axes.size();
+  if (problem.interface == Interface::Velocity) {
+    result.status = Result::ErrorUnsupported;
+    return;
+  }
+  if (axes > 1 && problem.sync != Sync::None) {
+    for (const AxisProblem& axis : problem.axes) {
+      const char* message = nullptr;
+      const Result check = validate_axis_problem(axis, &message);
+      if (is_error(check)) {
+        result.status = check;
+        return;
+      }
+    }
+    result.status = Result::ErrorUnsupported;
+    return;
+  }
+  if (orders_.size() < axes) orders_.resize(axes);  // grows only on a new, larger dof count
+  double duration = 0.0;
+  for (std::size_t k = 0; k < axes; ++k) {
+    const Result r = solve_axis(problem.axes[k], *scratch_, &orders_[k]);
+    if (is_error(r)) {
+      result.status = r;
+      return;
+    }
+    result.profiles[k] = scratch_->optimal;
+    result.axis_durations[k] = scratch_->optimal.duration;
+    duration = std::max(duration, scratch_->optimal.duration);
+  }
+  result.status = Result::Working;
+  result.duration = duration;
+}
+
+std::vector<ProblemResult> solve_all(const std::vector<Problem>& problems) {
+  std::vector<ProblemResult> results(problems.size());
+  ProblemSolver solver;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    ProblemSolver::prepare(problems[i], results[i]);
+    solver.solve(problems[i], results[i]);
+  }
+  return results;
+}
+
+std::vector<ProblemResult> solve_all_timed(const std::vector<Problem>& problems) {
+  std::vector<ProblemResult> results(problems.size());
+  ProblemSolver solver;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    ProblemSolver::prepare(problems[i], results[i]);
+    solver.solve(problems[i], results[i]);  // warm-up: caches, branch predictors, case order
+  }
+  using Clock = std::chrono::steady_clock;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    const Clock::time_point begin = Clock::now();
+    solver.solve(problems[i], results[i]);
+    const Clock::time_point end = Clock::now();
+    results[i].calc_us = std::chrono::duration<double, std::micro>(end - begin).count();
+  }
+  return results;
+}
+
+}  // namespace otgen::cli

@@ -1,0 +1,139 @@
+#include "report_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "accuracy.hpp"
+#include "args.hpp"
+#include "atomic_file.hpp"
+#include "beul_table.hpp"
+#include "cli_error.hpp"
+#include "op_count_report.hpp"
+#include "op_counts.hpp"
+#include "problem_file.hpp"
+#include "reference_file.hpp"
+
+#ifndef OTGEN_SOURCE_DIR
+#error "OTGEN_SOURCE_DIR must name the source tree (set by cli/CMakeLists.txt)"
+#endif
+
+namespace otgen::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::string_view kUsage =
+    "usage: otgen report [--out DIR] [--generated DIR] [--data DIR]\n"
+    "\n"
+    "Writes DIR/op_counts.md and DIR/accuracy.md (DIR defaults to 'report'):\n"
+    "  --generated DIR  where op_counts.json is (default: the source tree's generated/)\n"
+    "  --data DIR       reference sets NAME.problems.csv + NAME.reference.csv and\n"
+    "                   beul_table3.csv (default: the source tree's tests/data/)\n";
+
+constexpr std::array<OptionSpec, 3> kOptions = {{
+    {"out", "--out", "", true},
+    {"generated", "--generated", "", true},
+    {"data", "--data", "", true},
+}};
+
+constexpr std::string_view kProblemsSuffix = ".problems.csv";
+
+// Names of the reference sets in `dir`, sorted: NAME.problems.csv with NAME.reference.csv.
+std::vector<std::string> find_reference_sets(const fs::path& dir) {
+  std::error_code error;
+  fs::directory_iterator it(dir, error);
+  if (error) {
+    throw CliError(
+        fmt::format("{}: cannot list the data directory: {}", dir.string(), error.message()));
+  }
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : it) {
+    const std::string file = entry.path().filename().string();
+    if (!file.ends_with(kProblemsSuffix)) continue;
+    const std::string name = file.substr(0, file.size() - kProblemsSuffix.size());
+    if (fs::exists(dir / (name + ".reference.csv"))) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void print_set_summary(std::ostream& out, const SetAccuracy& s) {
+  if (s.all_unsupported()) {
+    fmt::print(out, "  {:<14} {:>6} problems: all unsupported\n", s.name, s.problems);
+    return;
+  }
+  fmt::print(out,
+             "  {:<14} {:>6} problems: {} ok, {} unsupported, {} errors; vs Ruckig {} match, "
+             "{} shorter, {} longer; max rel. dT {:.3g}, max limit excess {:.3g}\n",
+             s.name, s.problems, s.ok, s.unsupported, s.errors, s.match, s.shorter, s.longer,
+             s.max_duration_error, static_cast<double>(s.max_limit_violation));
+}
+
+}  // namespace
+
+int run_report(std::span<const std::string> args, std::ostream& out) {
+  const ParsedArgs parsed = parse_args("report", args, kOptions);
+  if (parsed.has("help")) {
+    out << kUsage;
+    return kExitOk;
+  }
+  if (!parsed.positional.empty()) {
+    throw CliError(fmt::format("otgen report: unexpected argument '{}' (see 'otgen report "
+                               "--help')",
+                               parsed.positional[0]),
+                   kExitUsage);
+  }
+  const fs::path out_dir = parsed.value("out").value_or("report");
+  const fs::path generated_dir =
+      parsed.value("generated").value_or(fs::path(OTGEN_SOURCE_DIR) / "generated");
+  const fs::path data_dir =
+      parsed.value("data").value_or(fs::path(OTGEN_SOURCE_DIR) / "tests" / "data");
+
+  // Read and compute everything before writing anything.
+  const fs::path op_counts_path = generated_dir / "op_counts.json";
+  const fs::path beul_path = data_dir / "beul_table3.csv";
+  const std::vector<SolverOpCounts> solvers = read_op_counts(op_counts_path);
+  const std::vector<BeulRow> beul = read_beul_table(beul_path);
+  std::vector<SetAccuracy> sets;
+  for (const std::string& name : find_reference_sets(data_dir)) {
+    const fs::path reference_path = data_dir / (name + ".reference.csv");
+    sets.push_back(
+        evaluate_reference_set(name, read_problem_file(data_dir / (name + ".problems.csv")),
+                               read_reference_file(reference_path), reference_path.string()));
+  }
+
+  std::error_code error;
+  fs::create_directories(out_dir, error);
+  if (error) {
+    throw CliError(fmt::format("{}: cannot create the output directory: {}", out_dir.string(),
+                               error.message()));
+  }
+  AtomicFile op_counts_md(out_dir / "op_counts.md");
+  write_op_count_markdown(op_counts_md.stream(), solvers, beul, op_counts_path.string(),
+                          beul_path.string());
+  AtomicFile accuracy_md(out_dir / "accuracy.md");
+  write_accuracy_markdown(accuracy_md.stream(), sets, data_dir.string());
+  op_counts_md.commit();
+  accuracy_md.commit();
+
+  std::size_t matched = 0;
+  std::int64_t total_ops = 0;
+  for (const SolverOpCounts& s : solvers) {
+    matched += match_beul_row(s, beul) != nullptr ? 1 : 0;
+    total_ops += s.ops.total;
+  }
+  fmt::print(out, "{}: {} solvers, {} operations in total, {} beside a Beul & Behnke case\n",
+             (out_dir / "op_counts.md").string(), solvers.size(), total_ops, matched);
+  fmt::print(out, "{}: {} reference sets\n", (out_dir / "accuracy.md").string(), sets.size());
+  for (const SetAccuracy& s : sets) print_set_summary(out, s);
+  return kExitOk;
+}
+
+}  // namespace otgen::cli

@@ -1,0 +1,55 @@
+// What the derivation of one case yields: explicit durations, or a univariate polynomial
+// in one unknown plus back-substitution for the durations.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "derive/symbols.hpp"
+
+namespace otgen::derive {
+
+// A named intermediate, evaluated in order before the durations:
+// name = value, or name = sign * sqrt(value) when is_sqrt.
+struct Definition {
+  GiNaC::ex name;  // the symbol (held as ex: copying a realsymbol by value slices it)
+  GiNaC::ex value;
+  bool is_sqrt = false;
+  int sign = 1;
+};
+
+struct CaseDerivation {
+  std::string signs;   // "UDDU" or "UDUD"
+  std::string limits;  // "ACC0_ACC1_VEL" ... "NONE"
+  int step = 1;
+  std::array<int, 7> jerk_signs{};  // jerk of each phase in units of jMax (UP direction)
+
+  // Polynomial cases: coefficients[k] multiplies u^k; the roots of interest lie in
+  // [max(lower_bounds), min(upper_bounds)].
+  std::vector<GiNaC::ex> coefficients;
+  std::vector<GiNaC::ex> lower_bounds, upper_bounds;
+  std::string unknown;     // what u stands for, e.g. "A5 (acceleration of phase 6)"
+  int root_phase = -1;     // switching time (0-based) that the polynomial solves for
+
+  // Degenerate template (two ramps of one sign in a row): their meeting point was pinned
+  // so that the last ramp has zero duration.
+  bool last_ramp_pinned = false;
+
+  std::vector<Definition> definitions;
+  std::array<GiNaC::ex, 7> durations;  // in the inputs, the definitions and u
+
+  bool has_polynomial() const { return !coefficients.empty(); }
+  int degree() const { return has_polynomial() ? static_cast<int>(coefficients.size()) - 1 : 0; }
+  int candidates() const { return has_polynomial() ? degree() : 1; }
+  std::string solver_name() const;  // e.g. position_step1_uddu_acc0_vel
+  std::string title() const { return signs + " " + limits; }
+};
+
+// All Step-1 (time-optimal) cases of the position interface: both control-sign patterns
+// times the eight reached-limit cases, in the runtime's case-index order.
+std::vector<CaseDerivation> derive_position_step1(const Symbols& s);
+
+}  // namespace otgen::derive

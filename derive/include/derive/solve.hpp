@@ -1,0 +1,25 @@
+// Small elimination steps the case derivations are built from.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+#include "derive/case_derivation.hpp"
+
+namespace otgen::derive {
+
+// The x that makes zero_expr vanish; zero_expr must be linear in x (throws otherwise).
+GiNaC::ex solve_linear(const GiNaC::ex& zero_expr, const GiNaC::symbol& x);
+
+// For zero_expr = c2 x^2 + c0 (no linear term, checked): the definition x = sign sqrt(-c0/c2).
+Definition solve_pure_quadratic(const GiNaC::ex& zero_expr, const GiNaC::symbol& x, int sign);
+
+// Ascending coefficients of the numerator of zero_expr in u, with common factors u^k and
+// numeric content removed (a numeric leading coefficient becomes 1). Throws above degree 4.
+std::vector<GiNaC::ex> polynomial_coefficients(const GiNaC::ex& zero_expr, const GiNaC::symbol& u);
+
+// Every duration that is linear in u with a numeric slope bounds u (durations are >= 0).
+void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u);
+
+}  // namespace otgen::derive

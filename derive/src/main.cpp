@@ -1,0 +1,25 @@
+// otgen-derive: derives every case, runs the exact self-checks and prints a summary.
+// Exit status 1 when any self-check fails (the build treats that as an error).
+#include <iostream>
+
+#include "derive/case_derivation.hpp"
+#include "derive/self_check.hpp"
+
+int main() {
+  using namespace otgen::derive;
+  const Symbols s;
+  int failures = 0;
+  try {
+    for (const CaseDerivation& c : derive_position_step1(s)) {
+      const std::string problem = self_check(c, s);
+      std::cout << c.solver_name() << ": degree " << c.degree() << ", candidates "
+                << c.candidates() << (problem.empty() ? ", self-check ok" : ", SELF-CHECK FAILED: ")
+                << problem << "\n";
+      if (!problem.empty()) ++failures;
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "otgen-derive: " << e.what() << "\n";
+    return 1;
+  }
+  return failures == 0 ? 0 : 1;
+}

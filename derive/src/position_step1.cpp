@@ -1,0 +1,189 @@
+// Step 1 (time-optimal) cases of the position interface.
+//
+// Two families of profiles share one template each:
+// - with a velocity plateau (VEL reached): phase 3 ends at zero acceleration, phase 4
+//   cruises at V3; the acceleration levels are A1 (phase 2) and A5 (phase 6);
+// - without (t4 = t5 = 0): phase 3 ramps straight from A1 to A5, which phase 6 holds.
+// Each case fixes the reached levels at their limits, sets the other plateaus to zero
+// duration, and GiNaC eliminates everything down to explicit durations or one polynomial.
+#include <stdexcept>
+
+#include "derive/case_derivation.hpp"
+#include "derive/phase_integration.hpp"
+#include "derive/solve.hpp"
+
+namespace otgen::derive {
+
+using GiNaC::ex;
+using GiNaC::lst;
+
+namespace {
+
+struct ReachedSpec {
+  const char* name;
+  bool acc0, vel, acc1;
+};
+
+// In the runtime's case-index order (see runtime/include/otgen/types.hpp ReachedLimits).
+constexpr ReachedSpec kReachedLimits[] = {
+    {"ACC0_ACC1_VEL", true, true, true}, {"ACC0_ACC1", true, false, true},
+    {"ACC1_VEL", false, true, true},     {"ACC0_VEL", true, true, false},
+    {"VEL", false, true, false},         {"ACC1", false, false, true},
+    {"ACC0", true, false, false},        {"NONE", false, false, false},
+};
+
+std::array<int, 7> jerk_signs_of(bool udud) {
+  if (udud) return {1, 0, -1, 0, 1, 0, -1};
+  return {1, 0, -1, 0, -1, 0, 1};
+}
+
+// The acceleration limit that the second plateau (phase 6) reaches: the limit its ramp
+// drives toward (phase 5 with a velocity plateau, phase 3 without).
+ex second_plateau_limit(const Symbols& s, const std::array<int, 7>& jerk, bool vel_family) {
+  const int ramp = vel_family ? jerk[4] : jerk[2];
+  return ramp > 0 ? ex(s.aMax) : ex(s.aMin);
+}
+
+CaseDerivation derive_velocity_family(const Symbols& s, const ReachedSpec& spec, bool udud) {
+  CaseDerivation c;
+  c.signs = udud ? "UDUD" : "UDDU";
+  c.limits = spec.name;
+  c.jerk_signs = jerk_signs_of(udud);
+  const std::array<ex, 7> t = {s.t1, s.t2, s.t3, s.t4, s.t5, s.t6, s.t7};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+
+  // Ramps: the acceleration conditions are linear in t1, t3, t5, t7.
+  const ex ramps = GiNaC::lsolve(lst{states[0].a == s.A1, states[2].a == 0,
+                                     states[4].a == s.A5, states[6].a == s.af},
+                                 lst{s.t1, s.t3, s.t5, s.t7});
+  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
+  // Plateaus: t2 from the cruise velocity, t6 from the final velocity, t4 from position.
+  const ex t2 = solve_linear(sub(states[2].v) - s.V3, s.t2);
+  const ex t6 = solve_linear(sub(states[6].v).subs(s.t2 == t2) - s.vf, s.t6);
+  const ex t4 = solve_linear(sub(states[6].p).subs(lst{s.t2 == t2, s.t6 == t6}) - s.dp, s.t4);
+
+  lst levels{s.V3 == s.vMax};
+  if (spec.acc0) {
+    levels.append(s.A1 == s.aMax);
+  } else {
+    // t2 = 0 fixes the peak acceleration; phase 3 brings it down to zero, so A1 >= 0.
+    c.definitions.push_back(solve_pure_quadratic(t2.subs(levels), s.A1, -c.jerk_signs[2]));
+  }
+  if (spec.acc1) {
+    levels.append(s.A5 == second_plateau_limit(s, c.jerk_signs, true));
+  } else {
+    // t6 = 0 fixes the second peak; phase 5 ramps to it from zero.
+    c.definitions.push_back(solve_pure_quadratic(t6.subs(levels), s.A5, c.jerk_signs[4]));
+  }
+
+  lst all = levels;
+  all.append(s.t2 == t2);
+  all.append(s.t4 == t4);
+  all.append(s.t6 == t6);
+  for (std::size_t k = 0; k < 7; ++k) {
+    ex d = sub(t[k]).subs(all).subs(all).subs(all);
+    if (!spec.acc0 && k == 1) d = 0;
+    if (!spec.acc1 && k == 5) d = 0;
+    c.durations[k] = GiNaC::normal(d);
+  }
+  return c;
+}
+
+CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, bool udud) {
+  CaseDerivation c;
+  c.signs = udud ? "UDUD" : "UDDU";
+  c.limits = spec.name;
+  c.jerk_signs = jerk_signs_of(udud);
+  const ex t2 = spec.acc0 ? ex(s.t2) : ex(0);
+  const ex t6 = spec.acc1 ? ex(s.t6) : ex(0);
+  const std::array<ex, 7> t = {s.t1, t2, s.t3, 0, 0, t6, s.t7};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+
+  const ex ramps = GiNaC::lsolve(
+      lst{states[0].a == s.A1, states[2].a == s.A5, states[6].a == s.af}, lst{s.t1, s.t3, s.t7});
+  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
+  ex velocity = sub(states[6].v) - s.vf;
+  ex position = sub(states[6].p) - s.dp;
+
+  lst levels;
+  if (spec.acc0) levels.append(s.A1 == s.aMax);
+  if (spec.acc1) levels.append(s.A5 == second_plateau_limit(s, c.jerk_signs, false));
+  velocity = GiNaC::normal(velocity.subs(levels));
+  position = GiNaC::normal(position.subs(levels));
+
+  lst back;  // back-substitution of everything in terms of u
+  if (spec.acc0 && spec.acc1) {
+    c.unknown = "t2 (duration of the first acceleration plateau)";
+    c.root_phase = 1;
+    back = lst{s.t6 == solve_linear(velocity, s.t6)};
+    back.append(s.t2 == s.u);
+  } else if (spec.acc0) {
+    c.unknown = "A5 (acceleration of the second plateau)";
+    c.root_phase = 6;
+    back = lst{s.A5 == s.u};
+    back.append(s.t2 == solve_linear(velocity, s.t2).subs(s.A5 == s.u));
+    c.lower_bounds.push_back(s.aMin);
+    c.upper_bounds.push_back(s.aMax);
+  } else if (spec.acc1) {
+    c.unknown = "A1 (peak acceleration of phase 1)";
+    c.root_phase = 0;
+    back = lst{s.A1 == s.u};
+    back.append(s.t6 == solve_linear(velocity, s.t6).subs(s.A1 == s.u));
+    c.lower_bounds.push_back(s.aMin);
+    c.upper_bounds.push_back(s.aMax);
+  } else if (!velocity.has(s.A5)) {
+    // UDUD: both ramps after the peak point down, so the velocity fixes the peak alone.
+    c.unknown = "A5 (acceleration after phase 3)";
+    c.root_phase = 6;
+    c.definitions.push_back(solve_pure_quadratic(velocity, s.A1, 1));
+    back = lst{s.A5 == s.u};
+    c.lower_bounds.push_back(s.aMin);
+    c.upper_bounds.push_back(s.aMax);
+  } else {
+    // With both plateaus gone the velocity condition is A1^2 - A5^2 = const: in the
+    // swing u = A1 - A5 (= t3) and w = A1 + A5 it is linear in w.
+    c.unknown = "t3 = A1 - A5 (acceleration swing of phase 3)";
+    c.root_phase = 2;
+    const GiNaC::symbol w("w");
+    const lst swing{s.A1 == (s.u + w) / 2, s.A5 == (w - s.u) / 2};
+    const ex w_of_u = solve_linear(GiNaC::normal(velocity.subs(swing)), w);
+    back = lst{s.A1 == ((s.u + w) / 2).subs(w == w_of_u), s.A5 == ((w - s.u) / 2).subs(w == w_of_u)};
+    c.upper_bounds.push_back(s.aMax - s.aMin);
+  }
+
+  for (std::size_t k = 0; k < 7; ++k) {
+    c.durations[k] = GiNaC::normal(sub(t[k]).subs(levels).subs(back).subs(back));
+  }
+  const ex residual = GiNaC::normal(position.subs(back).subs(back));
+  if (!residual.has(s.u)) {
+    // Two consecutive ramps of the same sign: where they meet is free and the position
+    // no longer depends on it. Pin it so that the last ramp vanishes; the candidate then
+    // holds only where the inputs satisfy the position condition (validation decides).
+    const ex pin = solve_linear(c.durations[6], s.u);
+    for (ex& d : c.durations) d = GiNaC::normal(d.subs(s.u == pin));
+    c.unknown.clear();
+    c.root_phase = -1;
+    c.last_ramp_pinned = true;
+    c.lower_bounds.clear();
+    c.upper_bounds.clear();
+    return c;
+  }
+  c.coefficients = polynomial_coefficients(residual, s.u);
+  add_linear_duration_bounds(c, s.u);
+  return c;
+}
+
+}  // namespace
+
+std::vector<CaseDerivation> derive_position_step1(const Symbols& s) {
+  std::vector<CaseDerivation> cases;
+  for (bool udud : {false, true}) {
+    for (const ReachedSpec& spec : kReachedLimits) {
+      cases.push_back(spec.vel ? derive_velocity_family(s, spec, udud)
+                               : derive_ramp_family(s, spec, udud));
+    }
+  }
+  return cases;
+}
+
+}  // namespace otgen::derive

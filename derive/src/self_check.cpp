@@ -1,0 +1,114 @@
+#include "derive/self_check.hpp"
+
+#include <sstream>
+
+#include "derive/phase_integration.hpp"
+
+namespace otgen::derive {
+
+using GiNaC::ex;
+using GiNaC::lst;
+using GiNaC::numeric;
+
+namespace {
+
+bool has_limit(const std::string& limits, const std::string& part) {
+  if (part == "ACC0") return limits.find("ACC0") != std::string::npos;
+  if (part == "ACC1") return limits.find("ACC1") != std::string::npos;
+  return limits.find("VEL") != std::string::npos;
+}
+
+// A profile of the case's shape with small rational durations, as the true answer.
+std::array<ex, 7> true_durations(const CaseDerivation& c, const ex& a0) {
+  const bool acc0 = has_limit(c.limits, "ACC0"), acc1 = has_limit(c.limits, "ACC1");
+  const bool vel = has_limit(c.limits, "VEL");
+  std::array<ex, 7> t;
+  t[0] = numeric(1, 2);
+  t[1] = acc0 ? numeric(1, 3) : numeric(0);
+  const ex a1 = a0 + c.jerk_signs[0] * t[0];
+  if (vel) {
+    t[2] = a1;  // down to zero acceleration before the cruise
+    t[3] = numeric(2, 5);
+    // Where both plateaus sit at the same limit, the second peak must equal the first.
+    const bool same_limit = acc0 && acc1 && c.jerk_signs[4] > 0;
+    t[4] = same_limit ? a1 : ex(numeric(1, 2));
+  } else {
+    const bool same_limit = acc0 && acc1 && c.jerk_signs[2] > 0;
+    t[2] = same_limit ? numeric(0) : numeric(5, 4);
+    t[3] = 0;
+    t[4] = 0;
+  }
+  t[5] = acc1 ? numeric(1, 4) : numeric(0);
+  t[6] = c.last_ramp_pinned ? numeric(0) : numeric(3, 4);
+  return t;
+}
+
+}  // namespace
+
+std::string self_check(const CaseDerivation& c, const Symbols& s) {
+  std::ostringstream err;
+  const ex a0 = numeric(1, 4), v0 = numeric(-1, 3);
+  const auto t = true_durations(c, a0);
+  const auto states = integrate_profile({0, v0, a0}, t, c.jerk_signs);
+  const bool vel = has_limit(c.limits, "VEL");
+  const ex A1 = states[0].a;
+  const ex A5 = vel ? states[4].a : states[2].a;
+  const ex V3 = states[2].v;
+
+  // Reached limits take the profile's levels; the others sit well away.
+  const numeric n1 = GiNaC::ex_to<numeric>(A1), n5 = GiNaC::ex_to<numeric>(A5);
+  ex aMax = ex(n1 > n5 ? n1 : n5) + 1;
+  ex aMin = ex(n1 < n5 ? n1 : n5) - 1;
+  if (has_limit(c.limits, "ACC0")) aMax = A1;
+  if (has_limit(c.limits, "ACC1")) {
+    const int ramp = vel ? c.jerk_signs[4] : c.jerk_signs[2];
+    (ramp > 0 ? aMax : aMin) = A5;
+  }
+  const ex vMax = vel ? V3 : V3 + 5;
+  const lst inputs{s.dp == states[6].p, s.v0 == v0,     s.a0 == a0,
+                   s.vf == states[6].v, s.af == states[6].a, s.vMax == vMax,
+                   s.vMin == numeric(-7), s.aMax == aMax,  s.aMin == aMin};
+
+  lst known = inputs;
+  for (const Definition& d : c.definitions) {
+    const ex arg = d.value.subs(known);
+    const ex value = d.is_sqrt ? ex(d.sign * GiNaC::sqrt(arg)).eval() : arg;
+    const ex expected = d.name == s.A1 ? A1 : A5;
+    if (!GiNaC::normal(value - expected).is_zero()) {
+      err << "definition " << d.name << " = " << value << ", expected " << expected << "; ";
+    }
+    known.append(d.name == value);
+  }
+  if (c.has_polynomial()) {
+    ex u_true;
+    switch (c.root_phase) {
+      case 0: u_true = A1; break;
+      case 1: u_true = t[1]; break;
+      case 2: u_true = t[2]; break;
+      default: u_true = A5; break;
+    }
+    ex p = 0;
+    for (std::size_t k = 0; k < c.coefficients.size(); ++k) {
+      p += c.coefficients[k].subs(known) * GiNaC::pow(u_true, static_cast<int>(k));
+    }
+    if (!GiNaC::normal(p).is_zero()) err << "polynomial at the true root is " << p << "; ";
+    for (const ex& lo : c.lower_bounds) {
+      const ex d = GiNaC::normal(u_true - lo.subs(known));
+      if (GiNaC::ex_to<numeric>(d).is_negative()) err << "root below bound " << lo << "; ";
+    }
+    for (const ex& hi : c.upper_bounds) {
+      const ex d = GiNaC::normal(hi.subs(known) - u_true);
+      if (GiNaC::ex_to<numeric>(d).is_negative()) err << "root above bound " << hi << "; ";
+    }
+    known.append(s.u == u_true);
+  }
+  for (std::size_t k = 0; k < 7; ++k) {
+    const ex got = GiNaC::normal(c.durations[k].subs(known));
+    if (!GiNaC::normal(got - t[k]).is_zero()) {
+      err << "t" << k + 1 << " = " << got << ", expected " << t[k] << "; ";
+    }
+  }
+  return err.str();
+}
+
+}  // namespace otgen::derive

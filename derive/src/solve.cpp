@@ -1,0 +1,72 @@
+#include "derive/solve.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace otgen::derive {
+
+using GiNaC::ex;
+
+namespace {
+std::string str(const ex& e) {
+  std::ostringstream os;
+  os << e;
+  return os.str();
+}
+}  // namespace
+
+ex solve_linear(const ex& zero_expr, const GiNaC::symbol& x) {
+  const ex n = GiNaC::expand(GiNaC::numer(GiNaC::normal(zero_expr)));
+  if (n.degree(x) != 1) {
+    throw std::runtime_error("solve_linear: not linear in " + x.get_name() + ": " + str(n));
+  }
+  return GiNaC::normal(-n.coeff(x, 0) / n.coeff(x, 1));
+}
+
+Definition solve_pure_quadratic(const ex& zero_expr, const GiNaC::symbol& x, int sign) {
+  const ex n = GiNaC::expand(GiNaC::numer(GiNaC::normal(zero_expr)));
+  if (n.degree(x) != 2 || !n.coeff(x, 1).is_zero()) {
+    throw std::runtime_error("solve_pure_quadratic: not c2 x^2 + c0 in " + x.get_name() + ": " +
+                             str(n));
+  }
+  Definition d;
+  d.name = x;
+  d.value = GiNaC::normal(-n.coeff(x, 0) / n.coeff(x, 2));
+  d.is_sqrt = true;
+  d.sign = sign >= 0 ? 1 : -1;
+  return d;
+}
+
+std::vector<ex> polynomial_coefficients(const ex& zero_expr, const GiNaC::symbol& u) {
+  ex n = GiNaC::expand(GiNaC::numer(GiNaC::normal(zero_expr)));
+  while (!n.is_zero() && n.coeff(u, 0).is_zero()) n = GiNaC::expand(n / u);
+  if (n.is_zero()) throw std::runtime_error("polynomial_coefficients: identically zero");
+  const int degree = n.degree(u);
+  if (degree > 4) {
+    throw std::runtime_error("polynomial_coefficients: degree " + std::to_string(degree) +
+                             " above 4");
+  }
+  ex scale = n.integer_content();
+  const ex lead = n.coeff(u, degree);
+  if (GiNaC::is_a<GiNaC::numeric>(lead)) scale = lead;
+  std::vector<ex> c;
+  for (int k = 0; k <= degree; ++k) c.push_back(GiNaC::expand(n.coeff(u, k) / scale));
+  return c;
+}
+
+void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u) {
+  for (const ex& d : c.durations) {
+    const ex e = GiNaC::expand(d);
+    if (e.degree(u) != 1 || GiNaC::normal(e - u * e.coeff(u, 1)).has(u)) continue;
+    const ex slope = e.coeff(u, 1);
+    if (!GiNaC::is_a<GiNaC::numeric>(slope)) continue;
+    const ex bound = GiNaC::normal(-e.coeff(u, 0) / slope);
+    if (GiNaC::ex_to<GiNaC::numeric>(slope).is_positive()) {
+      c.lower_bounds.push_back(bound);
+    } else {
+      c.upper_bounds.push_back(bound);
+    }
+  }
+}
+
+}  // namespace otgen::derive

@@ -1,0 +1,51 @@
+// Single-axis time-optimal solve (Step 1): every valid profile and the fastest one.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "otgen/types.hpp"
+
+namespace otgen {
+
+// Number of (control signs x reached limits) cases of the position interface, and of
+// (case, direction) slots the solver tries.
+constexpr std::size_t kPositionCases = 16;
+constexpr std::size_t kCaseSlots = 2 * kPositionCases;
+
+// Order in which the (case, direction) slots are tried. The winning slot moves to the
+// front (previous-cycle order, MATH.md section 6); the order never changes the result,
+// only the work.
+struct CaseOrder {
+  std::array<std::uint8_t, kCaseSlots> order{};
+  CaseOrder() noexcept { reset(); }
+  void reset() noexcept {
+    for (std::size_t i = 0; i < kCaseSlots; ++i) order[i] = static_cast<std::uint8_t>(i);
+  }
+  void move_to_front(std::uint8_t slot) noexcept;
+};
+
+struct AxisProblem {
+  State start;
+  State target;
+  Limits limits;
+};
+
+struct AxisSolution {
+  Profile optimal;                                     // the time-optimal profile
+  std::array<Profile, kMaxValidProfiles> valid{};      // every valid profile, by duration
+  std::size_t valid_count = 0;
+  std::size_t cases_evaluated = 0;                     // work done (for benchmarks)
+};
+
+// Validates the input (finite values, limit signs, reachable target). Used by the solve,
+// the CLI and the API alike. Writes a static message describing the failure.
+Result validate_axis_problem(const AxisProblem& problem, const char** message) noexcept;
+
+// Solves one axis. With `order` == nullptr the cold order (all cases in index order) is
+// used; otherwise the order is used and updated.
+Result solve_axis(const AxisProblem& problem, AxisSolution& solution,
+                  CaseOrder* order = nullptr) noexcept;
+
+}  // namespace otgen

@@ -1,0 +1,90 @@
+// Plain data types of the otgen runtime: states, limits, profiles and result codes.
+// Everything here is fixed-size so the solve path never allocates.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace otgen {
+
+// Result of a calculation. Values >= 0 are success, negative values are errors.
+enum class Result : int {
+  Working = 0,   // trajectory calculated (online use: target not reached yet)
+  Finished = 1,  // online use: the target has been reached
+  ErrorInvalidInput = -100,
+  ErrorNonFiniteInput = -101,       // NaN or infinite value
+  ErrorVelocityLimit = -102,        // vmax <= 0 or vmin >= 0
+  ErrorAccelerationLimit = -103,    // amax <= 0 or amin >= 0
+  ErrorJerkLimit = -104,            // jmax <= 0
+  ErrorUnreachableTarget = -105,    // target state needs a velocity-limit crossing
+  ErrorStartOutsideLimits = -106,   // degenerated start state (not supported yet)
+  ErrorNoProfile = -110,            // no valid profile found (internal failure)
+  ErrorUnsupported = -120,          // feature not implemented yet
+};
+
+constexpr bool is_error(Result r) noexcept { return static_cast<int>(r) < 0; }
+const char* result_name(Result r) noexcept;
+
+// Kinematic state of one axis.
+struct State {
+  double p = 0.0;
+  double v = 0.0;
+  double a = 0.0;
+};
+
+// Limits of one axis: vmin < 0 < vmax, amin < 0 < amax, |j| <= jmax.
+struct Limits {
+  double vmax = 1.0;
+  double vmin = -1.0;
+  double amax = 1.0;
+  double amin = -1.0;
+  double jmax = 1.0;
+};
+
+// Control-sign pattern of a 7-phase profile (jerk signs of phases 1, 3, 5, 7).
+enum class ControlSigns : std::uint8_t { UDDU = 0, UDUD = 1 };
+
+// Which limits a profile reaches (MATH.md section 1).
+enum class ReachedLimits : std::uint8_t {
+  ACC0_ACC1_VEL = 0,
+  ACC0_ACC1 = 1,
+  ACC1_VEL = 2,
+  ACC0_VEL = 3,
+  VEL = 4,
+  ACC1 = 5,
+  ACC0 = 6,
+  NONE = 7,
+};
+
+// UP uses (vmax, vmin, amax, amin, +jmax); DOWN is its mirror.
+enum class Direction : std::uint8_t { Up = 0, Down = 1 };
+
+const char* control_signs_name(ControlSigns s) noexcept;
+const char* reached_limits_name(ReachedLimits l) noexcept;
+const char* direction_name(Direction d) noexcept;
+
+constexpr std::size_t kPhases = 7;
+
+// One axis' constant-jerk profile from its start state: phase k lasts t[k] with jerk j[k].
+struct Profile {
+  std::array<double, kPhases> t{};
+  std::array<double, kPhases> j{};
+  State start{};
+  double duration = 0.0;
+  ControlSigns signs = ControlSigns::UDDU;
+  ReachedLimits limits = ReachedLimits::NONE;
+  Direction direction = Direction::Up;
+  std::uint8_t slot = 0;  // (case, direction) slot that produced it (see CaseOrder)
+
+  // State at time `time`; before 0 the start state, after `duration` the final state
+  // continued with constant acceleration.
+  State at_time(double time, double* jerk = nullptr) const noexcept;
+  State final_state() const noexcept { return at_time(duration); }
+};
+
+// Fixed bound on the number of valid profiles of one axis (cases x roots x directions,
+// after deduplication); a stated bound instead of a heap vector.
+constexpr std::size_t kMaxValidProfiles = 16;
+
+}  // namespace otgen

@@ -1,0 +1,17 @@
+// Validation of one candidate profile in the normalized problem: the durations are
+// integrated phase by phase (not trusted from the formula), the end state must match the
+// target, and the limits must hold at every phase end and at interior velocity extrema.
+#pragma once
+
+#include <array>
+
+#include "generated/case_types.hpp"
+
+namespace otgen::detail {
+
+// Clamps rounding-level negative durations to zero. Returns false when the candidate is
+// not a valid profile; on success writes its normalized duration.
+bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
+                        generated::Durations& t, double& duration) noexcept;
+
+}  // namespace otgen::detail

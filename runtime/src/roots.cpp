@@ -1,0 +1,411 @@
+// Real roots of polynomials of degree <= 4 in an interval. See otgen/roots.hpp for the
+// contract. Outline:
+//   1. Exact zero roots (c_0 = ... = c_{z-1} = 0) are deflated.
+//   2. Effective degree: exact-zero leading coefficients are dropped, and so is a leading
+//      term that stays below the rounding level everywhere on the interval
+//      (|c_n| R^n <= kNegligibleLeadingTerm |c_k| R^k for some k < n, R = max |x| on it),
+//      or, with an infinite bound, one whose roots would be numerically at infinity.
+//      Infinite bounds are then replaced by the Fujiwara root bound.
+//   3. The interval is split at the real roots of p' (found by the same routine, one degree
+//      lower; the quadratic's vertex is closed form), so that p is monotone on each piece.
+//      p is evaluated at the split points; a piece whose ends have strictly opposite signs
+//      holds one crossing root: closed form for degree <= 2, safeguarded Newton for 3 and 4.
+//   4. Split points where |p| is within the rounding estimate (touching roots, roots at an
+//      interval end) are reported as roots; see classify_points for the exact rules.
+#include "otgen/roots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace otgen {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+
+// |p(x)| <= kZeroTolerance * sum_k |c_k| |x|^k counts as "zero within rounding". Horner's
+// a priori error bound is about degree * eps times that sum; the rest is a margin for the
+// rounding the coefficients already carry.
+constexpr double kZeroTolerance = 8.0 * kEps;
+
+// A leading term that is at most this fraction of another term everywhere on a finite
+// interval is below the rounding level of the evaluation and is dropped (with an infinite
+// bound: one whose roots are 1 / kNegligibleLeadingTerm times farther out than the others).
+constexpr double kNegligibleLeadingTerm = kZeroTolerance;
+
+// Roots closer than this many ulps are the same root.
+constexpr double kMergeUlps = 4.0;
+
+// Newton stops once its step is at most this fraction of the iterate (full precision).
+constexpr double kConvergedStep = 2.0 * kEps;
+
+// Below this fraction of b^2 the discriminant b^2 - 4ac has lost 10 or more bits to
+// cancellation and is recomputed with the products' rounding errors.
+constexpr double kCancellingDiscriminant = 0x1p-10;
+
+// Iteration cap of the safeguarded Newton solve on one monotone piece.
+constexpr int kMaxIterations = 100;
+
+// Margin on the Fujiwara bound, which is attained exactly by some polynomials (x - r).
+constexpr double kBoundMargin = 1.0625;
+
+// Split points: both interval ends and at most kMaxPolynomialDegree critical points (the
+// derivative of a degree-4 polynomial may report up to 4 roots in degenerate cases).
+constexpr int kMaxPoints = kMaxPolynomialDegree + 2;
+// Roots reported by one solve before merging (at most one per split point and per piece).
+constexpr int kMaxCandidates = 2 * kMaxPoints;
+
+template <int D>
+inline double evaluate(const double* c, double x) noexcept {
+  double f = c[D];
+  for (int k = D - 1; k >= 0; --k) f = f * x + c[k];
+  return f;
+}
+
+// sum_k |c_k| |x|^k: the scale of the rounding error of evaluate() at x.
+template <int D>
+inline double magnitude(const double* c, double x) noexcept {
+  const double ax = std::abs(x);
+  double s = std::abs(c[D]);
+  for (int k = D - 1; k >= 0; --k) s = s * ax + std::abs(c[k]);
+  return s;
+}
+
+// p(x) and p'(x) by one Horner pass.
+template <int D>
+inline void evaluate_with_derivative(const double* c, double x, double& f, double& df) noexcept {
+  f = c[D];
+  df = 0.0;
+  for (int k = D - 1; k >= 0; --k) {
+    df = df * x + f;
+    f = f * x + c[k];
+  }
+}
+
+inline bool opposite_signs(double a, double b) noexcept {
+  return (a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0);
+}
+
+// Removes roots closer than kMergeUlps ulps from ascending r; returns the new count.
+inline int merge_close(double* r, int n) noexcept {
+  int kept = 0;
+  for (int i = 0; i < n; ++i) {
+    if (kept > 0) {
+      const double prev = r[kept - 1];
+      if (r[i] - prev <= kMergeUlps * kEps * std::max(std::abs(r[i]), std::abs(prev))) continue;
+    }
+    r[kept++] = r[i];
+  }
+  return kept;
+}
+
+// Fujiwara bound: every complex root z of c[0] + ... + c[n] x^n (c[n] != 0, n >= 1)
+// satisfies |z| <= 2 max(|c[n-1]/c[n]|, |c[n-2]/c[n]|^(1/2), ..., |c[0]/(2 c[n])|^(1/n)).
+inline double fujiwara_bound(const double* c, int n) noexcept {
+  const double inv = 1.0 / std::abs(c[n]);
+  double b = 0.0;
+  for (int j = 1; j <= n; ++j) {
+    double r = std::abs(c[n - j]) * inv;
+    if (j == n) r *= 0.5;
+    if (r == 0.0) continue;
+    double root = r;
+    if (j == 2) {
+      root = std::sqrt(r);
+    } else if (j == 3) {
+      root = std::cbrt(r);
+    } else if (j == 4) {
+      root = std::sqrt(std::sqrt(r));
+    }
+    b = std::max(b, root);
+  }
+  return 2.0 * b;
+}
+
+// True if the leading term c[n] x^n (c[n] != 0) is at most `tolerance` times some nonzero
+// lower term c[k] x^k for all |x| <= scale. The ratio |c[n]/c[k]| |x|^(n-k) grows with |x|,
+// so checking at |x| = scale covers the whole range.
+inline bool leading_term_negligible(const double* c, int n, double scale,
+                                    double tolerance) noexcept {
+  double t = std::abs(c[n]);  // |c[n]| scale^(n-k)
+  for (int k = n - 1; k >= 0; --k) {
+    t *= scale;
+    if (c[k] != 0.0 && t <= tolerance * std::abs(c[k])) return true;
+  }
+  return false;
+}
+
+// Root of p in (a, b), where p is monotone on [a, b] and fa = p(a), fb = p(b) have strictly
+// opposite signs: Newton from the secant point, falling back to bisection when a step leaves
+// the bracket or does not at least halve the step before last (as in rtsafe). Stops when
+// the Newton step reaches full precision or when the bracket cannot be halved any further
+// (inside the rounding noise of an ill-conditioned root, the bisection steps take over).
+// Deliberately no stop at "|p| within rounding": next to a touching point that would
+// return any point of the flat region instead of the crossing.
+template <int D>
+double solve_monotone(const double* c, double a, double b, double fa, double fb) noexcept {
+  const bool negative_at_a = fa < 0.0;
+  double x = a + (b - a) * (fa / (fa - fb));
+  if (!(x > a && x < b)) x = 0.5 * (a + b);
+  double step_before_last = b - a;
+  double last_step = step_before_last;
+  for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+    double f;
+    double df;
+    evaluate_with_derivative<D>(c, x, f, df);
+    if (f == 0.0) return x;
+    if ((f < 0.0) == negative_at_a) {
+      a = x;
+    } else {
+      b = x;
+    }
+    const double step = f / df;  // +-inf or NaN if df == 0: fails every test below
+    const double newton = x - step;
+    if (std::abs(step) <= kConvergedStep * std::abs(x)) {
+      return newton >= a && newton <= b ? newton : x;
+    }
+    if (newton > a && newton < b && 2.0 * std::abs(step) <= std::abs(step_before_last)) {
+      step_before_last = last_step;
+      last_step = step;
+      x = newton;
+    } else {
+      const double mid = a + 0.5 * (b - a);
+      if (!(mid > a && mid < b)) return x;  // a and b are adjacent doubles
+      step_before_last = last_step;
+      last_step = 0.5 * (b - a);
+      x = mid;
+    }
+  }
+  return x;
+}
+
+// The closed-form roots of c[0] + c[1] x + c[2] x^2 (c[2] != 0), smaller one first. With a
+// negative discriminant (a near-double root that rounding pushed off the real line) both
+// are the vertex.
+inline void quadratic_roots(const double* c, double& smaller, double& larger) noexcept {
+  const double a = c[2];
+  const double b = c[1];
+  const double bb = b * b;
+  const double four_ac = (4.0 * a) * c[0];
+  double disc = bb - four_ac;
+  if (std::abs(disc) < kCancellingDiscriminant * bb) {
+    // Close roots: b^2 and 4ac cancel. Add the rounding errors of both products (exact by
+    // fma; 4a is exact), which recovers the discriminant to nearly full relative precision.
+    disc += std::fma(b, b, -bb) - std::fma(4.0 * a, c[0], -four_ac);
+  }
+  if (disc <= 0.0) {
+    smaller = larger = -b / (2.0 * a);
+    return;
+  }
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));  // no cancellation
+  const double r1 = q / a;
+  const double r2 = q != 0.0 ? c[0] / q : r1;
+  smaller = std::min(r1, r2);
+  larger = std::max(r1, r2);
+}
+
+// Chooses which split points are reported as roots, given their values v, whether they are
+// zero within rounding, and which pieces hold a crossing (a strict sign change between
+// ends not already reported as interval-end roots). Each maximal run of consecutive
+// "zero" points is one numerically flat region:
+//   - if a crossing lies in or next to the run, the crossings are the roots of the region;
+//     of the run's points only interval ends and exact zeros are reported as well (a zero
+//     interval end is the root of its monotone piece, which is then not searched);
+//   - otherwise the region is one touching root: an exact zero if there is one, else an
+//     interval end, else the point with the smallest |p|.
+inline void classify_points(const double* v, const bool* zero, const bool* crossing, int last,
+                            bool* report) noexcept {
+  int i = 0;
+  while (i <= last) {
+    report[i] = false;
+    if (!zero[i]) {
+      ++i;
+      continue;
+    }
+    const int first = i;
+    while (i <= last && zero[i]) report[i++] = false;
+    const int end = i - 1;  // run first..end
+    bool has_crossing = false;
+    for (int j = std::max(first - 1, 0); j <= std::min(end, last - 1); ++j) {
+      has_crossing = has_crossing || crossing[j];
+    }
+    if (has_crossing) {
+      for (int k = first; k <= end; ++k) report[k] = k == 0 || k == last || v[k] == 0.0;
+      continue;
+    }
+    int best = -1;
+    for (int k = first; k <= end && best < 0; ++k) {
+      if (v[k] == 0.0) best = k;
+    }
+    if (best < 0 && first == 0) best = 0;
+    if (best < 0 && end == last) best = last;
+    if (best < 0) {
+      best = first;
+      for (int k = first + 1; k <= end; ++k) {
+        if (std::abs(v[k]) < std::abs(v[best])) best = k;
+      }
+    }
+    report[best] = true;
+  }
+}
+
+// Distinct roots of c[0] + ... + c[D] x^D (c[D] != 0) in the finite interval [lo, hi],
+// ascending. Returns the count (at most kMaxCandidates, normally at most D).
+template <int D>
+int roots_in_interval(const double* c, double lo, double hi, double* out) noexcept {
+  static_assert(D >= 1 && D <= kMaxPolynomialDegree);
+  double x[kMaxPoints];
+  int m = 0;
+  x[m++] = lo;
+  if (lo < hi) {
+    if constexpr (D == 2) {
+      const double vertex = -c[1] / (2.0 * c[2]);
+      if (vertex > lo && vertex < hi) x[m++] = vertex;
+    } else if constexpr (D >= 3) {
+      double derivative[D];
+      for (int k = 0; k < D; ++k) derivative[k] = (k + 1) * c[k + 1];
+      double critical[kMaxCandidates];
+      const int count = roots_in_interval<D - 1>(derivative, lo, hi, critical);
+      for (int i = 0; i < count && m < kMaxPoints - 1; ++i) {
+        if (critical[i] > lo && critical[i] < hi) x[m++] = critical[i];
+      }
+    }
+    x[m++] = hi;
+  }
+  const int last = m - 1;
+
+  double v[kMaxPoints];
+  bool zero[kMaxPoints];
+  for (int i = 0; i < m; ++i) {
+    v[i] = evaluate<D>(c, x[i]);
+    zero[i] = std::abs(v[i]) <= kZeroTolerance * magnitude<D>(c, x[i]);
+  }
+  bool crossing[kMaxPoints] = {};
+  for (int j = 0; j < last; ++j) {
+    crossing[j] = opposite_signs(v[j], v[j + 1]) && !(j == 0 && zero[0]) &&
+                  !(j + 1 == last && zero[last]);
+  }
+  bool report[kMaxPoints];
+  classify_points(v, zero, crossing, last, report);
+
+  [[maybe_unused]] double smaller = 0.0;  // closed-form roots, computed on first use
+  [[maybe_unused]] double larger = 0.0;
+  [[maybe_unused]] bool have_closed_form = false;
+  int n = 0;
+  for (int j = 0; j <= last; ++j) {
+    if (report[j]) out[n++] = x[j];
+    if (j == last || !crossing[j]) continue;
+    const double a = x[j];
+    const double b = x[j + 1];
+    double r;
+    if constexpr (D == 1) {
+      r = -c[0] / c[1];
+    } else if constexpr (D == 2) {
+      if (!have_closed_form) {
+        quadratic_roots(c, smaller, larger);
+        have_closed_form = true;
+      }
+      r = 0.5 * (a + b) < -c[1] / (2.0 * c[2]) ? smaller : larger;
+    } else {
+      r = solve_monotone<D>(c, a, b, v[j], v[j + 1]);
+    }
+    out[n++] = std::clamp(r, a, b);
+  }
+  return merge_close(out, n);
+}
+
+int roots_by_degree(const double* c, int degree, double lo, double hi, double* out) noexcept {
+  switch (degree) {
+    case 1: return roots_in_interval<1>(c, lo, hi, out);
+    case 2: return roots_in_interval<2>(c, lo, hi, out);
+    case 3: return roots_in_interval<3>(c, lo, hi, out);
+    case 4: return roots_in_interval<4>(c, lo, hi, out);
+    default: return 0;
+  }
+}
+
+}  // namespace
+
+int real_roots_in_interval(const double* coefficients, int degree, double lo, double hi,
+                           double* roots) noexcept {
+  if (coefficients == nullptr || roots == nullptr) return 0;
+  if (degree < 0 || degree > kMaxPolynomialDegree) return 0;
+  if (!(lo <= hi)) return 0;  // also rejects NaN bounds
+  double c[kMaxPolynomialDegree + 1];
+  for (int k = 0; k <= degree; ++k) {
+    c[k] = coefficients[k];
+    if (!std::isfinite(c[k])) return 0;
+  }
+
+  int n = degree;
+  while (n >= 0 && c[n] == 0.0) --n;
+  if (n <= 0) return 0;  // a nonzero constant, or the zero polynomial: no isolated roots
+
+  // Deflate the exact roots at zero: p(x) = x^z q(x) with q(0) != 0. This also keeps a
+  // root at 0 from giving the degree test below a zero scale.
+  int z = 0;
+  while (c[z] == 0.0) ++z;  // stops at n at the latest
+  const double* q = c + z;
+
+  // Effective degree of q: its highest coefficient whose term is not negligible.
+  //  - Finite interval, scale R = max |x| on it: the leading term is dropped if it is at
+  //    most kNegligibleLeadingTerm times another term everywhere on the interval; it then
+  //    changes p there by less than the rounding of evaluating p.
+  //  - Infinite bound: the leading term is dropped if it stays below another term for all
+  //    |x| <= R / kNegligibleLeadingTerm, where R bounds the roots of the part of q found
+  //    significant so far (by degree from 0 up; R = 1, the nondimensional unit, while that
+  //    part is a constant; at least the finite end's |x|). The roots it would add are then
+  //    more than ~1 / kNegligibleLeadingTerm (~5e14) times farther out than the others,
+  //    numerically at infinity: 1e-18 x^3 + x^2 - 1 has roots +-1, while the roots 1e-4 and
+  //    1e4 of (x^2 - 1e-8)(x^2 - 1e8) all stay. Going up from the low degrees keeps
+  //    noise-level top coefficients from inflating each other's scale.
+  const bool infinite = std::isinf(lo) || std::isinf(hi);
+  double finite_scale = 0.0;
+  if (std::isfinite(lo)) finite_scale = std::abs(lo);
+  if (std::isfinite(hi)) finite_scale = std::max(finite_scale, std::abs(hi));
+  int q_degree = n - z;
+  double bound = 0.0;  // infinite case: Fujiwara bound of q truncated to q_degree
+  if (!infinite) {
+    while (q_degree > 0 &&
+           leading_term_negligible(q, q_degree, finite_scale, kNegligibleLeadingTerm)) {
+      --q_degree;
+      while (q_degree > 0 && q[q_degree] == 0.0) --q_degree;
+    }
+  } else {
+    const int top = q_degree;
+    q_degree = 0;
+    for (int k = 1; k <= top; ++k) {
+      if (q[k] == 0.0) continue;
+      const double roots_scale = std::max(finite_scale, q_degree > 0 ? bound : 1.0);
+      if (leading_term_negligible(q, k, roots_scale / kNegligibleLeadingTerm, 1.0)) continue;
+      q_degree = k;
+      bound = fujiwara_bound(q, k);
+    }
+  }
+
+  double found[kMaxCandidates + 1];
+  int count = 0;
+  if (q_degree > 0) {
+    double a = lo;
+    double b = hi;
+    if (infinite) {
+      a = std::max(a, -kBoundMargin * bound);
+      b = std::min(b, kBoundMargin * bound);
+    }
+    if (a <= b) count = roots_by_degree(q, q_degree, a, b, found);
+  }
+  if (z > 0 && lo <= 0.0 && 0.0 <= hi) {
+    int i = count;
+    while (i > 0 && found[i - 1] > 0.0) {
+      found[i] = found[i - 1];
+      --i;
+    }
+    found[i] = 0.0;
+    ++count;
+    count = merge_close(found, count);
+  }
+  count = std::min(count, kMaxPolynomialDegree);
+  for (int i = 0; i < count; ++i) roots[i] = found[i];
+  return count;
+}
+
+}  // namespace otgen

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+file(GLOB OTGEN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(otgen_tests ${OTGEN_TEST_SOURCES})
+target_include_directories(otgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(otgen_tests PRIVATE otgen_cli_lib otgen_runtime GTest::gtest GTest::gtest_main)
+target_compile_definitions(otgen_tests PRIVATE
+  OTGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  OTGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  OTGEN_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  OTGEN_CLI_PATH="$<TARGET_FILE:otgen>")
+add_dependencies(otgen_tests otgen)
+include(GoogleTest)
+gtest_discover_tests(otgen_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,293 @@
+#include "support/verifier.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+namespace otgen::testing {
+
+namespace {
+
+using Real = long double;
+
+struct Kinematics {
+  Real p;
+  Real v;
+  Real a;
+};
+
+// Exact state after time h of constant jerk j.
+Kinematics advance(const Kinematics& s, Real j, Real h) {
+  return {s.p + h * (s.v + h * (s.a / 2 + h * j / 6)), s.v + h * (s.a + h * j / 2), s.a + h * j};
+}
+
+enum class Side { Inside, Above, Below };
+
+// Relative amount by which `value` lies outside [lo, hi] (0 inside), and on which side. A limit
+// of zero or of the wrong sign cannot be made relative: any excess beyond it counts as infinite.
+double relative_excess(Real value, Real lo, Real hi, Side* side) {
+  Real excess = 0.0L;
+  Real limit = 1.0L;
+  if (value > hi) {
+    excess = value - hi;
+    limit = std::fabs(hi);
+    *side = Side::Above;
+  } else if (value < lo) {
+    excess = lo - value;
+    limit = std::fabs(lo);
+    *side = Side::Below;
+  } else {
+    *side = Side::Inside;
+    return 0.0;
+  }
+  if (limit == 0.0L) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(excess / limit);
+}
+
+// Integral of |a| over a segment with linear acceleration from a0 to a1 (jerk j, duration h).
+Real abs_integral_linear(Real a0, Real a1, Real j, Real h) {
+  if ((a0 >= 0 && a1 >= 0) || (a0 <= 0 && a1 <= 0)) return std::fabs(h * (a0 + a1) / 2);
+  // Strict sign change: j != 0 and the zero lies inside.
+  return (a0 * a0 + a1 * a1) / (2 * std::fabs(j));
+}
+
+// Integral of |v| over a segment: split at the zeros of v inside (0, h), where on each piece
+// v keeps its sign, so the integral of |v| is the absolute position change.
+Real abs_integral_velocity(const Kinematics& s, Real j, Real h) {
+  std::array<Real, 4> cuts{};
+  std::size_t n = 0;
+  cuts[n++] = 0.0L;
+  // Zeros of (j/2) tau^2 + a tau + v.
+  std::array<Real, 2> roots{};
+  std::size_t nr = 0;
+  const Real qa = j / 2;
+  const Real qb = s.a;
+  const Real qc = s.v;
+  if (qa == 0.0L) {
+    if (qb != 0.0L) roots[nr++] = -qc / qb;
+  } else {
+    const Real disc = qb * qb - 4 * qa * qc;
+    if (disc > 0.0L) {
+      // Cancellation-free form; q != 0 because disc > 0.
+      const Real q = -(qb + std::copysign(std::sqrt(disc), qb)) / 2;
+      roots[nr++] = q / qa;
+      roots[nr++] = qc / q;
+    }
+  }
+  if (nr == 2 && roots[1] < roots[0]) std::swap(roots[0], roots[1]);
+  for (std::size_t i = 0; i < nr; ++i) {
+    if (roots[i] > 0.0L && roots[i] < h) cuts[n++] = roots[i];
+  }
+  cuts[n++] = h;
+  Real total = 0.0L;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Real p0 = advance(s, j, cuts[i]).p;
+    const Real p1 = advance(s, j, cuts[i + 1]).p;
+    total += std::fabs(p1 - p0);
+  }
+  return total;
+}
+
+bool finite(double x) { return std::isfinite(x); }
+
+class Checker {
+ public:
+  Checker(const Limits& limits, VerifyReport& report) : limits_(limits), report_(report) {}
+
+  void velocity(Real v, long segment, Real time) {
+    report_.v_highest = std::max(report_.v_highest, static_cast<double>(v));
+    report_.v_lowest = std::min(report_.v_lowest, static_cast<double>(v));
+    Side side;
+    const double excess = relative_excess(v, limits_.vmin, limits_.vmax, &side);
+    if (side != Side::Inside) {
+      record(excess, side == Side::Above ? LimitKind::VelocityMax : LimitKind::VelocityMin, segment,
+             time, v);
+    }
+  }
+
+  void acceleration(Real a, long segment, Real time) {
+    report_.a_highest = std::max(report_.a_highest, static_cast<double>(a));
+    report_.a_lowest = std::min(report_.a_lowest, static_cast<double>(a));
+    Side side;
+    const double excess = relative_excess(a, limits_.amin, limits_.amax, &side);
+    if (side != Side::Inside) {
+      record(excess, side == Side::Above ? LimitKind::AccelerationMax : LimitKind::AccelerationMin,
+             segment, time, a);
+    }
+  }
+
+  void jerk(Real j, long segment, Real time) {
+    report_.j_largest = std::max(report_.j_largest, static_cast<double>(std::fabs(j)));
+    Side side;
+    const Real jmax = limits_.jmax;
+    const double excess = relative_excess(std::fabs(j), -jmax, jmax, &side);
+    if (side != Side::Inside) record(excess, LimitKind::Jerk, segment, time, j);
+  }
+
+ private:
+  void record(double excess, LimitKind kind, long segment, Real time, Real value) {
+    if (report_.violation_kind == LimitKind::None || excess > report_.limit_violation) {
+      report_.limit_violation = excess;
+      report_.violation_kind = kind;
+      report_.violation_segment = segment;
+      report_.violation_time = static_cast<double>(time);
+      report_.violation_value = static_cast<double>(value);
+    }
+  }
+
+  const Limits& limits_;
+  VerifyReport& report_;
+};
+
+}  // namespace
+
+const char* limit_kind_name(LimitKind kind) noexcept {
+  switch (kind) {
+    case LimitKind::None:
+      return "none";
+    case LimitKind::VelocityMax:
+      return "vmax";
+    case LimitKind::VelocityMin:
+      return "vmin";
+    case LimitKind::AccelerationMax:
+      return "amax";
+    case LimitKind::AccelerationMin:
+      return "amin";
+    case LimitKind::Jerk:
+      return "jmax";
+  }
+  return "unknown";
+}
+
+VerifyReport verify_segments(const State& start, const State& target, const Limits& limits,
+                             const Segment* segs, std::size_t n) {
+  VerifyReport report;
+  report.segments = n;
+  for (double x : {start.p, start.v, start.a, target.p, target.v, target.a, limits.vmax,
+                   limits.vmin, limits.amax, limits.amin, limits.jmax}) {
+    if (!finite(x)) ++report.non_finite;
+  }
+
+  Kinematics s{start.p, start.v, start.a};
+  report.v_highest = report.v_lowest = start.v;
+  report.a_highest = report.a_lowest = start.a;
+
+  Checker check(limits, report);
+  check.velocity(s.v, -1, 0.0L);
+  check.acceleration(s.a, -1, 0.0L);
+  report.start_violation = report.limit_violation;
+
+  Real time = 0.0L;
+  Real travel_p = 0.0L;  // integral of |v|
+  Real travel_v = 0.0L;  // integral of |a|
+  Real travel_a = 0.0L;  // integral of |j|
+  for (std::size_t k = 0; k < n; ++k) {
+    const long index = static_cast<long>(k);
+    const Real h = segs[k].t;
+    const Real j = segs[k].j;
+    if (!finite(segs[k].t) || !finite(segs[k].j)) ++report.non_finite;
+    if (segs[k].t < 0.0) ++report.negative_durations;
+
+    check.jerk(j, index, time);
+    // Interior velocity extremum where a crosses zero strictly inside the segment.
+    if (j != 0.0L) {
+      const Real tau = -s.a / j;
+      if (tau > 0.0L && tau < h) check.velocity(advance(s, j, tau).v, index, time + tau);
+    }
+    const Kinematics e = advance(s, j, h);
+    travel_p += abs_integral_velocity(s, j, h);
+    travel_v += abs_integral_linear(s.a, e.a, j, h);
+    travel_a += std::fabs(j * h);
+    time += h;
+    check.velocity(e.v, index, time);
+    check.acceleration(e.a, index, time);
+    s = e;
+  }
+
+  report.duration = time;
+  report.final_p = s.p;
+  report.final_v = s.v;
+  report.final_a = s.a;
+  report.error_p = static_cast<double>(std::fabs(s.p - static_cast<Real>(target.p)));
+  report.error_v = static_cast<double>(std::fabs(s.v - static_cast<Real>(target.v)));
+  report.error_a = static_cast<double>(std::fabs(s.a - static_cast<Real>(target.a)));
+  report.scale_p = static_cast<double>(
+      std::max({1.0L, std::fabs(Real{start.p}), std::fabs(Real{target.p}), travel_p}));
+  report.scale_v = static_cast<double>(
+      std::max({1.0L, std::fabs(Real{start.v}), std::fabs(Real{target.v}), travel_v}));
+  report.scale_a = static_cast<double>(
+      std::max({1.0L, std::fabs(Real{start.a}), std::fabs(Real{target.a}), travel_a}));
+  report.scaled_error_p = report.error_p / report.scale_p;
+  report.scaled_error_v = report.error_v / report.scale_v;
+  report.scaled_error_a = report.error_a / report.scale_a;
+  return report;
+}
+
+VerifyReport verify_segments(const Profile& profile, const State& target, const Limits& limits) {
+  std::array<Segment, kPhases> segs{};
+  for (std::size_t k = 0; k < kPhases; ++k) segs[k] = Segment{profile.t[k], profile.j[k]};
+  return verify_segments(profile.start, target, limits, segs.data(), segs.size());
+}
+
+bool ok(const VerifyReport& report, const Tolerances& tol) { return failures(report, tol).empty(); }
+
+std::string describe(const VerifyReport& r) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "T=%.17Lg final=(%.17Lg, %.17Lg, %.17Lg) err_abs=(%.3g, %.3g, %.3g) "
+                "err_scaled=(%.3g, %.3g, %.3g) scales=(%.3g, %.3g, %.3g) v=[%.17g, %.17g] "
+                "a=[%.17g, %.17g] |j|<=%.17g violation=%.3g (%s, segment %ld, t=%.17g, "
+                "value %.17g) start_violation=%.3g negative=%zu non_finite=%zu",
+                r.duration, r.final_p, r.final_v, r.final_a, r.error_p, r.error_v, r.error_a,
+                r.scaled_error_p, r.scaled_error_v, r.scaled_error_a, r.scale_p, r.scale_v,
+                r.scale_a, r.v_lowest, r.v_highest, r.a_lowest, r.a_highest, r.j_largest,
+                r.limit_violation, limit_kind_name(r.violation_kind), r.violation_segment,
+                r.violation_time, r.violation_value, r.start_violation, r.negative_durations,
+                r.non_finite);
+  return buf;
+}
+
+std::string failures(const VerifyReport& r, const Tolerances& tol) {
+  std::string out;
+  char buf[160];
+  auto add = [&out](const char* text) {
+    if (!out.empty()) out += "; ";
+    out += text;
+  };
+  if (r.non_finite > 0) {
+    std::snprintf(buf, sizeof buf, "%zu non-finite values", r.non_finite);
+    add(buf);
+  }
+  if (r.negative_durations > 0) {
+    std::snprintf(buf, sizeof buf, "%zu negative durations", r.negative_durations);
+    add(buf);
+  }
+  // Written as !(x <= tol) so that NaN errors fail.
+  if (!(r.scaled_error_p <= tol.p)) {
+    std::snprintf(buf, sizeof buf, "position error %.3g (scaled %.3g > %.3g)", r.error_p,
+                  r.scaled_error_p, tol.p);
+    add(buf);
+  }
+  if (!(r.scaled_error_v <= tol.v)) {
+    std::snprintf(buf, sizeof buf, "velocity error %.3g (scaled %.3g > %.3g)", r.error_v,
+                  r.scaled_error_v, tol.v);
+    add(buf);
+  }
+  if (!(r.scaled_error_a <= tol.a)) {
+    std::snprintf(buf, sizeof buf, "acceleration error %.3g (scaled %.3g > %.3g)", r.error_a,
+                  r.scaled_error_a, tol.a);
+    add(buf);
+  }
+  if (!(r.limit_violation <= tol.limits)) {
+    std::snprintf(buf, sizeof buf, "%s exceeded by %.3g relative (segment %ld, t=%.17g)",
+                  limit_kind_name(r.violation_kind), r.limit_violation, r.violation_segment,
+                  r.violation_time);
+    add(buf);
+  }
+  return out;
+}
+
+}  // namespace otgen::testing

@@ -1,0 +1,122 @@
+// Independent trajectory verifier for tests.
+//
+// Integrates a list of constant-jerk segments exactly (in long double) from a start state and
+// compares the result with the target state and the limits. It deliberately shares no code
+// with the runtime: it uses only the plain data types State, Limits and Profile (of which it
+// reads the fields t, j and start, never the member functions), so a bug in the runtime's own
+// integration or validation cannot hide itself here.
+//
+// Error scales. A final-state error is reported both absolutely and relative to the
+// magnitude of the quantity in the problem:
+//
+//   scale_p = max(1, |p0|, |pf|, integral of |v| dt)   (the distance the axis travels)
+//   scale_v = max(1, |v0|, |vf|, integral of |a| dt)   (the total variation of v)
+//   scale_a = max(1, |a0|, |af|, integral of |j| dt)   (the total variation of a)
+//
+// The integrals are over the verified trajectory, exactly per segment. They are the sums of
+// magnitudes that the end state is built from, so a round-off or switching-time error of
+// relative size eps shows up as about eps * scale. They never exceed the cruder
+// max(vmax, -vmin) * T (and the like) of a trajectory that keeps its limits, but unlike those
+// they do not grow with a long cruise phase that cannot influence v or a. The floor of 1
+// makes the check absolute for problems whose magnitudes are all below one unit.
+//
+// Limits. Velocity is checked at every segment end (the start state included) and at the
+// interior extremum of a segment where the acceleration crosses zero; acceleration at every
+// segment end (it is linear within a segment); jerk on every segment, whatever its duration.
+// A violation is measured relative to the limit it exceeds: (v - vmax) / vmax,
+// (vmin - v) / -vmin, and so on. The start state itself is part of the trajectory: a start
+// outside the limits is a violation, and is also reported separately (start_violation), for
+// the degenerated problems whose trajectories cannot avoid it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "otgen/types.hpp"
+
+namespace otgen::testing {
+
+// One constant-jerk segment: duration t (must be >= 0), jerk j.
+struct Segment {
+  double t = 0.0;
+  double j = 0.0;
+};
+
+// Which limit a violation refers to.
+enum class LimitKind : std::uint8_t {
+  None = 0,
+  VelocityMax,
+  VelocityMin,
+  AccelerationMax,
+  AccelerationMin,
+  Jerk,
+};
+
+const char* limit_kind_name(LimitKind kind) noexcept;
+
+struct VerifyReport {
+  std::size_t segments = 0;
+
+  // Total duration (sum of the segment durations) and the integrated final state.
+  long double duration = 0.0L;
+  long double final_p = 0.0L;
+  long double final_v = 0.0L;
+  long double final_a = 0.0L;
+
+  // Final-state errors |final - target|, absolute and divided by the scales above.
+  double error_p = 0.0;
+  double error_v = 0.0;
+  double error_a = 0.0;
+  double scale_p = 1.0;
+  double scale_v = 1.0;
+  double scale_a = 1.0;
+  double scaled_error_p = 0.0;
+  double scaled_error_v = 0.0;
+  double scaled_error_a = 0.0;
+
+  // Extremes seen along the trajectory (velocity including interior extrema).
+  double v_highest = 0.0;
+  double v_lowest = 0.0;
+  double a_highest = 0.0;
+  double a_lowest = 0.0;
+  double j_largest = 0.0;  // largest |j|
+
+  // Largest relative limit violation anywhere (0 when every limit holds), and where:
+  // segment index (-1 for the start state) and time from the start.
+  double limit_violation = 0.0;
+  LimitKind violation_kind = LimitKind::None;
+  long violation_segment = -1;
+  double violation_time = 0.0;
+  double violation_value = 0.0;  // the offending v, a or j
+  // Relative violation of the start state alone (v0 and a0).
+  double start_violation = 0.0;
+
+  // Input defects.
+  std::size_t negative_durations = 0;
+  std::size_t non_finite = 0;  // NaN or infinite values among start, target, limits, segments
+};
+
+struct Tolerances {
+  double p = 1e-9;        // scaled final position error
+  double v = 1e-9;        // scaled final velocity error
+  double a = 1e-10;       // scaled final acceleration error
+  double limits = 1e-12;  // relative limit violation
+};
+
+// Verifies the segments segs[0..n) from `start`. `segs` may be null when n == 0.
+VerifyReport verify_segments(const State& start, const State& target, const Limits& limits,
+                             const Segment* segs, std::size_t n);
+
+// Verifies a runtime profile: its 7 phases (p.t, p.j) from p.start. Reads nothing else.
+VerifyReport verify_segments(const Profile& profile, const State& target, const Limits& limits);
+
+// True when no duration is negative, every value is finite, the scaled final-state errors are
+// within the tolerances and no limit is exceeded by more than tol.limits (relative).
+bool ok(const VerifyReport& report, const Tolerances& tol = Tolerances{});
+
+// Human-readable summary (one line), and the list of failed checks ("" when ok).
+std::string describe(const VerifyReport& report);
+std::string failures(const VerifyReport& report, const Tolerances& tol = Tolerances{});
+
+}  // namespace otgen::testing
