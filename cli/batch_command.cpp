@@ -14,6 +14,7 @@
 #include "args.hpp"
 #include "atomic_file.hpp"
 #include "cli_error.hpp"
+#include "number_format.hpp"
 #include "problem_file.hpp"
 #include "problem_solver.hpp"
 
@@ -46,9 +47,9 @@ void write_results(std::ostream& os, const std::vector<Problem>& problems,
     const bool ok = !is_error(r.status);
     // "nan" for no duration, as in the reference files.
     fmt::print(os, "{},{},{},{:.3f}", problems[i].id, result_name(r.status),
-               ok ? fmt::format("{:.17g}", r.duration) : std::string("nan"), r.calc_us);
+               ok ? format_double(r.duration) : std::string("nan"), r.calc_us);
     if (multi_axis) {
-      fmt::print(os, ",{}", ok ? fmt::format("{:.17g}", fmt::join(r.axis_durations, ";")) : "");
+      fmt::print(os, ",{}", ok ? join_doubles(r.axis_durations, ";") : "");
     }
     os << '\n';
   }
@@ -63,8 +64,8 @@ void write_segments(std::ostream& os, const std::vector<Problem>& problems,
       const Profile& profile = results[i].profiles[k];
       for (std::size_t phase = 0; phase < kPhases; ++phase) {
         if (!(profile.t[phase] > 0.0)) continue;  // zero-length phases are not segments
-        fmt::print(os, "{},{},{},{:.17g},{:.17g}\n", problems[i].id, k, phase + 1, profile.t[phase],
-                   profile.j[phase]);
+        fmt::print(os, "{},{},{},{},{}\n", problems[i].id, k, phase + 1,
+                   format_double(profile.t[phase]), format_double(profile.j[phase]));
       }
     }
   }

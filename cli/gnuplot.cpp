@@ -80,7 +80,8 @@ void plot_samples_svg(const std::filesystem::path& samples, const std::filesyste
 
   AtomicFile script(std::filesystem::path(svg).concat(".gp"));
   std::ostream& gp = script.stream();
-  fmt::print(gp, "set terminal svg size 900,1000 dynamic font 'sans,11'\n");
+  // noenhanced: the case names contain underscores, which would become subscripts.
+  fmt::print(gp, "set terminal svg size 900,1000 dynamic noenhanced font 'sans,11'\n");
   fmt::print(gp, "set output {}\n", gnuplot_string(output.temp_path().string()));
   fmt::print(gp, "set datafile separator ','\nset grid\nset lmargin 12\nset autoscale xfix\n");
   fmt::print(gp, "set multiplot layout 4,1 title {}\n", gnuplot_string(title));

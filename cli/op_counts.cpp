@@ -30,10 +30,11 @@ class SchemaChecker {
     }
   }
 
-  // An object with exactly these keys (strict: an unknown key is most likely a typo or a
-  // format change that this reader should learn about).
+  // An object with all `keys`, and no others than `keys` and `optional_keys` (strict: an
+  // unknown key is most likely a typo or a format change that this reader should learn).
   void expect_keys(const JsonValue& object, std::initializer_list<std::string_view> keys,
-                   std::string_view what) const {
+                   std::string_view what,
+                   std::initializer_list<std::string_view> optional_keys = {}) const {
     expect_kind(object, JsonValue::Kind::Object, what);
     for (const std::string_view key : keys) {
       if (object.find(key) == nullptr) fail(object, fmt::format("{}: missing key '{}'", what, key));
@@ -41,8 +42,15 @@ class SchemaChecker {
     for (const auto& [name, value] : object.object) {
       bool known = false;
       for (const std::string_view key : keys) known = known || name == key;
+      for (const std::string_view key : optional_keys) known = known || name == key;
       if (!known) fail(value, fmt::format("{}: unknown key '{}'", what, name));
     }
+  }
+
+  OpCounts op_counts(const JsonValue& ops, std::string_view what) const {
+    expect_keys(ops, {"add", "mul", "div", "sqrt", "other", "total"}, what);
+    return {count(ops, "add"),  count(ops, "mul"),   count(ops, "div"),
+            count(ops, "sqrt"), count(ops, "other"), count(ops, "total")};
   }
 
   std::int64_t count(const JsonValue& object, std::string_view key) const {
@@ -79,7 +87,7 @@ std::vector<SolverOpCounts> parse_op_counts(std::string_view json, std::string_v
     check.set_context(fmt::format("entry {}: ", i));
     check.expect_keys(
         entry, {"solver", "case", "step", "degree", "candidates", "ops", "per_switching_time"},
-        "solver entry");
+        "solver entry", {"polynomial_ops"});
     SolverOpCounts s;
     s.solver = check.text(entry, "solver");
     check.set_context(fmt::format("entry {} ('{}'): ", i, s.solver));
@@ -88,10 +96,10 @@ std::vector<SolverOpCounts> parse_op_counts(std::string_view json, std::string_v
     s.degree = check.count(entry, "degree");
     s.candidates = check.count(entry, "candidates");
 
-    const JsonValue& ops = *entry.find("ops");
-    check.expect_keys(ops, {"add", "mul", "div", "sqrt", "other", "total"}, "key 'ops'");
-    s.ops = {check.count(ops, "add"),  check.count(ops, "mul"),   check.count(ops, "div"),
-             check.count(ops, "sqrt"), check.count(ops, "other"), check.count(ops, "total")};
+    s.ops = check.op_counts(*entry.find("ops"), "key 'ops'");
+    if (const JsonValue* poly = entry.find("polynomial_ops")) {
+      s.polynomial_ops = check.op_counts(*poly, "key 'polynomial_ops'");
+    }
 
     const JsonValue& per_t = *entry.find("per_switching_time");
     check.expect_keys(per_t, {"t1", "t2", "t3", "t4", "t5", "t6", "t7"},

@@ -14,6 +14,7 @@
 #include "atomic_file.hpp"
 #include "cli_error.hpp"
 #include "gnuplot.hpp"
+#include "number_format.hpp"
 #include "otgen/axis.hpp"
 #include "profile_samples.hpp"
 
@@ -73,11 +74,12 @@ void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_
   fmt::print(out, "signs      {}\n", control_signs_name(profile.signs));
   fmt::print(out, "limits     {}\n", reached_limits_name(profile.limits));
   fmt::print(out, "direction  {}\n", direction_name(profile.direction));
-  fmt::print(out, "t1..t7     {:.17g}\n", fmt::join(profile.t, " "));
-  fmt::print(out, "j1..j7     {:.17g}\n", fmt::join(profile.j, " "));
-  fmt::print(out, "T          {:.17g}\n", profile.duration);
+  fmt::print(out, "t1..t7     {}\n", join_doubles(profile.t, " "));
+  fmt::print(out, "j1..j7     {}\n", join_doubles(profile.j, " "));
+  fmt::print(out, "T          {}\n", format_double(profile.duration));
   const State end = profile.final_state();
-  fmt::print(out, "final      p {:.17g} v {:.17g} a {:.17g}\n", end.p, end.v, end.a);
+  fmt::print(out, "final      p {} v {} a {}\n", format_double(end.p), format_double(end.v),
+             format_double(end.a));
   fmt::print(out, "valid      {} profile{}\n", valid_count, valid_count == 1 ? "" : "s");
 }
 

@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <array>
+
+#include "number_format.hpp"
+
 namespace otgen::cli {
 
 void write_samples(std::ostream& os, const Profile& profile, std::size_t count) {
@@ -15,7 +19,8 @@ void write_samples(std::ostream& os, const Profile& profile, std::size_t count) 
                        : profile.duration * static_cast<double>(i) / static_cast<double>(intervals);
     double jerk = 0.0;
     const State s = profile.at_time(time, &jerk);
-    fmt::print(os, "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", time, s.p, s.v, s.a, jerk);
+    const std::array<double, 5> row = {time, s.p, s.v, s.a, jerk};
+    os << join_doubles(row, ",") << '\n';
   }
 }
 

@@ -210,6 +210,9 @@ std::vector<BadInputCase> bad_input_cases() {
   };
 }
 
+// Names the case in test listings (instead of the struct's bytes).
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+
 class BadInputTest : public CliTest, public ::testing::WithParamInterface<BadInputCase> {};
 
 TEST_P(BadInputTest, FailsWithMessageAndNoOutput) {
@@ -360,6 +363,32 @@ TEST_F(CliTest, BatchWritesDurationsAndSegments) {
     EXPECT_NEAR(std::stod(f[3]), expected_t[k], 1e-12);
     EXPECT_NEAR(std::stod(f[4]), expected_j[k], 1e-12);
   }
+}
+
+// Needs the solver.
+TEST_F(CliTest, SyncNoneSolvesEveryAxisOnItsOwn) {
+  write("problems.csv", std::string(kHeader) +
+                            "\n"
+                            "m,none,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "m,none,position,1,0,0,0,-2,0,0,1,-1,0.5,-0.5,1\n");
+  const RunResult r =
+      run({"batch", "problems.csv", "-o", "results.csv", "--segments", "segments.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_EQ(rows[0].size(), 5u);
+  EXPECT_EQ(rows[0][1], "ok");
+  const std::vector<std::string> per_dof = split(rows[0][4], ';');
+  ASSERT_EQ(per_dof.size(), 2u);
+  EXPECT_NEAR(std::stod(per_dof[0]), 7.5, 1e-12);
+  EXPECT_LT(std::stod(per_dof[1]), 7.5);
+  EXPECT_EQ(rows[0][2], per_dof[0]);  // the duration is the longest axis'
+  // Both axes have segments, axis 0 first; a zero jerk is written "0", never "-0".
+  const std::string segments = read_text(dir_ / "segments.csv");
+  EXPECT_NE(segments.find("m,0,1,"), std::string::npos) << segments;
+  EXPECT_NE(segments.find("m,1,1,"), std::string::npos) << segments;
+  EXPECT_LT(segments.find("m,0,1,"), segments.find("m,1,1,"));
+  EXPECT_EQ(segments.find(",-0\n"), std::string::npos) << segments;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -57,35 +57,35 @@ CaseDerivation derive_velocity_family(const Symbols& s, const ReachedSpec& spec,
                                      states[4].a == s.A5, states[6].a == s.af},
                                  lst{s.t1, s.t3, s.t5, s.t7});
   auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
-  // Plateaus: t2 from the cruise velocity, t6 from the final velocity, t4 from position.
-  const ex t2 = solve_linear(sub(states[2].v) - s.V3, s.t2);
-  const ex t6 = solve_linear(sub(states[6].v).subs(s.t2 == t2) - s.vf, s.t6);
-  const ex t4 = solve_linear(sub(states[6].p).subs(lst{s.t2 == t2, s.t6 == t6}) - s.dp, s.t4);
+  const ex cruise_velocity = sub(states[2].v).subs(s.V3 == s.vMax) - s.vMax;
+  const ex final_velocity = sub(states[6].v) - s.vf;
 
-  lst levels{s.V3 == s.vMax};
+  // First half: a plateau at aMax gives t2 from the cruise velocity; without one
+  // (t2 = 0) the same condition fixes the peak A1 >= 0 that phase 3 brings down to zero.
+  lst known{s.V3 == s.vMax};
   if (spec.acc0) {
-    levels.append(s.A1 == s.aMax);
+    known.append(s.A1 == s.aMax);
+    known.append(s.t2 == solve_linear(cruise_velocity.subs(s.A1 == s.aMax), s.t2));
   } else {
-    // t2 = 0 fixes the peak acceleration; phase 3 brings it down to zero, so A1 >= 0.
-    c.definitions.push_back(solve_pure_quadratic(t2.subs(levels), s.A1, -c.jerk_signs[2]));
+    known.append(s.t2 == 0);
+    c.definitions.push_back(
+        solve_pure_quadratic(cruise_velocity.subs(s.t2 == 0), s.A1, -c.jerk_signs[2]));
   }
+  // Second half, the same with t6, the final velocity and the peak A5 of phase 5.
+  const ex second_half = GiNaC::normal(final_velocity.subs(known));
   if (spec.acc1) {
-    levels.append(s.A5 == second_plateau_limit(s, c.jerk_signs, true));
+    const ex limit = second_plateau_limit(s, c.jerk_signs, true);
+    known.append(s.A5 == limit);
+    known.append(s.t6 == solve_linear(second_half.subs(s.A5 == limit), s.t6));
   } else {
-    // t6 = 0 fixes the second peak; phase 5 ramps to it from zero.
-    c.definitions.push_back(solve_pure_quadratic(t6.subs(levels), s.A5, c.jerk_signs[4]));
+    known.append(s.t6 == 0);
+    c.definitions.push_back(
+        solve_pure_quadratic(second_half.subs(s.t6 == 0), s.A5, c.jerk_signs[4]));
   }
-
-  lst all = levels;
-  all.append(s.t2 == t2);
-  all.append(s.t4 == t4);
-  all.append(s.t6 == t6);
-  for (std::size_t k = 0; k < 7; ++k) {
-    ex d = sub(t[k]).subs(all).subs(all).subs(all);
-    if (!spec.acc0 && k == 1) d = 0;
-    if (!spec.acc1 && k == 5) d = 0;
-    c.durations[k] = GiNaC::normal(d);
-  }
+  // The cruise duration from the position; it divides only by vMax.
+  auto resolve = [&](const ex& e) { return GiNaC::normal(e.subs(known).subs(known)); };
+  known.append(s.t4 == solve_linear(resolve(sub(states[6].p)) - s.dp, s.t4));
+  for (std::size_t k = 0; k < 7; ++k) c.durations[k] = resolve(sub(t[k]));
   return c;
 }
 

@@ -48,18 +48,25 @@ struct Search {
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
-  void add(const generated::Durations& t, double duration, std::uint8_t slot) noexcept {
+  void add(const detail::Candidate& c, std::uint8_t slot) noexcept {
     const std::size_t case_index = slot % kPositionCases;
     const Direction direction = slot < kPositionCases ? Direction::Up : Direction::Down;
     const auto& info = generated::kPositionStep1Cases[case_index];
     Profile p;
-    const double jerk = direction == Direction::Up ? problem.limits.jmax : -problem.limits.jmax;
+    const double sign = direction == Direction::Up ? 1.0 : -1.0;
+    const double jerk = sign * problem.limits.jmax;
     for (std::size_t k = 0; k < kPhases; ++k) {
-      p.t[k] = t[k] * scale.time;
+      p.t[k] = c.t[k] * scale.time;
       p.j[k] = info.jerk_signs[k] * jerk;
     }
+    const double sv = sign * scale.velocity(), sa = sign * scale.acceleration();
+    for (std::size_t k = 0; k <= kPhases; ++k) {
+      const State& n = c.boundary[k];
+      p.boundary[k] = {problem.start.p + sign * scale.length * n.p, n.v * sv, n.a * sa};
+    }
+    p.boundary[0] = problem.start;
     p.start = problem.start;
-    p.duration = duration * scale.time;
+    p.duration = c.duration * scale.time;
     p.signs = info.signs[3] == 'U' ? ControlSigns::UDDU : ControlSigns::UDUD;
     p.limits = static_cast<ReachedLimits>(case_index % 8);
     p.direction = direction;
@@ -79,13 +86,13 @@ struct Search {
     const auto& info = generated::kPositionStep1Cases[case_index];
     ++solution.cases_evaluated;
     generated::Durations t;
-    double duration = 0.0;
+    detail::Candidate candidate;
     generated::CasePolynomial poly;
     const int degree = generated::position_step1_polynomial(case_index, in, poly);
     if (degree == 0) {
       if (generated::position_step1_durations(case_index, in, 0.0, t) &&
-          detail::validate_candidate(in, info.jerk_signs, t, duration)) {
-        add(t, duration, slot);
+          detail::validate_candidate(in, info.jerk_signs, t, candidate)) {
+        add(candidate, slot);
       }
       return;
     }
@@ -93,8 +100,8 @@ struct Search {
     const int n = real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
     for (int i = 0; i < n; ++i) {
       if (generated::position_step1_durations(case_index, in, roots[i], t) &&
-          detail::validate_candidate(in, info.jerk_signs, t, duration)) {
-        add(t, duration, slot);
+          detail::validate_candidate(in, info.jerk_signs, t, candidate)) {
+        add(candidate, slot);
       }
     }
   }
@@ -142,7 +149,7 @@ Result validate_axis_problem(const AxisProblem& p, const char** message) noexcep
 Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
-  const detail::Scale scale = detail::scale_of(problem.limits);
+  const detail::Scale scale = detail::scale_of(problem);
   const generated::CaseInput inputs[2] = {
       detail::normalized_input(problem, scale, Direction::Up),
       detail::normalized_input(problem, scale, Direction::Down)};

@@ -7,48 +7,66 @@
 
 namespace otgen::detail {
 
+namespace {
+
+// A ramp is designed to end on a plateau level; where it does up to rounding, make it
+// exact, so that the following plateau does not integrate a 1e-17 residual for 1e10.
+double snap_to_level(double a, double a_start, double h, const generated::CaseInput& in) noexcept {
+  const double levels[] = {0.0, in.aMax, in.aMin, in.af};
+  const double tol = tolerance::kSnapAcceleration * std::max({std::abs(a), std::abs(a_start), h});
+  for (double level : levels) {
+    if (std::abs(a - level) <= tol) return level;
+  }
+  return a;
+}
+
+}  // namespace
+
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                        generated::Durations& t, double& duration) noexcept {
+                        const generated::Durations& durations, Candidate& out) noexcept {
   double total = 0.0;
-  for (double tk : t) {
+  for (double tk : durations) {
     if (!(std::abs(tk) < 1e300)) return false;  // NaN or infinite
     total += std::abs(tk);
   }
-  const double negative_floor = -tolerance::kNegativeDuration * std::max(1.0, total);
-  for (double& tk : t) {
-    if (tk < negative_floor) return false;
-    tk = std::max(tk, 0.0);
+  const double negative_floor = -tolerance::kNegativeDuration * total;
+  for (std::size_t k = 0; k < 7; ++k) {
+    if (durations[k] < negative_floor) return false;
+    out.t[k] = std::max(durations[k], 0.0);
   }
 
   const double v_hi = in.vMax * (1 + tolerance::kLimit), v_lo = in.vMin * (1 + tolerance::kLimit);
   const double a_hi = in.aMax * (1 + tolerance::kLimit), a_lo = in.aMin * (1 + tolerance::kLimit);
-  double p = 0.0, v = in.v0, a = in.a0;
-  double path = 0.0, v_peak = std::max(std::abs(in.v0), std::abs(in.vf));
-  duration = 0.0;
+  State s{0.0, in.v0, in.a0};
+  // Natural scales of the rounding errors: the distance travelled, the velocity and
+  // acceleration swings integrated over the profile.
+  double path = std::abs(in.dp), v_swing = std::max(std::abs(in.v0), std::abs(in.vf));
+  double a_swing = std::max(std::abs(in.a0), std::abs(in.af));
+  out.duration = 0.0;
   for (std::size_t k = 0; k < 7; ++k) {
-    const double h = t[k];
+    out.boundary[k] = s;
+    const double h = out.t[k];
     if (h == 0.0) continue;
     const double j = jerk_signs[k];
-    const double v_start = v;
+    const double v_start = s.v, a_start = s.a;
     // Interior extremum of v where the acceleration crosses zero inside the phase.
-    if (j != 0.0 && a * (a + j * h) < 0.0) {
-      const double v_ext = v - a * a / (2 * j);
+    if (j != 0.0 && s.a * (s.a + j * h) < 0.0) {
+      const double v_ext = s.v - s.a * s.a / (2 * j);
       if (v_ext > v_hi || v_ext < v_lo) return false;
-      v_peak = std::max(v_peak, std::abs(v_ext));
     }
-    p += h * (v + h * (a / 2 + h * j / 6));
-    v += h * (a + h * j / 2);
-    a += h * j;
-    duration += h;
-    if (v > v_hi || v < v_lo || a > a_hi || a < a_lo) return false;
-    v_peak = std::max(v_peak, std::abs(v));
-    path += h * std::max(std::abs(v_start), std::abs(v));
+    s.p += h * (s.v + h * (s.a / 2 + h * j / 6));
+    s.v += h * (s.a + h * j / 2);
+    s.a = j != 0.0 ? snap_to_level(s.a + j * h, a_start, h, in) : s.a;
+    out.duration += h;
+    if (s.v > v_hi || s.v < v_lo || s.a > a_hi || s.a < a_lo) return false;
+    path += h * std::max(std::abs(v_start), std::abs(s.v));
+    v_swing += h * std::max(std::abs(a_start), std::abs(s.a));
+    a_swing += h * std::abs(j);
   }
-  const double p_scale = std::max({1.0, std::abs(in.dp), path});
-  const double v_scale = std::max(1.0, v_peak);
-  return std::abs(p - in.dp) <= tolerance::kFinalPosition * p_scale &&
-         std::abs(v - in.vf) <= tolerance::kFinalVelocity * v_scale &&
-         std::abs(a - in.af) <= tolerance::kFinalAcceleration;
+  out.boundary[7] = s;
+  return std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path &&
+         std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing &&
+         std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing;
 }
 
 }  // namespace otgen::detail

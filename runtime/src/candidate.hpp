@@ -6,12 +6,19 @@
 #include <array>
 
 #include "generated/case_types.hpp"
+#include "otgen/types.hpp"
 
 namespace otgen::detail {
 
+struct Candidate {
+  generated::Durations t;
+  std::array<State, 8> boundary;  // normalized state at each phase start and at the end
+  double duration;
+};
+
 // Clamps rounding-level negative durations to zero. Returns false when the candidate is
-// not a valid profile; on success writes its normalized duration.
+// not a valid profile; on success fills `out`.
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                        generated::Durations& t, double& duration) noexcept;
+                        const generated::Durations& t, Candidate& out) noexcept;
 
 }  // namespace otgen::detail

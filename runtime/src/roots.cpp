@@ -36,12 +36,17 @@ constexpr double kNegligibleLeadingTerm = kZeroTolerance;
 // Roots closer than this many ulps are the same root.
 constexpr double kMergeUlps = 4.0;
 
-// Newton stops once its step is at most this fraction of the iterate (full precision).
-constexpr double kConvergedStep = 2.0 * kEps;
+// Newton stops once the predicted error after its step is at most this fraction of the
+// iterate (full precision).
+constexpr double kConvergedError = 0.25 * kEps;
 
 // Below this fraction of b^2 the discriminant b^2 - 4ac has lost 10 or more bits to
 // cancellation and is recomputed with the products' rounding errors.
 constexpr double kCancellingDiscriminant = 0x1p-10;
+
+// Only a Newton step below this fraction of the iterate can end the iteration (see
+// solve_monotone).
+constexpr double kNoiseStep = 0x1p-26;  // ~1.5e-8 = sqrt(eps)
 
 // Iteration cap of the safeguarded Newton solve on one monotone piece.
 constexpr int kMaxIterations = 100;
@@ -134,18 +139,52 @@ inline bool leading_term_negligible(const double* c, int n, double scale,
   return false;
 }
 
-// Root of p in (a, b), where p is monotone on [a, b] and fa = p(a), fb = p(b) have strictly
-// opposite signs: Newton from the secant point, falling back to bisection when a step leaves
-// the bracket or does not at least halve the step before last (as in rtsafe). Stops when
-// the Newton step reaches full precision or when the bracket cannot be halved any further
-// (inside the rounding noise of an ill-conditioned root, the bisection steps take over).
-// Deliberately no stop at "|p| within rounding": next to a touching point that would
-// return any point of the flat region instead of the crossing.
+// p''(x).
 template <int D>
-double solve_monotone(const double* c, double a, double b, double fa, double fb) noexcept {
-  const bool negative_at_a = fa < 0.0;
+inline double second_derivative(const double* c, double x) noexcept {
+  double f = D * (D - 1) * c[D];
+  for (int k = D - 1; k >= 2; --k) f = f * x + k * (k - 1) * c[k];
+  return f;
+}
+
+// First guess for the root in (a, b): at a critical end e (p'(e) = 0), p(x) ~ p(e) +
+// p''(e) (x - e)^2 / 2, whose root is a good start when the root is near e and lands on the
+// convex side (beyond the root) on an outermost piece, where p grows faster than that
+// parabola. The end with the smaller |p| is used; otherwise, or if the parabola has no
+// root inside, the secant point.
+template <int D>
+double first_guess(const double* c, double a, double b, double fa, double fb, bool a_critical,
+                   bool b_critical) noexcept {
   double x = a + (b - a) * (fa / (fa - fb));
+  const bool use_a = a_critical && (!b_critical || std::abs(fa) <= std::abs(fb));
+  if (use_a || b_critical) {
+    const double e = use_a ? a : b;
+    const double fe = use_a ? fa : fb;
+    const double ratio = -2.0 * fe / second_derivative<D>(c, e);  // > 0 if the root is near
+    if (ratio > 0.0) {
+      const double offset = std::sqrt(ratio);
+      const double t = use_a ? a + offset : b - offset;
+      if (t > a && t < b) x = t;
+    }
+  }
   if (!(x > a && x < b)) x = 0.5 * (a + b);
+  return x;
+}
+
+// Root of p in (a, b), where p is monotone on [a, b] and fa = p(a), fb = p(b) have strictly
+// opposite signs: Newton from first_guess, falling back to bisection when a step leaves the
+// bracket or does not at least halve the step before last (as in rtsafe). Once the step is
+// below sqrt(eps) relative, it stops (returning that last Newton step) when the quadratic
+// convergence predicts full precision, or when |p| is within rounding, i.e. inside the
+// rounding noise of the root. Flat regions near a touching point have |p| within rounding
+// too, but there p' is small and the step large, so they do not stop the iteration. Inside
+// the noise of a very ill-conditioned root, bisection shrinks the bracket to adjacent
+// doubles.
+template <int D>
+double solve_monotone(const double* c, double a, double b, double fa, double fb, bool a_critical,
+                      bool b_critical) noexcept {
+  const bool negative_at_a = fa < 0.0;
+  double x = first_guess<D>(c, a, b, fa, fb, a_critical, b_critical);
   double step_before_last = b - a;
   double last_step = step_before_last;
   for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
@@ -160,10 +199,17 @@ double solve_monotone(const double* c, double a, double b, double fa, double fb)
     }
     const double step = f / df;  // +-inf or NaN if df == 0: fails every test below
     const double newton = x - step;
-    if (std::abs(step) <= kConvergedStep * std::abs(x)) {
-      return newton >= a && newton <= b ? newton : x;
+    const double size = std::abs(step);
+    if (size <= kNoiseStep * std::abs(x)) {
+      // Quadratic convergence: the error after this step is about K step^2 with
+      // K ~ |step| / |last_step|^2, i.e. size * ratio^2.
+      const double ratio = size / std::abs(last_step);
+      if (size * ratio * ratio <= kConvergedError * std::abs(x) ||
+          std::abs(f) <= kZeroTolerance * magnitude<D>(c, x)) {
+        return newton >= a && newton <= b ? newton : x;
+      }
     }
-    if (newton > a && newton < b && 2.0 * std::abs(step) <= std::abs(step_before_last)) {
+    if (newton > a && newton < b && 2.0 * size <= std::abs(step_before_last)) {
       step_before_last = last_step;
       last_step = step;
       x = newton;
@@ -306,7 +352,7 @@ int roots_in_interval(const double* c, double lo, double hi, double* out) noexce
       }
       r = 0.5 * (a + b) < -c[1] / (2.0 * c[2]) ? smaller : larger;
     } else {
-      r = solve_monotone<D>(c, a, b, v[j], v[j + 1]);
+      r = solve_monotone<D>(c, a, b, v[j], v[j + 1], j > 0, j + 1 < last);
     }
     out[n++] = std::clamp(r, a, b);
   }

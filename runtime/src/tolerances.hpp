@@ -1,17 +1,23 @@
-// Every numerical tolerance of the runtime, in one place. Values are relative to the
-// normalized problem (jMax = 1, largest |acceleration limit| = 1), see normalization.hpp.
+// Every numerical tolerance of the runtime, in one place. Values are relative, in the
+// normalized problem (jMax = 1, O(1) magnitudes), see normalization.hpp.
 #pragma once
 
 namespace otgen::tolerance {
 
 // A duration this far below zero (relative to the profile's duration) is rounding: clamp it.
 inline constexpr double kNegativeDuration = 1e-10;
-// Final state accepted by the solver's validation, relative to the state's scale.
+// A ramp that ends this close to a plateau level (relative to the accelerations and the
+// ramp involved) ends on it: some tens of ulps.
+inline constexpr double kSnapAcceleration = 1e-14;
+// Final state accepted by the solver's validation, relative to the natural scale of its
+// rounding error (distance travelled, velocity and acceleration swings).
 inline constexpr double kFinalPosition = 1e-10;
 inline constexpr double kFinalVelocity = 1e-10;
 inline constexpr double kFinalAcceleration = 1e-11;
-// A limit is kept when exceeded by at most this, relative to the limit.
-inline constexpr double kLimit = 1e-13;
+// A limit is kept when exceeded by at most this, relative to the limit: rounding of a
+// plateau acceleration (~1e-17) drifts the velocity over a long cruise (half the 1e-12
+// that the verification allows).
+inline constexpr double kLimit = 5e-13;
 // Input checks: a start or target state on a limit stays valid up to this relative excess.
 inline constexpr double kInputOnLimit = 1e-12;
 // Two valid profiles whose durations agree to this are the same profile.

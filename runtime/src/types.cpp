@@ -44,26 +44,27 @@ const char* reached_limits_name(ReachedLimits l) noexcept {
 const char* direction_name(Direction d) noexcept { return d == Direction::Up ? "UP" : "DOWN"; }
 
 State Profile::at_time(double time, double* jerk) const noexcept {
-  State s = start;
-  double remaining = std::clamp(time, 0.0, duration);
+  if (time <= 0.0) {
+    if (jerk) *jerk = j[0];
+    return start;
+  }
+  double begin = 0.0;
   for (std::size_t k = 0; k < kPhases; ++k) {
-    const double h = std::min(t[k], remaining);
-    const double jk = j[k];
-    if (jerk) *jerk = jk;
-    s.p += h * (s.v + h * (s.a / 2 + h * jk / 6));
-    s.v += h * (s.a + h * jk / 2);
-    s.a += h * jk;
-    remaining -= h;
-    if (remaining <= 0.0 && k + 1 < kPhases && t[k] > h) break;
+    const double end = begin + t[k];
+    if (time < end || (k + 1 == kPhases && time <= duration)) {
+      const double h = std::min(time - begin, t[k]);
+      const State& s = boundary[k];
+      if (jerk) *jerk = j[k];
+      return {s.p + h * (s.v + h * (s.a / 2 + h * j[k] / 6)), s.v + h * (s.a + h * j[k] / 2),
+              s.a + h * j[k]};
+    }
+    begin = end;
   }
-  if (time > duration) {
-    // Past the end the axis continues with its final acceleration (zero jerk).
-    const double dt = time - duration;
-    s.p += dt * (s.v + dt * s.a / 2);
-    s.v += dt * s.a;
-    if (jerk) *jerk = 0.0;
-  }
-  return s;
+  // Past the end the axis continues with its final acceleration (zero jerk).
+  const State& f = boundary[kPhases];
+  const double dt = time - duration;
+  if (jerk) *jerk = 0.0;
+  return {f.p + dt * (f.v + dt * f.a / 2), f.v + dt * f.a, f.a};
 }
 
 void CaseOrder::move_to_front(std::uint8_t slot) noexcept {

@@ -76,11 +76,15 @@ struct Profile {
   ReachedLimits limits = ReachedLimits::NONE;
   Direction direction = Direction::Up;
   std::uint8_t slot = 0;  // (case, direction) slot that produced it (see CaseOrder)
+  // State at the start of each phase and at the end (boundary[7]). Ramps that end on a
+  // plateau level (zero, a limit, the target acceleration) end on it exactly, so a long
+  // plateau does not drift by rounding; sampling starts from these states.
+  std::array<State, kPhases + 1> boundary{};
 
   // State at time `time`; before 0 the start state, after `duration` the final state
   // continued with constant acceleration.
   State at_time(double time, double* jerk = nullptr) const noexcept;
-  State final_state() const noexcept { return at_time(duration); }
+  State final_state() const noexcept { return boundary[kPhases]; }
 };
 
 // Fixed bound on the number of valid profiles of one axis (cases x roots x directions,
