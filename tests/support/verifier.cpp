@@ -93,16 +93,28 @@ Real abs_integral_velocity(const Kinematics& s, Real j, Real h) {
 
 bool finite(double x) { return std::isfinite(x); }
 
+// A plateau acceleration given by segments is a sum of double products j * t, known only to
+// a few ulps of the largest |a|: over a duration T it moves v by up to this times |a| T and p
+// by |a| T^2 / 2, whoever computed the segments.
+constexpr Real kSegmentRounding = 4 * std::numeric_limits<double>::epsilon();
+
 class Checker {
  public:
   Checker(const Limits& limits, VerifyReport& report) : limits_(limits), report_(report) {}
+
+  // Velocity drift that the segment representation itself allows up to now (see header).
+  void set_velocity_rounding(Real drift) { velocity_rounding_ = drift; }
 
   void velocity(Real v, long segment, Real time) {
     report_.v_highest = std::max(report_.v_highest, static_cast<double>(v));
     report_.v_lowest = std::min(report_.v_lowest, static_cast<double>(v));
     Side side;
-    const double excess = relative_excess(v, limits_.vmin, limits_.vmax, &side);
+    double excess = relative_excess(v, limits_.vmin, limits_.vmax, &side);
     if (side != Side::Inside) {
+      const Real limit = side == Side::Above ? Real{limits_.vmax} : -Real{limits_.vmin};
+      excess = std::max(0.0, excess - static_cast<double>(velocity_rounding_ / limit));
+    }
+    if (side != Side::Inside && excess > 0.0) {
       record(excess, side == Side::Above ? LimitKind::VelocityMax : LimitKind::VelocityMin, segment,
              time, v);
     }
@@ -140,6 +152,7 @@ class Checker {
 
   const Limits& limits_;
   VerifyReport& report_;
+  Real velocity_rounding_ = 0.0L;
 };
 
 }  // namespace
@@ -184,6 +197,7 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
   Real travel_p = 0.0L;  // integral of |v|
   Real travel_v = 0.0L;  // integral of |a|
   Real travel_a = 0.0L;  // integral of |j|
+  Real a_peak = std::fabs(Real{start.a});
   for (std::size_t k = 0; k < n; ++k) {
     const long index = static_cast<long>(k);
     const Real h = segs[k].t;
@@ -192,6 +206,8 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
     if (segs[k].t < 0.0) ++report.negative_durations;
 
     check.jerk(j, index, time);
+    a_peak = std::max(a_peak, std::fabs(s.a));
+    check.set_velocity_rounding(kSegmentRounding * a_peak * (time + h));
     // Interior velocity extremum where a crosses zero strictly inside the segment.
     if (j != 0.0L) {
       const Real tau = -s.a / j;
@@ -202,6 +218,8 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
     travel_v += abs_integral_linear(s.a, e.a, j, h);
     travel_a += std::fabs(j * h);
     time += h;
+    a_peak = std::max(a_peak, std::fabs(e.a));
+    check.set_velocity_rounding(kSegmentRounding * a_peak * time);
     check.velocity(e.v, index, time);
     check.acceleration(e.a, index, time);
     s = e;
@@ -220,8 +238,10 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
       std::max({1.0L, std::fabs(Real{start.v}), std::fabs(Real{target.v}), travel_v}));
   report.scale_a = static_cast<double>(
       std::max({1.0L, std::fabs(Real{start.a}), std::fabs(Real{target.a}), travel_a}));
-  report.scaled_error_p = report.error_p / report.scale_p;
-  report.scaled_error_v = report.error_v / report.scale_v;
+  report.rounding_v = static_cast<double>(kSegmentRounding * a_peak * time);
+  report.rounding_p = static_cast<double>(kSegmentRounding * a_peak * time * time / 2);
+  report.scaled_error_p = std::max(0.0, report.error_p - report.rounding_p) / report.scale_p;
+  report.scaled_error_v = std::max(0.0, report.error_v - report.rounding_v) / report.scale_v;
   report.scaled_error_a = report.error_a / report.scale_a;
   return report;
 }

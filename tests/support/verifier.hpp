@@ -20,6 +20,12 @@
 // they do not grow with a long cruise phase that cannot influence v or a. The floor of 1
 // makes the check absolute for problems whose magnitudes are all below one unit.
 //
+// Segment rounding. A plateau acceleration that segments describe is a sum of double products
+// j * t, so it is known only to a few ulps of the largest |a|; over a long plateau that
+// residual moves the velocity by up to 4 eps |a|max T and the position by 4 eps |a|max T^2/2,
+// for any generator that writes segments. The final-state errors and velocity-limit excesses
+// are judged beyond that drift (rounding_v, rounding_p); for ordinary problems it is ~1e-14.
+//
 // Limits. Velocity is checked at every segment end (the start state included) and at the
 // interior extremum of a segment where the acceleration crosses zero; acceleration at every
 // segment end (it is linear within a segment); jerk on every segment, whatever its duration.
@@ -71,6 +77,8 @@ struct VerifyReport {
   double scale_p = 1.0;
   double scale_v = 1.0;
   double scale_a = 1.0;
+  double rounding_p = 0.0;  // drift the segment representation allows (see above)
+  double rounding_v = 0.0;
   double scaled_error_p = 0.0;
   double scaled_error_v = 0.0;
   double scaled_error_a = 0.0;
