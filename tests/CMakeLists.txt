@@ -10,5 +10,10 @@ target_compile_definitions(otgen_tests PRIVATE
   OTGEN_BINARY_DIR="${CMAKE_BINARY_DIR}"
   OTGEN_CLI_PATH="$<TARGET_FILE:otgen>")
 add_dependencies(otgen_tests otgen)
+if(OTGEN_REGENERATE)
+  target_compile_definitions(otgen_tests PRIVATE
+    OTGEN_FRESH_GENERATED_DIR="${CMAKE_BINARY_DIR}/generated_root/generated")
+  add_subdirectory(derive)
+endif()
 include(GoogleTest)
 gtest_discover_tests(otgen_tests DISCOVERY_TIMEOUT 60)
