@@ -1,6 +1,4 @@
 // Tests of otgen::real_roots_in_interval (runtime/src/roots.cpp).
-#include "otgen/roots.hpp"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +6,11 @@
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
+
+#include "otgen/roots.hpp"
 
 namespace {
 
@@ -379,9 +381,31 @@ TEST(RealRoots, LeadingZeroCoefficientsLowerTheDegree) {
   ExpectSimpleRoots({1e4, 2e4, 3e4, 4e4}, 1.0, 0.0, 5e4);
   // A small leading coefficient whose term matters on a large interval is kept there
   // (root near -1e12 in [-2e12, 0]) and dropped on a small one.
-  ExpectRoots({-1.0, 1.0, 1e-12}, -2e12, 0.0, {ReferenceRoot({-1.0, 1.0, 1e-12}, -1e12)},
-              2 * kEps);
+  ExpectRoots({-1.0, 1.0, 1e-12}, -2e12, 0.0, {ReferenceRoot({-1.0, 1.0, 1e-12}, -1e12)}, 2 * kEps);
   ExpectRoots({-1.0, 1.0, 1e-18}, -10.0, 10.0, {1.0}, 0.0);
+}
+
+TEST(RealRoots, ExtremeCoefficientScales) {
+  // The coefficients are normalized by a power of two: any common scale gives the same roots.
+  for (double scale : {1e-300, 1e-200, 1e-20, 1e20, 1e200, 1e300}) {
+    std::vector<double> c{24.0, -50.0, 35.0, -10.0, 1.0};  // roots 1, 2, 3, 4
+    for (double& x : c) x *= scale;
+    ExpectRoots(c, -kInf, kInf, {1.0, 2.0, 3.0, 4.0}, 1e-13);
+    ExpectRoots(c, 1.5, 3.5, {2.0, 3.0}, 1e-13);
+  }
+  const double max = std::numeric_limits<double>::max();
+  ExpectRoots({-max, 0.0, max}, -kInf, kInf, {-1.0, 1.0}, 0.0);
+  ExpectRoots({-max, max, -max, max}, -kInf, kInf, {1.0}, 2 * kEps);  // (x - 1)(x^2 + 1)
+  // Subnormal coefficients carry few significant bits, which limits the roots.
+  std::vector<double> tiny{24.0, -50.0, 35.0, -10.0, 1.0};
+  for (double& x : tiny) x *= 1e-310;
+  ExpectRoots(tiny, -kInf, kInf, {1.0, 2.0, 3.0, 4.0}, 1e-9);
+  // Huge finite intervals are clamped to the root bound, so p cannot overflow at the ends.
+  ExpectRoots({24.0, -50.0, 35.0, -10.0, 1.0}, -1e300, 1e300, {1.0, 2.0, 3.0, 4.0}, 1e-13);
+  ExpectRoots({24.0, -50.0, 35.0, -10.0, 1.0}, 2.5, 1e300, {3.0, 4.0}, 1e-13);
+  // An O(1) root is kept next to a tiny one: x (x + 1)(x^2 + 1) + 1e-18.
+  ExpectRoots({1e-18, 1.0, 1.0, 1.0, 1.0}, -kInf, kInf, {-1.0, -1e-18}, 4 * kEps);
+  ExpectRoots({1e-18, 1.0, 1.0, 1.0, 1.0}, -2.0, 2.0, {-1.0, -1e-18}, 4 * kEps);
 }
 
 TEST(RealRoots, DegenerateInput) {
@@ -415,41 +439,64 @@ struct RandomStats {
   int well_separated = 0;
   int reported = 0;
   int touching_or_merged = 0;
+  int counts_checked = 0;  // polynomials whose exact root count was asserted
   double worst_relative_error = 0.0;
   double worst_well_separated_error = 0.0;
   double worst_error_over_condition = 0.0;  // relative error / (kappa eps)
 };
 
-// Solves lead * prod (x - roots) on [lo, hi] and checks: every true root in [lo, hi] is
-// found within its condition-number tolerance (16 kappa eps relative, the first-order
-// effect of rounding the coefficients and evaluating p in double), and every reported root
-// is either such a match or a point where |p| is within rounding of 0.
+std::string Describe(const std::vector<double>& roots, double lead, double lo, double hi) {
+  std::ostringstream out;
+  out.precision(17);
+  out << lead << " * prod (x - r), r =";
+  for (double r : roots) out << " " << r;
+  out << ", on [" << lo << ", " << hi << "]";
+  return out.str();
+}
+
+// Solves lead * prod (x - true_roots) on [lo, hi] and checks:
+//  - every true root in [lo, hi] is found within 16 kappa eps relative (the first-order
+//    effect of rounding the coefficients and of evaluating p in double, with margin);
+//    well-separated roots within 1e-12 relative;
+//  - every reported root is such a match or a point where |p| is within rounding of 0;
+//  - when all roots are resolvable (tolerances well below the gaps) and none lies just
+//    outside the interval, exactly the roots in [lo, hi] are reported.
 void CheckRandom(const std::vector<double>& true_roots, double lead, double lo, double hi,
                  RandomStats& stats) {
   const std::vector<double> c = FromRoots(true_roots, lead);
   const std::vector<double> roots = Solve(c, lo, hi);
   ++stats.polynomials;
   stats.reported += static_cast<int>(roots.size());
-  std::vector<double> tolerance(true_roots.size());
-  for (std::size_t i = 0; i < true_roots.size(); ++i) {
-    const double kappa = ConditionNumber(c, true_roots, lead, i);
-    tolerance[i] = 16.0 * kappa * kEps * std::abs(true_roots[i]);
+  const std::size_t n = true_roots.size();
+  std::vector<double> kappa(n);
+  std::vector<double> tolerance(n);
+  bool resolvable = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    kappa[i] = ConditionNumber(c, true_roots, lead, i);
+    tolerance[i] = 16.0 * kappa[i] * kEps * std::abs(true_roots[i]);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j != i && tolerance[i] >= 0.25 * std::abs(true_roots[j] - true_roots[i])) {
+        resolvable = false;
+      }
+    }
+    const double r = true_roots[i];
+    if ((r < lo && lo - r <= tolerance[i]) || (r > hi && r - hi <= tolerance[i])) {
+      resolvable = false;  // may legitimately be reported as the interval end
+    }
   }
   int expected_inside = 0;
-  for (std::size_t i = 0; i < true_roots.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const double r = true_roots[i];
     if (r < lo || r > hi) continue;
     ++expected_inside;
     double error = kInf;
     for (double x : roots) error = std::min(error, std::abs(x - r));
-    EXPECT_LE(error, tolerance[i]) << "root " << r << " of lead " << lead << " roots "
-                                   << true_roots[0] << " " << true_roots[1] << " "
-                                   << true_roots[2] << " " << true_roots[3];
+    EXPECT_LE(error, tolerance[i]) << "root " << r << " of " << Describe(true_roots, lead, lo, hi);
     const double relative = error / std::abs(r);
-    // Well separated: every other root differs by at least 10% of |r| + |r_j| (this
+    // Well separated: every other root differs by at least 10% of |r| + |r_j| (which
     // bounds kappa by 2 * 10^3).
     bool well_separated = true;
-    for (std::size_t j = 0; j < true_roots.size(); ++j) {
+    for (std::size_t j = 0; j < n; ++j) {
       const double gap = std::abs(true_roots[j] - r);
       if (j != i && gap < 0.1 * (std::abs(r) + std::abs(true_roots[j]))) well_separated = false;
     }
@@ -458,31 +505,36 @@ void CheckRandom(const std::vector<double>& true_roots, double lead, double lo, 
     if (well_separated) {
       ++stats.well_separated;
       stats.worst_well_separated_error = std::max(stats.worst_well_separated_error, relative);
-      EXPECT_LE(relative, 1e-12) << r;
+      EXPECT_LE(relative, 1e-12) << "root " << r << " of " << Describe(true_roots, lead, lo, hi);
     }
-    const double kappa = tolerance[i] / (16.0 * kEps * std::abs(r));
     stats.worst_error_over_condition =
-        std::max(stats.worst_error_over_condition, relative / (kappa * kEps));
+        std::max(stats.worst_error_over_condition, relative / (kappa[i] * kEps));
   }
   if (static_cast<int>(roots.size()) != expected_inside) ++stats.touching_or_merged;
+  if (resolvable) {
+    ++stats.counts_checked;
+    EXPECT_EQ(static_cast<int>(roots.size()), expected_inside)
+        << Describe(true_roots, lead, lo, hi);
+  }
   for (double x : roots) {
     bool near_true_root = false;
-    for (std::size_t i = 0; i < true_roots.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       near_true_root = near_true_root || std::abs(x - true_roots[i]) <= tolerance[i];
     }
     const double residual = std::abs(static_cast<double>(EvaluateWide(c, x)));
     EXPECT_TRUE(near_true_root || residual <= 16.0 * kEps * Magnitude(c, x))
-        << "spurious root " << x;
+        << "spurious root " << x << " of " << Describe(true_roots, lead, lo, hi);
   }
 }
 
 void Print(const char* name, const RandomStats& s) {
   std::printf(
-      "[ %s ] %d polynomials, %d roots checked (%d well separated), %d reported, %d with a "
-      "merged/touching cluster; worst relative error %.3g (well separated %.3g), worst "
-      "error / (kappa eps) %.3g\n",
-      name, s.polynomials, s.roots_checked, s.well_separated, s.reported, s.touching_or_merged,
-      s.worst_relative_error, s.worst_well_separated_error, s.worst_error_over_condition);
+      "[ %s ] %d polynomials (exact count asserted for %d), %d roots checked (%d well "
+      "separated), %d reported, %d with a merged/touching cluster; worst relative error %.3g "
+      "(well separated %.3g), worst error / (kappa eps) %.3g\n",
+      name, s.polynomials, s.counts_checked, s.roots_checked, s.well_separated, s.reported,
+      s.touching_or_merged, s.worst_relative_error, s.worst_well_separated_error,
+      s.worst_error_over_condition);
 }
 
 TEST(RealRoots, RandomQuartics) {
@@ -498,9 +550,14 @@ TEST(RealRoots, RandomQuartics) {
     double lo = -kInf;
     double hi = kInf;
     switch (n % 4) {
-      case 0: break;
-      case 1: lo = -10.0, hi = 10.0; break;
-      case 2: lo = 0.0; break;
+      case 0:
+        break;
+      case 1:
+        lo = -10.0, hi = 10.0;
+        break;
+      case 2:
+        lo = 0.0;
+        break;
       default:
         lo = end(rng), hi = end(rng);
         if (lo > hi) std::swap(lo, hi);
@@ -523,8 +580,7 @@ TEST(RealRoots, RandomQuarticsWithClosePairs) {
     const double scale = std::pow(10.0, -4.0 + 8.0 * unit(rng));
     const double pair = root(rng);
     const double gap = std::abs(pair) * std::pow(10.0, -8.0 + 6.0 * unit(rng));
-    std::vector<double> r{pair * scale, (pair + gap) * scale, root(rng) * scale,
-                          root(rng) * scale};
+    std::vector<double> r{pair * scale, (pair + gap) * scale, root(rng) * scale, root(rng) * scale};
     std::sort(r.begin(), r.end());
     CheckRandom(r, 1.0 / (scale * scale), -kInf, kInf, stats);
     if (HasFailure()) break;
@@ -535,27 +591,81 @@ TEST(RealRoots, RandomQuarticsWithClosePairs) {
 TEST(RealRoots, RandomCubicsAndQuadratics) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> root(-10.0, 10.0);
+  std::uniform_real_distribution<double> exponent(-3.0, 3.0);
+  std::uniform_real_distribution<double> end(-12.0, 12.0);
   RandomStats stats;
-  for (int n = 0; n < 10000; ++n) {
-    const int degree = 2 + n % 2;
-    std::vector<double> r;
-    for (int k = 0; k < degree; ++k) r.push_back(root(rng));
+  for (int n = 0; n < 20000; ++n) {
+    std::vector<double> r(2 + n % 2);
+    for (double& x : r) x = root(rng);
     std::sort(r.begin(), r.end());
-    const std::vector<double> c = FromRoots(r, 1.0);
-    const std::vector<double> roots = Solve(c, -kInf, kInf);
-    ++stats.polynomials;
-    ASSERT_EQ(roots.size(), r.size());
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      const double kappa = ConditionNumber(c, r, 1.0, i);
-      const double relative = RelativeError(roots[i], r[i]);
-      ++stats.roots_checked;
-      EXPECT_LE(relative, 16.0 * kappa * kEps);
-      stats.worst_relative_error = std::max(stats.worst_relative_error, relative);
-      stats.worst_error_over_condition =
-          std::max(stats.worst_error_over_condition, relative / (kappa * kEps));
+    const double lead = (rng() & 1 ? 1.0 : -1.0) * std::pow(10.0, exponent(rng));
+    double lo = -kInf;
+    double hi = kInf;
+    if (n % 3 == 1) {
+      lo = end(rng), hi = end(rng);
+      if (lo > hi) std::swap(lo, hi);
     }
+    CheckRandom(r, lead, lo, hi, stats);
+    if (HasFailure()) break;
   }
   Print("RandomCubicsAndQuadratics", stats);
+  EXPECT_LE(stats.worst_relative_error, 1e-9);
+}
+
+// Random coefficients (real and complex roots, widely scaled coefficients, random degree
+// and interval): every reported root has a residual within rounding, and every sign change
+// of p (evaluated in Wide) on a fine grid over the interval has a reported root within it.
+TEST(RealRoots, RandomCoefficients) {
+  std::mt19937_64 rng(2024);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int polynomials = 0;
+  int sign_changes = 0;
+  int reported = 0;
+  for (int n = 0; n < 4000; ++n) {
+    const int degree = 1 + n % 4;
+    std::vector<double> c(degree + 1);
+    for (double& x : c) x = normal(rng) * (n % 2 ? std::pow(10.0, 12.0 * unit(rng) - 6.0) : 1.0);
+    double lo = -kInf;
+    double hi = kInf;
+    if (n % 3 != 0) {
+      lo = 10.0 * normal(rng), hi = 10.0 * normal(rng);
+      if (lo > hi) std::swap(lo, hi);
+    }
+    const std::vector<double> roots = Solve(c, lo, hi);
+    ++polynomials;
+    reported += static_cast<int>(roots.size());
+    for (double x : roots) {
+      const double residual = std::abs(static_cast<double>(EvaluateWide(c, x)));
+      EXPECT_LE(residual, 16.0 * kEps * Magnitude(c, x)) << "root " << x << " of " << ::testing::PrintToString(c) << " on [" << lo << ", " << hi << "]";
+    }
+    // The grid spans the interval, or the region of all roots (Cauchy bound) if infinite.
+    double bound = 0.0;
+    for (int k = 0; k < degree; ++k) bound = std::max(bound, std::abs(c[k] / c[degree]));
+    const double a = std::max(lo, -1.0 - bound);
+    const double b = std::min(hi, 1.0 + bound);
+    if (!(a < b)) continue;
+    constexpr int kGrid = 4000;
+    double previous_x = a;
+    Wide previous = EvaluateWide(c, a);
+    for (int g = 1; g <= kGrid; ++g) {
+      const double x = a + (b - a) * g / kGrid;
+      const Wide value = EvaluateWide(c, x);
+      if ((previous < 0 && value > 0) || (previous > 0 && value < 0)) {
+        ++sign_changes;
+        bool found = false;
+        for (double r : roots) found = found || (r >= previous_x && r <= x);
+        EXPECT_TRUE(found) << "sign change in [" << previous_x << ", " << x << "], degree "
+                           << degree;
+      }
+      previous = value;
+      previous_x = x;
+    }
+    if (HasFailure()) break;
+  }
+  std::printf("[ RandomCoefficients ] %d polynomials, %d roots reported, %d grid sign changes "
+              "all matched\n",
+              polynomials, reported, sign_changes);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "generated/position_step1.hpp"
 #include "normalization.hpp"
 #include "otgen/roots.hpp"
+#include "root_exclusion.hpp"
 #include "tolerances.hpp"
 
 namespace otgen {
@@ -49,40 +50,46 @@ struct Search {
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
   void add(const detail::Candidate& c, std::uint8_t slot) noexcept {
-    const std::size_t case_index = slot % kPositionCases;
-    const Direction direction = slot < kPositionCases ? Direction::Up : Direction::Down;
+    const double duration = c.duration * scale.time;
+    Profile* target = nullptr;
+    for (std::size_t i = 0; i < solution.valid_count && !target; ++i) {
+      Profile& q = solution.valid[i];
+      if (std::abs(q.duration - duration) <= tolerance::kSameDuration * duration) {
+        if (slot > q.slot) return;
+        target = &q;
+      }
+    }
+    if (!target) {
+      if (solution.valid_count == kMaxValidProfiles) return;
+      target = &solution.valid[solution.valid_count++];
+    }
+    Profile& p = *target;
+    const std::size_t case_index = slot % kStep1Cases;
+    const Direction direction = slot < kStep1Cases ? Direction::Up : Direction::Down;
     const auto& info = generated::kPositionStep1Cases[case_index];
-    Profile p;
     const double sign = direction == Direction::Up ? 1.0 : -1.0;
     const double jerk = sign * problem.limits.jmax;
     for (std::size_t k = 0; k < kPhases; ++k) {
       p.t[k] = c.t[k] * scale.time;
       p.j[k] = info.jerk_signs[k] * jerk;
     }
-    const double sv = sign * scale.velocity(), sa = sign * scale.acceleration();
-    for (std::size_t k = 0; k <= kPhases; ++k) {
-      const State& n = c.boundary[k];
-      p.boundary[k] = {problem.start.p + sign * scale.length * n.p, n.v * sv, n.a * sa};
-    }
+    const double sp = sign * scale.length, sv = sign * scale.velocity();
+    const double sa = sign * scale.acceleration();
     p.boundary[0] = problem.start;
+    for (std::size_t k = 1; k <= kPhases; ++k) {
+      const State& n = c.boundary[k];
+      p.boundary[k] = {problem.start.p + sp * n.p, n.v * sv, n.a * sa};
+    }
     p.start = problem.start;
-    p.duration = c.duration * scale.time;
-    p.signs = info.signs[3] == 'U' ? ControlSigns::UDDU : ControlSigns::UDUD;
-    p.limits = static_cast<ReachedLimits>(case_index % 8);
+    p.duration = duration;
+    p.signs = ControlSigns::UDDU;
+    p.limits = static_cast<ReachedLimits>(case_index);
     p.direction = direction;
     p.slot = slot;
-    for (std::size_t i = 0; i < solution.valid_count; ++i) {
-      Profile& q = solution.valid[i];
-      if (std::abs(q.duration - p.duration) <= tolerance::kSameDuration * p.duration) {
-        if (slot < q.slot) q = p;
-        return;
-      }
-    }
-    if (solution.valid_count < kMaxValidProfiles) solution.valid[solution.valid_count++] = p;
   }
 
   void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
-    const int case_index = slot % kPositionCases;
+    const int case_index = slot % kStep1Cases;
     const auto& info = generated::kPositionStep1Cases[case_index];
     ++solution.cases_evaluated;
     generated::Durations t;
@@ -96,6 +103,7 @@ struct Search {
       }
       return;
     }
+    if (detail::certainly_no_root(poly.c.data(), degree, poly.lo, poly.hi)) return;
     double roots[kMaxPolynomialDegree];
     const int n = real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
     for (int i = 0; i < n; ++i) {
@@ -161,9 +169,19 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
   Search search{problem, scale, solution};
   static const CaseOrder kCold;
   const CaseOrder& used = order ? *order : kCold;
-  for (std::uint8_t slot : used.order) {
-    search.evaluate(slot, inputs[slot < kPositionCases ? 0 : 1]);
-    if (unique && solution.valid_count > 0) break;
+  if (unique) {
+    // The one valid profile most likely moves toward the target: that direction first.
+    const bool up_first = problem.target.p >= problem.start.p;
+    for (int pass = 0; pass < 2 && solution.valid_count == 0; ++pass) {
+      for (std::uint8_t slot : used.order) {
+        if ((slot < kStep1Cases) != (up_first == (pass == 0))) continue;
+        search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+        if (solution.valid_count > 0) break;
+      }
+    }
+  } else {
+    // Every slot is evaluated: the fixed order is as good as any and predicts better.
+    for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
   }
   if (solution.valid_count == 0) return Result::ErrorNoProfile;
 

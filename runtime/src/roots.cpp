@@ -50,8 +50,17 @@ constexpr double kCancellingDiscriminant = 0x1p-10;
 // solve_monotone).
 constexpr double kNoiseStep = 0x1p-26;  // ~1.5e-8 = sqrt(eps)
 
+// A Newton step is taken only if it is at most 1 / kNewtonProgress of the step before the
+// last one (else bisection): as in rtsafe, but strict enough to reject the linear
+// convergence (by 2/3 or 3/4 per step) of Newton far out on an x^3 or x^4 slope.
+constexpr double kNewtonProgress = 4.0;
+
 // Iteration cap of the safeguarded Newton solve on one monotone piece.
 constexpr int kMaxIterations = 100;
+
+// Finite intervals reaching beyond this |x| are clamped to the root bound, like infinite
+// ones, so that x^4 cannot overflow (the coefficients are normalized to at most 2).
+constexpr double kLargeScale = 0x1p64;
 
 // Margin on the Fujiwara bound, which is attained exactly by some polynomials (x - r).
 constexpr double kBoundMargin = 1.0625;
@@ -132,6 +141,26 @@ inline double cube_root_upper_bound(double r) noexcept {
   return std::bit_cast<double>(static_cast<std::uint64_t>(third + 1023) << 52);
 }
 
+// 2^e as a double, for -1022 <= e <= 1023.
+inline double power_of_two(int e) noexcept {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(e + 1023) << 52);
+}
+
+// Scales c[0..n] by a power of two (exactly, up to underflow of coefficients below 2^-1022
+// times the largest, which are negligible) so that the largest magnitude lands in [1, 2):
+// the roots do not change, and neither evaluation nor sum_k |c_k| |x|^k overflows or
+// underflows for coefficients anywhere in the double range. `largest` = max |c[k]| > 0.
+inline void normalize(double* c, int n, double largest) noexcept {
+  int e = static_cast<int>(std::bit_cast<std::uint64_t>(largest) >> 52) - 1023;
+  if (e == -1023) {  // subnormal: largest = m 2^-1074 with an integer m < 2^52
+    e = static_cast<int>(std::bit_cast<std::uint64_t>(largest * 0x1p64) >> 52) - 1023 - 64;
+  }
+  if (e == 0) return;
+  const double first = power_of_two(-e / 2);  // two factors keep each in the normal range
+  const double second = power_of_two(-e - (-e / 2));
+  for (int k = 0; k <= n; ++k) c[k] = c[k] * first * second;
+}
+
 // Fujiwara bound: every complex root z of c[0] + ... + c[n] x^n (c[n] != 0, n >= 1)
 // satisfies |z| <= 2 max(|c[n-1]/c[n]|, |c[n-2]/c[n]|^(1/2), ..., |c[0]/(2 c[n])|^(1/n)).
 // The cube root is over-estimated by up to a factor of 2, which keeps it a bound.
@@ -200,9 +229,21 @@ double first_guess(const double* c, double a, double b, double fa, double fb, bo
   return x;
 }
 
+// Bisection point of the bracket (a, b): its midpoint, or, when the bracket spans more than
+// two binades (where a root near its small end would take dozens of halvings), 0 if that
+// is inside, else the geometric mean, which halves the binades instead.
+inline double split_point(double a, double b) noexcept {
+  if (a < 0.0 && b > 0.0) return 0.0;
+  const double small = std::min(std::abs(a), std::abs(b));
+  const double large = std::max(std::abs(a), std::abs(b));
+  if (small >= 0.25 * large) return a + 0.5 * (b - a);
+  const double mean = std::sqrt(std::max(small, large * 0x1p-52) * large);
+  return b <= 0.0 ? -mean : mean;
+}
+
 // Root of p in (a, b), where p is monotone on [a, b] and fa = p(a), fb = p(b) have strictly
-// opposite signs: Newton from first_guess, falling back to bisection when a step leaves the
-// bracket or does not at least halve the step before last (as in rtsafe). Once the step is
+// opposite signs: Newton from first_guess, falling back to bisection (split_point) when a
+// step leaves the bracket or is too slow (kNewtonProgress). Once the step is
 // below sqrt(eps) relative, it stops (returning that last Newton step) when the quadratic
 // convergence predicts full precision, or when |p| is within rounding, i.e. inside the
 // rounding noise of the root. Flat regions near a touching point have |p| within rounding
@@ -238,12 +279,12 @@ double solve_monotone(const double* c, double a, double b, double fa, double fb,
         return newton >= a && newton <= b ? newton : x;
       }
     }
-    if (newton > a && newton < b && 2.0 * size <= std::abs(step_before_last)) {
+    if (newton > a && newton < b && kNewtonProgress * size <= std::abs(step_before_last)) {
       step_before_last = last_step;
       last_step = step;
       x = newton;
     } else {
-      const double mid = a + 0.5 * (b - a);
+      const double mid = split_point(a, b);
       if (!(mid > a && mid < b)) return x;  // a and b are adjacent doubles
       step_before_last = last_step;
       last_step = 0.5 * (b - a);
@@ -365,8 +406,8 @@ int roots_in_interval(const double* c, double lo, double hi, double* out) noexce
   }
   bool crossing[kMaxPoints] = {};
   for (int j = 0; j < last; ++j) {
-    crossing[j] = opposite_signs(v[j], v[j + 1]) && !(j == 0 && zero[0]) &&
-                  !(j + 1 == last && zero[last]);
+    crossing[j] =
+        opposite_signs(v[j], v[j + 1]) && !(j == 0 && zero[0]) && !(j + 1 == last && zero[last]);
   }
   bool report[kMaxPoints];
   classify_points(v, zero, crossing, last, report);
@@ -399,11 +440,16 @@ int roots_in_interval(const double* c, double lo, double hi, double* out) noexce
 
 int roots_by_degree(const double* c, int degree, double lo, double hi, double* out) noexcept {
   switch (degree) {
-    case 1: return roots_in_interval<1>(c, lo, hi, out);
-    case 2: return roots_in_interval<2>(c, lo, hi, out);
-    case 3: return roots_in_interval<3>(c, lo, hi, out);
-    case 4: return roots_in_interval<4>(c, lo, hi, out);
-    default: return 0;
+    case 1:
+      return roots_in_interval<1>(c, lo, hi, out);
+    case 2:
+      return roots_in_interval<2>(c, lo, hi, out);
+    case 3:
+      return roots_in_interval<3>(c, lo, hi, out);
+    case 4:
+      return roots_in_interval<4>(c, lo, hi, out);
+    default:
+      return 0;
   }
 }
 
@@ -415,17 +461,20 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
   if (degree < 0 || degree > kMaxPolynomialDegree) return 0;
   if (!(lo <= hi)) return 0;  // also rejects NaN bounds
   double c[kMaxPolynomialDegree + 1];
+  double largest = 0.0;
   for (int k = 0; k <= degree; ++k) {
     c[k] = coefficients[k];
     if (!std::isfinite(c[k])) return 0;
+    largest = std::max(largest, std::abs(c[k]));
   }
+  if (largest == 0.0) return 0;  // the zero polynomial: no isolated roots
+  normalize(c, degree, largest);
 
   int n = degree;
-  while (n >= 0 && c[n] == 0.0) --n;
-  if (n <= 0) return 0;  // a nonzero constant, or the zero polynomial: no isolated roots
+  while (c[n] == 0.0) --n;
+  if (n == 0) return 0;  // a nonzero constant
 
-  // Deflate the exact roots at zero: p(x) = x^z q(x) with q(0) != 0. This also keeps a
-  // root at 0 from giving the degree test below a zero scale.
+  // Deflate the exact roots at zero: p(x) = x^z q(x) with q(0) != 0.
   int z = 0;
   while (c[z] == 0.0) ++z;  // stops at n at the latest
   const double* q = c + z;
@@ -435,19 +484,20 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
   //    most kNegligibleLeadingTerm times another term everywhere on the interval; it then
   //    changes p there by less than the rounding of evaluating p.
   //  - Infinite bound: the leading term is dropped if it stays below another term for all
-  //    |x| <= R / kNegligibleLeadingTerm, where R bounds the roots of the part of q found
-  //    significant so far (by degree from 0 up; R = 1, the nondimensional unit, while that
-  //    part is a constant; at least the finite end's |x|). The roots it would add are then
-  //    more than ~1 / kNegligibleLeadingTerm (~5e14) times farther out than the others,
-  //    numerically at infinity: 1e-18 x^3 + x^2 - 1 has roots +-1, while the roots 1e-4 and
-  //    1e4 of (x^2 - 1e-8)(x^2 - 1e8) all stay. Going up from the low degrees keeps
-  //    noise-level top coefficients from inflating each other's scale.
+  //    |x| <= R / kNegligibleLeadingTerm, R = max(1 (the nondimensional unit), |finite
+  //    end|, root bound of the part of q found significant so far, by degree from 0 up).
+  //    The roots it would add are then more than ~1 / kNegligibleLeadingTerm (~5e14) times
+  //    farther out than all others and the unit: numerically at infinity. So
+  //    1e-18 x^3 + x^2 - 1 has the roots -1 and 1 only, while the roots 1e-4 and 1e4 of
+  //    (x^2 - 1e-8)(x^2 - 1e8) all stay, and so does -1 next to -1e-18 in
+  //    x (x + 1)(x^2 + 1) + 1e-18. Going up from the low degrees keeps noise-level top
+  //    coefficients from inflating each other's scale.
   const bool infinite = std::isinf(lo) || std::isinf(hi);
   double finite_scale = 0.0;
   if (std::isfinite(lo)) finite_scale = std::abs(lo);
   if (std::isfinite(hi)) finite_scale = std::max(finite_scale, std::abs(hi));
   int q_degree = n - z;
-  double bound = 0.0;  // infinite case: Fujiwara bound of q truncated to q_degree
+  double bound = 0.0;  // Fujiwara bound of q truncated to q_degree, when computed
   if (!infinite) {
     while (q_degree > 0 &&
            leading_term_negligible(q, q_degree, finite_scale, kNegligibleLeadingTerm)) {
@@ -459,8 +509,8 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
     q_degree = 0;
     for (int k = 1; k <= top; ++k) {
       if (q[k] == 0.0) continue;
-      const double roots_scale = std::max(finite_scale, q_degree > 0 ? bound : 1.0);
-      if (leading_term_negligible(q, k, roots_scale / kNegligibleLeadingTerm, 1.0)) continue;
+      const double scale = std::max(std::max(finite_scale, 1.0), bound);
+      if (leading_term_negligible(q, k, scale / kNegligibleLeadingTerm, 1.0)) continue;
       q_degree = k;
       bound = fujiwara_bound(q, k);
     }
@@ -469,9 +519,12 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
   double found[kMaxCandidates + 1];
   int count = 0;
   if (q_degree > 0) {
+    // Infinite (and huge finite) bounds are replaced by the root bound: the solve needs a
+    // finite interval, and p must not overflow at its ends.
     double a = lo;
     double b = hi;
-    if (infinite) {
+    if (infinite || finite_scale > kLargeScale) {
+      if (!infinite) bound = fujiwara_bound(q, q_degree);
       a = std::max(a, -kBoundMargin * bound);
       b = std::min(b, kBoundMargin * bound);
     }

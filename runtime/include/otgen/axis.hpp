@@ -9,10 +9,11 @@
 
 namespace otgen {
 
-// Number of (control signs x reached limits) cases of the position interface, and of
-// (case, direction) slots the solver tries.
-constexpr std::size_t kPositionCases = 16;
-constexpr std::size_t kCaseSlots = 2 * kPositionCases;
+// The Step-1 search: the eight UDDU reached-limit cases in both directions. (The UDUD
+// templates are derived and generated too; in Step 1 their solutions are degenerate UDDU
+// profiles, so the search leaves them out. Fixed-duration profiles need them.)
+constexpr std::size_t kStep1Cases = 8;
+constexpr std::size_t kCaseSlots = 2 * kStep1Cases;
 
 // Order in which the (case, direction) slots are tried. The winning slot moves to the
 // front (previous-cycle order, MATH.md section 6); the order never changes the result,
