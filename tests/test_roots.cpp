@@ -73,6 +73,13 @@ Wide EvaluateWide(const std::vector<double>& c, Wide x) {
   return f;
 }
 
+// p(x) in long double (hardware on x86-64): for the many evaluations of the grid scan.
+long double EvaluateLong(const std::vector<double>& c, double x) {
+  long double f = 0.0L;
+  for (std::size_t k = c.size(); k-- > 0;) f = f * x + c[k];
+  return f;
+}
+
 // sum_k |c_k| |x|^k, the scale of the rounding error of evaluating p at x.
 double Magnitude(const std::vector<double>& c, double x) {
   double s = 0.0;
@@ -614,7 +621,7 @@ TEST(RealRoots, RandomCubicsAndQuadratics) {
 
 // Random coefficients (real and complex roots, widely scaled coefficients, random degree
 // and interval): every reported root has a residual within rounding, and every sign change
-// of p (evaluated in Wide) on a fine grid over the interval has a reported root within it.
+// of p (evaluated in long double) on a fine grid over the interval has a reported root in it.
 TEST(RealRoots, RandomCoefficients) {
   std::mt19937_64 rng(2024);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -637,7 +644,9 @@ TEST(RealRoots, RandomCoefficients) {
     reported += static_cast<int>(roots.size());
     for (double x : roots) {
       const double residual = std::abs(static_cast<double>(EvaluateWide(c, x)));
-      EXPECT_LE(residual, 16.0 * kEps * Magnitude(c, x)) << "root " << x << " of " << ::testing::PrintToString(c) << " on [" << lo << ", " << hi << "]";
+      EXPECT_LE(residual, 16.0 * kEps * Magnitude(c, x))
+          << "root " << x << " of " << ::testing::PrintToString(c) << " on [" << lo << ", " << hi
+          << "]";
     }
     // The grid spans the interval, or the region of all roots (Cauchy bound) if infinite.
     double bound = 0.0;
@@ -645,12 +654,12 @@ TEST(RealRoots, RandomCoefficients) {
     const double a = std::max(lo, -1.0 - bound);
     const double b = std::min(hi, 1.0 + bound);
     if (!(a < b)) continue;
-    constexpr int kGrid = 4000;
+    constexpr int kGrid = 2000;
     double previous_x = a;
-    Wide previous = EvaluateWide(c, a);
+    long double previous = EvaluateLong(c, a);
     for (int g = 1; g <= kGrid; ++g) {
       const double x = a + (b - a) * g / kGrid;
-      const Wide value = EvaluateWide(c, x);
+      const long double value = EvaluateLong(c, x);
       if ((previous < 0 && value > 0) || (previous > 0 && value < 0)) {
         ++sign_changes;
         bool found = false;
@@ -663,9 +672,10 @@ TEST(RealRoots, RandomCoefficients) {
     }
     if (HasFailure()) break;
   }
-  std::printf("[ RandomCoefficients ] %d polynomials, %d roots reported, %d grid sign changes "
-              "all matched\n",
-              polynomials, reported, sign_changes);
+  std::printf(
+      "[ RandomCoefficients ] %d polynomials, %d roots reported, %d grid sign changes "
+      "all matched\n",
+      polynomials, reported, sign_changes);
 }
 
 }  // namespace

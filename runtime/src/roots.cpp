@@ -1,15 +1,17 @@
 // Real roots of polynomials of degree <= 4 in an interval. See otgen/roots.hpp for the
 // contract. Outline:
-//   1. Exact zero roots (c_0 = ... = c_{z-1} = 0) are deflated.
+//   1. The coefficients are scaled by a power of two (exact) to a largest magnitude in
+//      [1, 2); exact zero roots (c_0 = ... = c_{z-1} = 0) are deflated.
 //   2. Effective degree: exact-zero leading coefficients are dropped, and so is a leading
 //      term that stays below the rounding level everywhere on the interval
 //      (|c_n| R^n <= kNegligibleLeadingTerm |c_k| R^k for some k < n, R = max |x| on it),
 //      or, with an infinite bound, one whose roots would be numerically at infinity.
-//      Infinite bounds are then replaced by the Fujiwara root bound.
-//   3. The interval is split at the real roots of p' (found by the same routine, one degree
-//      lower; the quadratic's vertex is closed form), so that p is monotone on each piece.
-//      p is evaluated at the split points; a piece whose ends have strictly opposite signs
-//      holds one crossing root: closed form for degree <= 2, safeguarded Newton for 3 and 4.
+//      Infinite (and huge) bounds are then replaced by the Fujiwara root bound.
+//   3. The interval is split at the critical points, so that p is monotone on each piece:
+//      degree 4: the roots of the cubic p', by this same routine; degree 3: the roots of
+//      the quadratic p' in closed form; degree 2: the vertex. p is evaluated at the split
+//      points; a piece whose ends have strictly opposite signs holds one crossing root:
+//      closed form for degree <= 2, safeguarded Newton for 3 and 4.
 //   4. Split points where |p| is within the rounding estimate (touching roots, roots at an
 //      interval end) are reported as roots; see classify_points for the exact rules.
 #include "otgen/roots.hpp"
