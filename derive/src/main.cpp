@@ -12,9 +12,9 @@ int main() {
   try {
     for (const CaseDerivation& c : derive_position_step1(s)) {
       const std::string problem = self_check(c, s);
-      std::cout << c.solver_name() << ": degree " << c.degree() << ", candidates "
-                << c.candidates() << (problem.empty() ? ", self-check ok" : ", SELF-CHECK FAILED: ")
-                << problem << "\n";
+      std::cout << c.solver_name() << ": degree " << c.degree() << ", candidates " << c.candidates()
+                << (problem.empty() ? ", self-check ok" : ", SELF-CHECK FAILED: ") << problem
+                << "\n";
       if (!problem.empty()) ++failures;
     }
   } catch (const std::exception& e) {

@@ -53,9 +53,9 @@ CaseDerivation derive_velocity_family(const Symbols& s, const ReachedSpec& spec,
   const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
 
   // Ramps: the acceleration conditions are linear in t1, t3, t5, t7.
-  const ex ramps = GiNaC::lsolve(lst{states[0].a == s.A1, states[2].a == 0,
-                                     states[4].a == s.A5, states[6].a == s.af},
-                                 lst{s.t1, s.t3, s.t5, s.t7});
+  const ex ramps = GiNaC::lsolve(
+      lst{states[0].a == s.A1, states[2].a == 0, states[4].a == s.A5, states[6].a == s.af},
+      lst{s.t1, s.t3, s.t5, s.t7});
   auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
   const ex cruise_velocity = sub(states[2].v).subs(s.V3 == s.vMax) - s.vMax;
   const ex final_velocity = sub(states[6].v) - s.vf;
@@ -99,8 +99,8 @@ CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, boo
   const std::array<ex, 7> t = {s.t1, t2, s.t3, 0, 0, t6, s.t7};
   const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
 
-  const ex ramps = GiNaC::lsolve(
-      lst{states[0].a == s.A1, states[2].a == s.A5, states[6].a == s.af}, lst{s.t1, s.t3, s.t7});
+  const ex ramps = GiNaC::lsolve(lst{states[0].a == s.A1, states[2].a == s.A5, states[6].a == s.af},
+                                 lst{s.t1, s.t3, s.t7});
   auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
   ex velocity = sub(states[6].v) - s.vf;
   ex position = sub(states[6].p) - s.dp;
@@ -147,7 +147,8 @@ CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, boo
     const GiNaC::symbol w("w");
     const lst swing{s.A1 == (s.u + w) / 2, s.A5 == (w - s.u) / 2};
     const ex w_of_u = solve_linear(GiNaC::normal(velocity.subs(swing)), w);
-    back = lst{s.A1 == ((s.u + w) / 2).subs(w == w_of_u), s.A5 == ((w - s.u) / 2).subs(w == w_of_u)};
+    back =
+        lst{s.A1 == ((s.u + w) / 2).subs(w == w_of_u), s.A5 == ((w - s.u) / 2).subs(w == w_of_u)};
     c.upper_bounds.push_back(s.aMax - s.aMin);
   }
 

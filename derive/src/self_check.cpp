@@ -65,9 +65,9 @@ std::string self_check(const CaseDerivation& c, const Symbols& s) {
     (ramp > 0 ? aMax : aMin) = A5;
   }
   const ex vMax = vel ? V3 : V3 + 5;
-  const lst inputs{s.dp == states[6].p, s.v0 == v0,     s.a0 == a0,
-                   s.vf == states[6].v, s.af == states[6].a, s.vMax == vMax,
-                   s.vMin == numeric(-7), s.aMax == aMax,  s.aMin == aMin};
+  const lst inputs{s.dp == states[6].p,   s.v0 == v0,          s.a0 == a0,
+                   s.vf == states[6].v,   s.af == states[6].a, s.vMax == vMax,
+                   s.vMin == numeric(-7), s.aMax == aMax,      s.aMin == aMin};
 
   lst known = inputs;
   for (const Definition& d : c.definitions) {
@@ -82,10 +82,18 @@ std::string self_check(const CaseDerivation& c, const Symbols& s) {
   if (c.has_polynomial()) {
     ex u_true;
     switch (c.root_phase) {
-      case 0: u_true = A1; break;
-      case 1: u_true = t[1]; break;
-      case 2: u_true = t[2]; break;
-      default: u_true = A5; break;
+      case 0:
+        u_true = A1;
+        break;
+      case 1:
+        u_true = t[1];
+        break;
+      case 2:
+        u_true = t[2];
+        break;
+      default:
+        u_true = A5;
+        break;
     }
     ex p = 0;
     for (std::size_t k = 0; k < c.coefficients.size(); ++k) {

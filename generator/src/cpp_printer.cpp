@@ -31,8 +31,7 @@ bool never_zero(const Program& program, int id) {
   const Node& n = program.node(id);
   if (n.kind == Kind::Constant) return n.value != 0.0;
   if (n.kind == Kind::Input) {
-    return n.name == "in.vMax" || n.name == "in.vMin" || n.name == "in.aMax" ||
-           n.name == "in.aMin";
+    return n.name == "in.vMax" || n.name == "in.vMin" || n.name == "in.aMax" || n.name == "in.aMin";
   }
   if (n.kind == Kind::Product) {
     for (int a : n.args) {
@@ -115,7 +114,8 @@ class Printer {
       out += "  const double " + name + " = " + expression(id) + ";\n";
       names_[id] = name;
     }
-    for (const Assignment& a : assignments) out += "  " + a.target + " = " + operand(a.node) + ";\n";
+    for (const Assignment& a : assignments)
+      out += "  " + a.target + " = " + operand(a.node) + ";\n";
     return out;
   }
 

@@ -76,10 +76,10 @@ EmittedSolver emit_solver(const derive::CaseDerivation& c, const derive::Symbols
     std::vector<int> lo, hi;
     for (const ex& b : c.lower_bounds) lo.push_back(lowering.rational(b.subs(substitutions)));
     for (const ex& b : c.upper_bounds) hi.push_back(lowering.rational(b.subs(substitutions)));
-    poly_assign.push_back({"poly.lo", lo.empty() ? l.program.input("-kInfinity")
-                                                 : l.program.maximum(lo)});
-    poly_assign.push_back({"poly.hi", hi.empty() ? l.program.input("kInfinity")
-                                                 : l.program.minimum(hi)});
+    poly_assign.push_back(
+        {"poly.lo", lo.empty() ? l.program.input("-kInfinity") : l.program.maximum(lo)});
+    poly_assign.push_back(
+        {"poly.hi", hi.empty() ? l.program.input("kInfinity") : l.program.minimum(hi)});
   }
   std::vector<int> poly_roots;
   for (const Assignment& a : poly_assign) poly_roots.push_back(a.node);
@@ -212,8 +212,7 @@ std::string case_table(const std::vector<derive::CaseDerivation>& cases) {
      << "struct CaseInfo {\n  const char* solver;\n  const char* signs;\n  const char* limits;\n"
      << "  int degree;  // 0: explicit durations\n  std::array<int, 7> jerk_signs;\n};\n\n"
      << "inline constexpr int kPositionStep1CaseCount = " << cases.size() << ";\n\n"
-     << "inline constexpr std::array<CaseInfo, " << cases.size()
-     << "> kPositionStep1Cases = {{\n";
+     << "inline constexpr std::array<CaseInfo, " << cases.size() << "> kPositionStep1Cases = {{\n";
   for (const auto& c : cases) {
     os << "    {\"" << c.solver_name() << "\", \"" << c.signs << "\", \"" << c.limits << "\", "
        << c.degree() << ", {";

@@ -51,7 +51,8 @@ int Lowering::horner(const ex& p, std::size_t first) {
       result = program_.sum({{scaled, false}, {horner(c, i + 1), false}});
       pending = 0;
     }
-    if (pending > 0) result = program_.product({result, program_.power(variables_[i].node, pending)});
+    if (pending > 0)
+      result = program_.product({result, program_.power(variables_[i].node, pending)});
     return result;
   }
   if (!GiNaC::is_a<numeric>(p) || !GiNaC::ex_to<numeric>(p).is_rational()) {

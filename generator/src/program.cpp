@@ -81,7 +81,8 @@ int Program::sum(std::vector<Term> terms) {
   if (folded[0].negative) {
     // Every term negative: the negation of the positive sum.
     for (Term& t : folded) t.negative = false;
-    const int positive = folded.size() == 1 ? folded[0].node : intern({Kind::Sum, 0.0, {}, folded, {}});
+    const int positive =
+        folded.size() == 1 ? folded[0].node : intern({Kind::Sum, 0.0, {}, folded, {}});
     return product({constant(-1.0), positive});
   }
   return intern({Kind::Sum, 0.0, {}, folded, {}});

@@ -24,12 +24,12 @@ struct Scale {
 // and target states): whatever the limits, the quantities that shape the profile are O(1).
 inline Scale scale_of(const AxisProblem& p) noexcept {
   const Limits& l = p.limits;
-  const double limit_time = std::min(std::max(l.amax, -l.amin) / l.jmax,
-                                     std::sqrt(std::max(l.vmax, -l.vmin) / l.jmax));
-  const double state_time = std::max(
-      {std::cbrt(std::abs(p.target.p - p.start.p) / l.jmax),
-       std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v)) / l.jmax),
-       std::max(std::abs(p.start.a), std::abs(p.target.a)) / l.jmax});
+  const double limit_time =
+      std::min(std::max(l.amax, -l.amin) / l.jmax, std::sqrt(std::max(l.vmax, -l.vmin) / l.jmax));
+  const double state_time =
+      std::max({std::cbrt(std::abs(p.target.p - p.start.p) / l.jmax),
+                std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v)) / l.jmax),
+                std::max(std::abs(p.start.a), std::abs(p.target.a)) / l.jmax});
   const double time = state_time > 0.0 ? std::min(limit_time, state_time) : limit_time;
   return {time, l.jmax * time * time * time};
 }

@@ -1,24 +1,35 @@
 #include "otgen/types.hpp"
 
-#include "otgen/axis.hpp"
-
 #include <algorithm>
+
+#include "otgen/axis.hpp"
 
 namespace otgen {
 
 const char* result_name(Result r) noexcept {
   switch (r) {
-    case Result::Working: return "ok";
-    case Result::Finished: return "finished";
-    case Result::ErrorInvalidInput: return "ErrorInvalidInput";
-    case Result::ErrorNonFiniteInput: return "ErrorNonFiniteInput";
-    case Result::ErrorVelocityLimit: return "ErrorVelocityLimit";
-    case Result::ErrorAccelerationLimit: return "ErrorAccelerationLimit";
-    case Result::ErrorJerkLimit: return "ErrorJerkLimit";
-    case Result::ErrorUnreachableTarget: return "ErrorUnreachableTarget";
-    case Result::ErrorStartOutsideLimits: return "ErrorStartOutsideLimits";
-    case Result::ErrorNoProfile: return "ErrorNoProfile";
-    case Result::ErrorUnsupported: return "unsupported";
+    case Result::Working:
+      return "ok";
+    case Result::Finished:
+      return "finished";
+    case Result::ErrorInvalidInput:
+      return "ErrorInvalidInput";
+    case Result::ErrorNonFiniteInput:
+      return "ErrorNonFiniteInput";
+    case Result::ErrorVelocityLimit:
+      return "ErrorVelocityLimit";
+    case Result::ErrorAccelerationLimit:
+      return "ErrorAccelerationLimit";
+    case Result::ErrorJerkLimit:
+      return "ErrorJerkLimit";
+    case Result::ErrorUnreachableTarget:
+      return "ErrorUnreachableTarget";
+    case Result::ErrorStartOutsideLimits:
+      return "ErrorStartOutsideLimits";
+    case Result::ErrorNoProfile:
+      return "ErrorNoProfile";
+    case Result::ErrorUnsupported:
+      return "unsupported";
   }
   return "unknown";
 }
@@ -29,14 +40,22 @@ const char* control_signs_name(ControlSigns s) noexcept {
 
 const char* reached_limits_name(ReachedLimits l) noexcept {
   switch (l) {
-    case ReachedLimits::ACC0_ACC1_VEL: return "ACC0_ACC1_VEL";
-    case ReachedLimits::ACC0_ACC1: return "ACC0_ACC1";
-    case ReachedLimits::ACC1_VEL: return "ACC1_VEL";
-    case ReachedLimits::ACC0_VEL: return "ACC0_VEL";
-    case ReachedLimits::VEL: return "VEL";
-    case ReachedLimits::ACC1: return "ACC1";
-    case ReachedLimits::ACC0: return "ACC0";
-    case ReachedLimits::NONE: return "NONE";
+    case ReachedLimits::ACC0_ACC1_VEL:
+      return "ACC0_ACC1_VEL";
+    case ReachedLimits::ACC0_ACC1:
+      return "ACC0_ACC1";
+    case ReachedLimits::ACC1_VEL:
+      return "ACC1_VEL";
+    case ReachedLimits::ACC0_VEL:
+      return "ACC0_VEL";
+    case ReachedLimits::VEL:
+      return "VEL";
+    case ReachedLimits::ACC1:
+      return "ACC1";
+    case ReachedLimits::ACC0:
+      return "ACC0";
+    case ReachedLimits::NONE:
+      return "NONE";
   }
   return "unknown";
 }

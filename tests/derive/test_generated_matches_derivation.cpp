@@ -34,9 +34,9 @@ TEST(GeneratedMatchesDerivation, RandomInputs) {
   std::uniform_real_distribution<double> sym(-1.0, 1.0), pos(0.2, 2.0);
   int compared = 0;
   for (int trial = 0; trial < 200; ++trial) {
-    const otgen::generated::CaseInput in{3 * sym(rng), sym(rng),  0.5 * sym(rng),
-                                         sym(rng),     0.5 * sym(rng), 1 + pos(rng),
-                                         -1 - pos(rng), 1.0,          -pos(rng)};
+    const otgen::generated::CaseInput in{3 * sym(rng),   sym(rng),     0.5 * sym(rng), sym(rng),
+                                         0.5 * sym(rng), 1 + pos(rng), -1 - pos(rng),  1.0,
+                                         -pos(rng)};
     GiNaC::lst at{s.dp == in.dp,     s.v0 == in.v0,     s.a0 == in.a0,
                   s.vf == in.vf,     s.af == in.af,     s.vMax == in.vMax,
                   s.vMin == in.vMin, s.aMax == in.aMax, s.aMin == in.aMin};

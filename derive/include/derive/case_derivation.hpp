@@ -31,8 +31,8 @@ struct CaseDerivation {
   // [max(lower_bounds), min(upper_bounds)].
   std::vector<GiNaC::ex> coefficients;
   std::vector<GiNaC::ex> lower_bounds, upper_bounds;
-  std::string unknown;     // what u stands for, e.g. "A5 (acceleration of phase 6)"
-  int root_phase = -1;     // switching time (0-based) that the polynomial solves for
+  std::string unknown;  // what u stands for, e.g. "A5 (acceleration of phase 6)"
+  int root_phase = -1;  // switching time (0-based) that the polynomial solves for
 
   // Degenerate template (two ramps of one sign in a row): their meeting point was pinned
   // so that the last ramp has zero duration.

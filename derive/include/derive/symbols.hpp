@@ -24,9 +24,7 @@ struct Symbols {
   GiNaC::realsymbol t1{"t1"}, t2{"t2"}, t3{"t3"}, t4{"t4"}, t5{"t5"}, t6{"t6"}, t7{"t7"};
 
   // Inputs in the fixed order used for Horner forms and for the generated input struct.
-  std::vector<GiNaC::ex> inputs() const {
-    return {dp, v0, a0, vf, af, vMax, vMin, aMax, aMin};
-  }
+  std::vector<GiNaC::ex> inputs() const { return {dp, v0, a0, vf, af, vMax, vMin, aMax, aMin}; }
   std::vector<GiNaC::ex> durations() const { return {t1, t2, t3, t4, t5, t6, t7}; }
 };
 

@@ -34,10 +34,10 @@ struct AxisProblem {
 };
 
 struct AxisSolution {
-  Profile optimal;                                     // the time-optimal profile
-  std::array<Profile, kMaxValidProfiles> valid{};      // every valid profile, by duration
+  Profile optimal;                                 // the time-optimal profile
+  std::array<Profile, kMaxValidProfiles> valid{};  // every valid profile, by duration
   std::size_t valid_count = 0;
-  std::size_t cases_evaluated = 0;                     // work done (for benchmarks)
+  std::size_t cases_evaluated = 0;  // work done (for benchmarks)
 };
 
 // Validates the input (finite values, limit signs, reachable target). Used by the solve,
