@@ -55,17 +55,30 @@ std::vector<ex> polynomial_coefficients(const ex& zero_expr, const GiNaC::symbol
 }
 
 void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u) {
-  for (const ex& d : c.durations) {
-    const ex e = GiNaC::expand(d);
-    if (e.degree(u) != 1 || GiNaC::normal(e - u * e.coeff(u, 1)).has(u)) continue;
+  // Single durations and sums of two: t1 + t7 of the swing case is linear where each
+  // alone is not.
+  std::vector<ex> sums;
+  for (std::size_t i = 0; i < c.durations.size(); ++i) {
+    sums.push_back(c.durations[i]);
+    for (std::size_t j = i + 1; j < c.durations.size(); ++j) {
+      sums.push_back(c.durations[i] + c.durations[j]);
+    }
+  }
+  auto known = [](const std::vector<ex>& list, const ex& b) {
+    for (const ex& e : list) {
+      if ((e - b).is_zero()) return true;
+    }
+    return false;
+  };
+  for (const ex& d : sums) {
+    const ex e = GiNaC::expand(GiNaC::normal(d));
+    if (GiNaC::normal(e).denom().has(u) || e.degree(u) != 1) continue;
     const ex slope = e.coeff(u, 1);
     if (!GiNaC::is_a<GiNaC::numeric>(slope)) continue;
     const ex bound = GiNaC::normal(-e.coeff(u, 0) / slope);
-    if (GiNaC::ex_to<GiNaC::numeric>(slope).is_positive()) {
-      c.lower_bounds.push_back(bound);
-    } else {
-      c.upper_bounds.push_back(bound);
-    }
+    auto& list = GiNaC::ex_to<GiNaC::numeric>(slope).is_positive() ? c.lower_bounds
+                                                                  : c.upper_bounds;
+    if (!known(list, bound)) list.push_back(bound);
   }
 }
 

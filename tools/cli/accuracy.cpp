@@ -110,6 +110,10 @@ void write_accuracy_markdown(std::ostream& os, std::span<const SetAccuracy> sets
              "are absolute, from integrating each otgen profile in long double from the "
              "problem's start state; the limit excess is relative to the limit (0: all "
              "limits hold, checked at phase ends and at velocity extrema inside phases). "
+             "Integrating segments (t, j) carries each plateau acceleration to a few ulps "
+             "only, so over a plateau of length T the velocity drifts by up to about "
+             "4 eps |a|max T: that is what the edge sets' cruises of 1e4 to 1e6 s show here "
+             "(the test verifier judges excess beyond that drift). "
              "*malformed*: axis profiles with a negative or non-finite phase duration or "
              "durations that do not sum to T.\n\n",
              data_source, kDurationTolerance);
