@@ -1,0 +1,121 @@
+// The public multi-axis API, in the shape users of online trajectory generators know:
+// input parameters, a trajectory that can be sampled at any time, output parameters for
+// the control loop, and result codes (no exceptions). Nothing here allocates.
+//
+// This release fills in independent axes (Synchronization::None, or one active axis) and
+// the position interface; time and phase synchronization of several axes and the velocity
+// interface answer Result::ErrorUnsupported.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
+#include "otgen/axis.hpp"
+#include "otgen/types.hpp"
+
+namespace otgen {
+
+enum class Synchronization { Time, Phase, None };
+enum class Interface { Position, Velocity };
+
+template <std::size_t DOFs>
+struct InputParameter {
+  std::array<State, DOFs> current{};
+  std::array<State, DOFs> target{};
+  std::array<Limits, DOFs> limits{};
+  std::array<bool, DOFs> enabled = filled(true);  // Kröger's selection vector
+  Synchronization synchronization = Synchronization::Time;
+  Interface interface = Interface::Position;
+
+ private:
+  static constexpr std::array<bool, DOFs> filled(bool value) {
+    std::array<bool, DOFs> a{};
+    a.fill(value);
+    return a;
+  }
+};
+
+template <std::size_t DOFs>
+class Trajectory {
+ public:
+  double duration() const noexcept { return duration_; }
+  const Profile& profile(std::size_t dof) const noexcept { return profiles_[dof]; }
+  // Each axis' own minimum duration (Step 1).
+  const std::array<double, DOFs>& independent_min_durations() const noexcept {
+    return min_durations_;
+  }
+  // States of all axes at `time` (an axis that has arrived holds its final motion).
+  void at_time(double time, std::array<State, DOFs>& states) const noexcept {
+    for (std::size_t k = 0; k < DOFs; ++k) states[k] = profiles_[k].at_time(time);
+  }
+
+ private:
+  template <std::size_t>
+  friend class Generator;
+  std::array<Profile, DOFs> profiles_{};
+  std::array<double, DOFs> min_durations_{};
+  double duration_ = 0.0;
+};
+
+template <std::size_t DOFs>
+struct OutputParameter {
+  std::array<State, DOFs> new_state{};  // the state one cycle ahead: the command
+  Trajectory<DOFs> trajectory;
+  double calculation_duration_cycles = 0.0;  // unused here; kept for the API's shape
+};
+
+template <std::size_t DOFs>
+class Generator {
+ public:
+  explicit Generator(double cycle_time) noexcept : cycle_time_(cycle_time) {}
+
+  // Plans from input.current to input.target.
+  Result calculate(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
+    std::size_t active = 0;
+    for (bool e : input.enabled) active += e ? 1 : 0;
+    if (input.interface != Interface::Position) return Result::ErrorUnsupported;
+    if (active > 1 && input.synchronization != Synchronization::None) {
+      return Result::ErrorUnsupported;
+    }
+    trajectory.duration_ = 0.0;
+    for (std::size_t k = 0; k < DOFs; ++k) {
+      Profile& p = trajectory.profiles_[k];
+      if (!input.enabled[k]) {
+        p = hold(input.current[k]);
+        trajectory.min_durations_[k] = 0.0;
+        continue;
+      }
+      const AxisProblem problem{input.current[k], input.target[k], input.limits[k]};
+      const Result r = solve_axis(problem, solutions_[k], &orders_[k]);
+      if (is_error(r)) return r;
+      p = solutions_[k].optimal;
+      trajectory.min_durations_[k] = p.duration;
+      trajectory.duration_ = std::max(trajectory.duration_, p.duration);
+    }
+    return Result::Working;
+  }
+
+  // One control cycle (memoryless): plan from the current state, output the state one
+  // cycle ahead. Finished once the whole trajectory fits in the cycle.
+  Result update(const InputParameter<DOFs>& input, OutputParameter<DOFs>& output) noexcept {
+    const Result r = calculate(input, output.trajectory);
+    if (is_error(r)) return r;
+    output.trajectory.at_time(cycle_time_, output.new_state);
+    return output.trajectory.duration() <= cycle_time_ ? Result::Finished : Result::Working;
+  }
+
+ private:
+  static Profile hold(const State& s) noexcept {
+    Profile p;
+    p.start = s;
+    p.boundary.fill(s);
+    return p;
+  }
+
+  double cycle_time_;
+  std::array<CaseOrder, DOFs> orders_{};
+  std::array<AxisSolution, DOFs> solutions_{};
+};
+
+}  // namespace otgen

@@ -1,0 +1,78 @@
+// The multi-axis API: independent axes, the selection vector, the control-loop update.
+#include <gtest/gtest.h>
+
+#include "otgen/otgen.hpp"
+
+using namespace otgen;
+
+TEST(Api, SingleAxisBeulBehnkeFigure2) {
+  Generator<1> generator(0.001);
+  InputParameter<1> input;
+  input.target[0] = {5, 0, 0};
+  input.limits[0] = {1, -1, 0.5, -0.5, 1};
+  Trajectory<1> trajectory;
+  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
+  EXPECT_NEAR(trajectory.duration(), 7.5, 1e-12);
+  std::array<State, 1> s;
+  trajectory.at_time(7.5, s);
+  EXPECT_NEAR(s[0].p, 5.0, 1e-12);
+  trajectory.at_time(3.75, s);  // the middle of the cruise
+  EXPECT_NEAR(s[0].v, 1.0, 1e-12);
+}
+
+TEST(Api, IndependentAxesAndSelectionVector) {
+  Generator<3> generator(0.001);
+  InputParameter<3> input;
+  input.synchronization = Synchronization::None;
+  input.current = {State{0, 0, 0}, State{1, 0.5, 0}, State{2, 0, 0}};
+  input.target = {State{5, 0, 0}, State{-1, 0, 0}, State{9, 0, 0}};
+  input.limits.fill(Limits{1, -1, 0.5, -0.5, 1});
+  input.enabled[2] = false;
+  Trajectory<3> trajectory;
+  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
+  EXPECT_NEAR(trajectory.independent_min_durations()[0], 7.5, 1e-12);
+  EXPECT_GT(trajectory.independent_min_durations()[1], 0.0);
+  EXPECT_EQ(trajectory.independent_min_durations()[2], 0.0);
+  EXPECT_DOUBLE_EQ(trajectory.duration(), std::max(trajectory.independent_min_durations()[0],
+                                                   trajectory.independent_min_durations()[1]));
+  std::array<State, 3> s;
+  trajectory.at_time(1.0, s);
+  EXPECT_EQ(s[2].p, 2.0);  // the disabled axis stays where it is
+}
+
+TEST(Api, SynchronizedSeveralAxesAreNotSupportedYet) {
+  Generator<2> generator(0.001);
+  InputParameter<2> input;
+  input.target = {State{1, 0, 0}, State{2, 0, 0}};
+  Trajectory<2> trajectory;
+  EXPECT_EQ(generator.calculate(input, trajectory), Result::ErrorUnsupported);
+  input.enabled[1] = false;  // one active axis: time synchronization is trivial
+  EXPECT_EQ(generator.calculate(input, trajectory), Result::Working);
+}
+
+TEST(Api, ControlLoopReachesTheTarget) {
+  Generator<1> generator(0.001);
+  InputParameter<1> input;
+  input.current[0] = {0, 0.3, -0.2};
+  input.target[0] = {2, 0, 0};
+  input.limits[0] = {1, -1.5, 2, -1, 3};
+  OutputParameter<1> output;
+  Trajectory<1> first;
+  ASSERT_EQ(generator.calculate(input, first), Result::Working);
+  int cycles = 0;
+  Result r = Result::Working;
+  while (r == Result::Working && cycles < 100000) {
+    r = generator.update(input, output);
+    ASSERT_FALSE(is_error(r)) << "cycle " << cycles;
+    // Memoryless replanning along the same optimal trajectory shortens it by one cycle, up
+    // to the sensitivity of the minimum time to the sampled state's rounding (~1e-16): like a
+    // square root on a switching surface, and like a cube root on the last ramp, where a
+    // position offset d costs a jerk pulse of about (6 d / jmax)^(1/3) = 1e-5 s.
+    EXPECT_NEAR(output.trajectory.duration(), first.duration() - 0.001 * cycles, 1e-4);
+    input.current = output.new_state;
+    ++cycles;
+  }
+  EXPECT_EQ(r, Result::Finished);
+  EXPECT_NEAR(cycles * 0.001, first.duration(), 0.0011);
+  EXPECT_NEAR(output.new_state[0].p, 2.0, 1e-9);
+}
