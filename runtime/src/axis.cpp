@@ -88,6 +88,28 @@ struct Search {
     p.slot = slot;
   }
 
+  // Newton on the original equations: the polynomial's root is refined on the integrated
+  // end position (the back-substitution meets the other conditions by construction), for
+  // roots that lost accuracy to an ill-conditioned polynomial. Bounded: kPolishSteps.
+  static bool polish(int case_index, const generated::CaseInput& in, double u,
+                     detail::Candidate& candidate) noexcept {
+    const auto& jerk = generated::kPositionStep1Cases[case_index].jerk_signs;
+    generated::Durations t;
+    if (!std::isfinite(candidate.position_error) || candidate.position_error == 0.0) return false;
+    for (int step = 0; step < tolerance::kPolishSteps; ++step) {
+      const double h = tolerance::kPolishDifference * std::max(1.0, std::abs(u));
+      detail::Candidate shifted;
+      if (!generated::position_step1_durations(case_index, in, u + h, t)) return false;
+      detail::validate_candidate(in, jerk, t, shifted);
+      const double slope = (shifted.position_error - candidate.position_error) / h;
+      if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) return false;
+      u -= candidate.position_error / slope;
+      if (!generated::position_step1_durations(case_index, in, u, t)) return false;
+      if (detail::validate_candidate(in, jerk, t, candidate)) return true;
+    }
+    return false;
+  }
+
   void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
     const int case_index = slot % kStep1Cases;
     const auto& info = generated::kPositionStep1Cases[case_index];
@@ -107,8 +129,9 @@ struct Search {
     double roots[kMaxPolynomialDegree];
     const int n = real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
     for (int i = 0; i < n; ++i) {
-      if (generated::position_step1_durations(case_index, in, roots[i], t) &&
-          detail::validate_candidate(in, info.jerk_signs, t, candidate)) {
+      if (!generated::position_step1_durations(case_index, in, roots[i], t)) continue;
+      if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
+          polish(case_index, in, roots[i], candidate)) {
         add(candidate, slot);
       }
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tolerances.hpp"
 
@@ -24,6 +25,7 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
                         const generated::Durations& durations, Candidate& out) noexcept {
+  out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
   double total = 0.0;
   for (double tk : durations) {
     if (!(std::abs(tk) < 1e300)) return false;  // NaN or infinite
@@ -64,6 +66,7 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     a_swing += h * std::abs(j);
   }
   out.boundary[7] = s;
+  out.position_error = s.p - in.dp;
   return std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path &&
          std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing &&
          std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing;

@@ -14,6 +14,7 @@ struct Candidate {
   generated::Durations t;
   std::array<State, 8> boundary;  // normalized state at each phase start and at the end
   double duration;
+  double position_error;  // integrated end position minus target (normalized)
 };
 
 // Clamps rounding-level negative durations to zero. Returns false when the candidate is

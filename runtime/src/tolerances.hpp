@@ -20,6 +20,10 @@ inline constexpr double kFinalAcceleration = 1e-11;
 inline constexpr double kLimit = 5e-13;
 // Input checks: a start or target state on a limit stays valid up to this relative excess.
 inline constexpr double kInputOnLimit = 1e-12;
+// Newton polish of a polynomial root on the original equations: steps, and the relative
+// difference step of its slope.
+inline constexpr int kPolishSteps = 2;
+inline constexpr double kPolishDifference = 1e-7;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
 
