@@ -9,6 +9,7 @@
 #include "generated/position_step1.hpp"
 #include "normalization.hpp"
 #include "otgen/roots.hpp"
+#include "quartic.hpp"
 #include "root_exclusion.hpp"
 #include "tolerances.hpp"
 
@@ -127,7 +128,14 @@ struct Search {
     }
     if (detail::certainly_no_root(poly.c.data(), degree, poly.lo, poly.hi)) return;
     double roots[kMaxPolynomialDegree];
-    const int n = real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
+    int n = 0;
+    if (degree == 4) {
+      n = detail::quartic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
+    } else if (degree == 2) {
+      n = detail::quadratic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
+    } else {
+      n = real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
+    }
     for (int i = 0; i < n; ++i) {
       if (!generated::position_step1_durations(case_index, in, roots[i], t)) continue;
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||

@@ -1,0 +1,149 @@
+#include "quartic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "otgen/roots.hpp"
+
+namespace otgen::detail {
+
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+// A quadratic factor whose discriminant is this small against its terms has (nearly) a
+// double root: the closed form cannot tell two close real roots from a complex pair.
+constexpr double kNearDouble = 1e-6;
+// After polishing, |p(x)| must be within this many rounding units of the evaluation.
+constexpr double kResidualUnits = 64;
+constexpr int kPolishSteps = 3;
+
+// Largest real root of z^3 + b z^2 + c z + d (it is positive for the resolvent here).
+double largest_cubic_root(double b, double c, double d) noexcept {
+  const double b3 = b / 3;
+  const double p = c - b * b3;  // depressed: t^3 + p t + q, z = t - b/3
+  const double q = d - b3 * c + 2 * b3 * b3 * b3;
+  const double half_q = q / 2, third_p = p / 3;
+  const double disc = half_q * half_q + third_p * third_p * third_p;
+  double t;
+  if (disc > 0) {
+    const double s = std::sqrt(disc);
+    const double u = std::cbrt(-half_q + (half_q > 0 ? -s : s));
+    t = u - third_p / u;
+    if (u == 0.0) t = 0.0;
+  } else {
+    // Three real roots: the largest by the trigonometric form.
+    const double r = std::sqrt(-third_p);
+    const double cos_arg = std::clamp(-half_q / (r * r * r), -1.0, 1.0);
+    t = 2 * r * std::cos(std::acos(cos_arg) / 3);
+  }
+  double z = t - b3;
+  // One Newton step on the cubic itself.
+  const double f = ((z + b) * z + c) * z + d, df = (3 * z + 2 * b) * z + c;
+  if (df != 0.0) z -= f / df;
+  return z;
+}
+
+// Real roots of y^2 + b y + c; false when (nearly) a double root.
+bool quadratic(double b, double c, double* out, int& n) noexcept {
+  const double disc = b * b - 4 * c;
+  if (std::abs(disc) <= kNearDouble * (b * b + 4 * std::abs(c))) return false;
+  if (disc < 0) return true;
+  const double s = std::sqrt(disc);
+  const double q = -0.5 * (b + (b >= 0 ? s : -s));
+  out[n++] = q;
+  if (q != 0.0) out[n++] = c / q;
+  return true;
+}
+
+bool x_close(double x, double y) noexcept {
+  return std::abs(x - y) <= 4 * kEps * std::max(std::abs(x), std::abs(y));
+}
+
+}  // namespace
+
+int quadratic_roots_in_interval(const double* k, double lo, double hi, double* roots) noexcept {
+  const double a = k[2];
+  if (!(std::abs(a) > 1e-8 * std::max(std::abs(k[1]), std::abs(k[0])))) {
+    return real_roots_in_interval(k, 2, lo, hi, roots);
+  }
+  double x[2];
+  int n = 0;
+  if (!quadratic(k[1] / a, k[0] / a, x, n)) return real_roots_in_interval(k, 2, lo, hi, roots);
+  if (n == 2 && x[1] < x[0]) std::swap(x[0], x[1]);
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    if (x[i] >= lo && x[i] <= hi) roots[count++] = x[i];
+  }
+  return count;
+}
+
+int quartic_roots_in_interval(const double* k, double lo, double hi, double* roots) noexcept {
+  const double lead = k[4];
+  const double scale = std::max({std::abs(k[0]), std::abs(k[1]), std::abs(k[2]), std::abs(k[3])});
+  if (!(std::abs(lead) > 1e-8 * scale) || !std::isfinite(lo) || !std::isfinite(hi)) {
+    return real_roots_in_interval(k, 4, lo, hi, roots);
+  }
+  const double a = k[3] / lead, b = k[2] / lead, c = k[1] / lead, d = k[0] / lead;
+  // Depressed quartic y^4 + p y^2 + q y + r, x = y - a/4.
+  const double a4 = a / 4, aa = a * a;
+  const double p = b - 0.375 * aa;
+  const double q = c - 0.5 * a * b + 0.125 * aa * a;
+  const double r = d - a4 * c + aa * b / 16 - 3 * aa * aa / 256;
+  double y[4];
+  int n = 0;
+  const double size = std::abs(p) + std::sqrt(std::abs(r)) + std::cbrt(std::abs(q));
+  if (std::abs(q) <= 1e-12 * size * size * size) {
+    // Biquadratic: y^2 = w for the roots w of w^2 + p w + r.
+    double w[2];
+    int m = 0;
+    if (!quadratic(p, r, w, m)) return real_roots_in_interval(k, 4, lo, hi, roots);
+    for (int i = 0; i < m; ++i) {
+      if (w[i] >= 0) {
+        y[n++] = std::sqrt(w[i]);
+        y[n++] = -std::sqrt(w[i]);
+      }
+    }
+  } else {
+    // (y^2 + p/2 + m)^2 = 2m (y - q / (4m))^2 with m > 0 a root of the resolvent cubic.
+    const double m = largest_cubic_root(p, p * p / 4 - r, -q * q / 8);
+    if (!(m > 0)) return real_roots_in_interval(k, 4, lo, hi, roots);
+    const double s = std::sqrt(2 * m), t = s * q / (4 * m);
+    if (!quadratic(-s, p / 2 + m + t, y, n) || !quadratic(s, p / 2 + m - t, y, n)) {
+      return real_roots_in_interval(k, 4, lo, hi, roots);
+    }
+  }
+  // Back to x, polish on the original polynomial, keep those in [lo, hi].
+  const double width = hi - lo;
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    double x = y[i] - a4;
+    if (x < lo - width || x > hi + width) continue;
+    double f = 0.0, bound = 0.0;
+    for (int step = 0; step < kPolishSteps; ++step) {
+      f = (((k[4] * x + k[3]) * x + k[2]) * x + k[1]) * x + k[0];
+      const double df = ((4 * k[4] * x + 3 * k[3]) * x + 2 * k[2]) * x + k[1];
+      if (f == 0.0 || df == 0.0) break;
+      x -= f / df;
+    }
+    const double ax = std::abs(x);
+    f = (((k[4] * x + k[3]) * x + k[2]) * x + k[1]) * x + k[0];
+    bound = (((std::abs(k[4]) * ax + std::abs(k[3])) * ax + std::abs(k[2])) * ax + std::abs(k[1])) *
+                ax +
+            std::abs(k[0]);
+    if (std::abs(f) > kResidualUnits * kEps * bound) {
+      return real_roots_in_interval(k, 4, lo, hi, roots);  // did not polish: be careful
+    }
+    if (x < lo || x > hi) continue;
+    roots[count++] = x;
+  }
+  std::sort(roots, roots + count);
+  int distinct = 0;
+  for (int i = 0; i < count; ++i) {
+    if (distinct > 0 && x_close(roots[distinct - 1], roots[i])) continue;
+    roots[distinct++] = roots[i];
+  }
+  return distinct;
+}
+
+}  // namespace otgen::detail
