@@ -62,26 +62,39 @@ const char* reached_limits_name(ReachedLimits l) noexcept {
 
 const char* direction_name(Direction d) noexcept { return d == Direction::Up ? "UP" : "DOWN"; }
 
+namespace {
+State advance(const State& s, double h, double j) noexcept {
+  return {s.p + h * (s.v + h * (s.a / 2 + h * j / 6)), s.v + h * (s.a + h * j / 2), s.a + h * j};
+}
+}  // namespace
+
 State Profile::at_time(double time, double* jerk) const noexcept {
   if (time <= 0.0) {
-    if (jerk) *jerk = j[0];
+    if (jerk) *jerk = brake_t[0] > 0.0 ? brake_j[0] : brake_t[1] > 0.0 ? brake_j[1] : j[0];
     return start;
+  }
+  // Inside the brake pre-trajectory.
+  State s = start;
+  for (std::size_t k = 0; k < kBrakePhases; ++k) {
+    if (time < brake_t[k]) {
+      if (jerk) *jerk = brake_j[k];
+      return advance(s, time, brake_j[k]);
+    }
+    s = advance(s, brake_t[k], brake_j[k]);
+    time -= brake_t[k];
   }
   double begin = 0.0;
   for (std::size_t k = 0; k < kPhases; ++k) {
     const double end = begin + t[k];
-    if (time < end || (k + 1 == kPhases && time <= duration)) {
-      const double h = std::min(time - begin, t[k]);
-      const State& s = boundary[k];
+    if (time < end || (k + 1 == kPhases && time <= duration - brake_duration())) {
       if (jerk) *jerk = j[k];
-      return {s.p + h * (s.v + h * (s.a / 2 + h * j[k] / 6)), s.v + h * (s.a + h * j[k] / 2),
-              s.a + h * j[k]};
+      return advance(boundary[k], std::min(time - begin, t[k]), j[k]);
     }
     begin = end;
   }
   // Past the end the axis continues with its final acceleration (zero jerk).
   const State& f = boundary[kPhases];
-  const double dt = time - duration;
+  const double dt = time - (duration - brake_duration());
   if (jerk) *jerk = 0.0;
   return {f.p + dt * (f.v + dt * f.a / 2), f.v + dt * f.a, f.a};
 }

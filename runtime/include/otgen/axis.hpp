@@ -29,8 +29,9 @@ struct CaseOrder {
 
 struct AxisProblem {
   State start;
-  State target;
+  State target;   // with Interface::Velocity, target.p is ignored
   Limits limits;
+  Interface interface = Interface::Position;
 };
 
 struct AxisSolution {

@@ -17,7 +17,6 @@
 namespace otgen {
 
 enum class Synchronization { Time, Phase, None };
-enum class Interface { Position, Velocity };
 
 template <std::size_t DOFs>
 struct InputParameter {

@@ -66,17 +66,29 @@ const char* direction_name(Direction d) noexcept;
 
 constexpr std::size_t kPhases = 7;
 
-// One axis' constant-jerk profile from its start state: phase k lasts t[k] with jerk j[k].
+// What the target fixes: the full state (position interface) or only velocity and
+// acceleration (velocity interface, position free).
+enum class Interface : std::uint8_t { Position = 0, Velocity = 1 };
+
+constexpr std::size_t kBrakePhases = 2;
+
+// One axis' constant-jerk profile from its start state. A start outside the limits is first
+// brought back inside by the brake pre-trajectory (brake_t[i] with jerk brake_j[i], zero
+// durations when not needed); then phase k lasts t[k] with jerk j[k].
 struct Profile {
+  std::array<double, kBrakePhases> brake_t{};
+  std::array<double, kBrakePhases> brake_j{};
   std::array<double, kPhases> t{};
   std::array<double, kPhases> j{};
-  State start{};
-  double duration = 0.0;
+  State start{};      // the axis' start state (before the brake)
+  double duration = 0.0;  // brake and phases
+  double brake_duration() const noexcept { return brake_t[0] + brake_t[1]; }
   ControlSigns signs = ControlSigns::UDDU;
   ReachedLimits limits = ReachedLimits::NONE;
   Direction direction = Direction::Up;
   std::uint8_t slot = 0;  // (case, direction) slot that produced it (see CaseOrder)
-  // State at the start of each phase and at the end (boundary[7]). Ramps that end on a
+  // State at the start of each phase (boundary[0]: after the brake) and at the end
+  // (boundary[7]). Ramps that end on a
   // plateau level (zero, a limit, the target acceleration) end on it exactly, so a long
   // plateau does not drift by rounding; sampling starts from these states.
   std::array<State, kPhases + 1> boundary{};
