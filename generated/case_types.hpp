@@ -21,6 +21,16 @@ struct CasePolynomial {
 
 using Durations = std::array<double, 7>;
 
+// A case of a family's table: its solver, control signs, reached limits, polynomial degree
+// (0: explicit durations) and the jerk of each phase in units of jMax (UP direction).
+struct CaseInfo {
+  const char* solver;
+  const char* signs;
+  const char* limits;
+  int degree;
+  std::array<int, 7> jerk_signs;
+};
+
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace otgen::generated

@@ -5,7 +5,7 @@
 namespace otgen::derive {
 
 std::string CaseDerivation::solver_name() const {
-  std::string name = "position_step" + std::to_string(step) + "_" + signs + "_" + limits;
+  std::string name = family + "_" + (signs.empty() ? "" : signs + "_") + limits;
   for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   return name;
 }

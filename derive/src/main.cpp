@@ -10,7 +10,7 @@ int main() {
   const Symbols s;
   int failures = 0;
   try {
-    for (const CaseDerivation& c : derive_position_step1(s)) {
+    for (const CaseDerivation& c : derive_all(s)) {
       const std::string problem = self_check(c, s);
       std::cout << c.solver_name() << ": degree " << c.degree() << ", candidates " << c.candidates()
                 << (problem.empty() ? ", self-check ok" : ", SELF-CHECK FAILED: ") << problem

@@ -43,37 +43,91 @@ std::array<ex, 7> true_durations(const CaseDerivation& c, const ex& a0) {
   return t;
 }
 
+// A known profile of the case's shape and the inputs it solves exactly.
+struct Instance {
+  std::array<ex, 7> t;
+  lst inputs;
+  ex A1, A5, S;  // the true values of the levels the definitions stand for
+};
+
+Instance step1_instance(const CaseDerivation& c, const Symbols& s) {
+  Instance in;
+  const ex a0 = numeric(1, 4), v0 = numeric(-1, 3);
+  in.t = true_durations(c, a0);
+  if (c.family == "velocity_step1") {
+    for (std::size_t k = 3; k < 7; ++k) in.t[k] = 0;  // one ramp up, a plateau, one down
+  }
+  const auto states = integrate_profile({0, v0, a0}, in.t, c.jerk_signs);
+  const bool vel = c.family == "position_step1" && has_limit(c.limits, "VEL");
+  in.A1 = states[0].a;
+  in.A5 = vel ? states[4].a : states[2].a;
+  const ex V3 = states[2].v;
+
+  // Reached limits take the profile's levels; the others sit well away.
+  const numeric n1 = GiNaC::ex_to<numeric>(in.A1), n5 = GiNaC::ex_to<numeric>(in.A5);
+  ex aMax = ex(n1 > n5 ? n1 : n5) + 1;
+  ex aMin = ex(n1 < n5 ? n1 : n5) - 1;
+  if (has_limit(c.limits, "ACC0")) aMax = in.A1;
+  if (has_limit(c.limits, "ACC1")) {
+    const int ramp = vel ? c.jerk_signs[4] : c.jerk_signs[2];
+    (ramp > 0 ? aMax : aMin) = in.A5;
+  }
+  const ex vMax = vel ? V3 : V3 + 5;
+  in.inputs = lst{s.dp == states[6].p,   s.v0 == v0,          s.a0 == a0,
+                  s.vf == states[6].v,   s.af == states[6].a, s.vMax == vMax,
+                  s.vMin == numeric(-7), s.aMax == aMax,      s.aMin == aMin};
+  return in;
+}
+
+// Brakes: a ramp with jerk -1 (and a hold) whose end sets the limit its condition names.
+Instance brake_instance(const CaseDerivation& c, const Symbols& s) {
+  Instance in;
+  const std::string& n = c.limits;
+  const bool to_amax = n.rfind("ACC_TO_AMAX", 0) == 0, to_amin = n.find("TO_AMIN") != n.npos;
+  const ex a0 = to_amax ? ex(2) : ex(numeric(1, 2)), v0 = numeric(1, 3);
+  in.t = {to_amax   ? ex(numeric(1, 2))
+          : to_amin ? ex(2)
+                    : ex(numeric(3, 2)),
+          n.find("HOLD") != n.npos ? ex(numeric(1, 3)) : ex(0),
+          0,
+          0,
+          0,
+          0,
+          0};
+  const auto states = integrate_profile({0, v0, a0}, in.t, c.jerk_signs);
+  const ex v1 = states[0].v, a1 = states[0].a, v2 = states[1].v;
+  ex vMax = 100, vMin = -100, aMax = 100, aMin = -100;
+  if (to_amax) aMax = a1;
+  if (to_amin) aMin = a1;
+  const auto ends_with = [&](const std::string& tail) {
+    return n.size() >= tail.size() && n.compare(n.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  if (n == "VEL_TO_VMAX") vMax = v1;
+  if (n == "VEL_TO_VMIN_ENVELOPE") vMin = v1 - GiNaC::pow(a1, 2) / 2;
+  if (ends_with("HOLD_TO_VMIN")) vMin = v2;
+  if (ends_with("HOLD_TO_VMAX")) vMax = v2;
+  if (ends_with("HOLD_TO_VMAX_ENVELOPE")) vMax = v2 + GiNaC::pow(a1, 2) / 2;
+  if (ends_with("HOLD_TO_VMIN_ENVELOPE")) vMin = v2 - GiNaC::pow(a1, 2) / 2;
+  in.S = in.t[0] - a0;
+  in.inputs = lst{s.dp == 0,      s.v0 == v0,     s.a0 == a0,     s.vf == 0,     s.af == 0,
+                  s.vMax == vMax, s.vMin == vMin, s.aMax == aMax, s.aMin == aMin};
+  return in;
+}
+
 }  // namespace
 
 std::string self_check(const CaseDerivation& c, const Symbols& s) {
   std::ostringstream err;
-  const ex a0 = numeric(1, 4), v0 = numeric(-1, 3);
-  const auto t = true_durations(c, a0);
-  const auto states = integrate_profile({0, v0, a0}, t, c.jerk_signs);
-  const bool vel = has_limit(c.limits, "VEL");
-  const ex A1 = states[0].a;
-  const ex A5 = vel ? states[4].a : states[2].a;
-  const ex V3 = states[2].v;
-
-  // Reached limits take the profile's levels; the others sit well away.
-  const numeric n1 = GiNaC::ex_to<numeric>(A1), n5 = GiNaC::ex_to<numeric>(A5);
-  ex aMax = ex(n1 > n5 ? n1 : n5) + 1;
-  ex aMin = ex(n1 < n5 ? n1 : n5) - 1;
-  if (has_limit(c.limits, "ACC0")) aMax = A1;
-  if (has_limit(c.limits, "ACC1")) {
-    const int ramp = vel ? c.jerk_signs[4] : c.jerk_signs[2];
-    (ramp > 0 ? aMax : aMin) = A5;
-  }
-  const ex vMax = vel ? V3 : V3 + 5;
-  const lst inputs{s.dp == states[6].p,   s.v0 == v0,          s.a0 == a0,
-                   s.vf == states[6].v,   s.af == states[6].a, s.vMax == vMax,
-                   s.vMin == numeric(-7), s.aMax == aMax,      s.aMin == aMin};
-
+  const Instance instance =
+      c.family == "position_brake" ? brake_instance(c, s) : step1_instance(c, s);
+  const auto& t = instance.t;
+  const lst& inputs = instance.inputs;
+  const ex A1 = instance.A1, A5 = instance.A5;
   lst known = inputs;
   for (const Definition& d : c.definitions) {
     const ex arg = d.value.subs(known);
     const ex value = d.is_sqrt ? ex(d.sign * GiNaC::sqrt(arg)).eval() : arg;
-    const ex expected = d.name == s.A1 ? A1 : A5;
+    const ex expected = d.name == s.A1 ? A1 : d.name == s.S ? instance.S : A5;
     if (!GiNaC::normal(value - expected).is_zero()) {
       err << "definition " << d.name << " = " << value << ", expected " << expected << "; ";
     }

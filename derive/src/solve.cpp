@@ -76,8 +76,8 @@ void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u) {
     const ex slope = e.coeff(u, 1);
     if (!GiNaC::is_a<GiNaC::numeric>(slope)) continue;
     const ex bound = GiNaC::normal(-e.coeff(u, 0) / slope);
-    auto& list = GiNaC::ex_to<GiNaC::numeric>(slope).is_positive() ? c.lower_bounds
-                                                                  : c.upper_bounds;
+    auto& list =
+        GiNaC::ex_to<GiNaC::numeric>(slope).is_positive() ? c.lower_bounds : c.upper_bounds;
     if (!known(list, bound)) list.push_back(bound);
   }
 }

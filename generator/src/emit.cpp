@@ -1,5 +1,6 @@
 #include "generator/emit.hpp"
 
+#include <cctype>
 #include <sstream>
 
 #include "generator/cpp_printer.hpp"
@@ -39,6 +40,12 @@ void lower_inputs(Lowered& l, const derive::Symbols& s) {
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     l.variables.push_back({inputs[i], l.program.input(std::string("in.") + kNames[i])});
   }
+}
+
+std::string describe_family(const derive::CaseDerivation& c) {
+  if (c.family == "velocity_step1") return "Velocity interface, step 1 (time-optimal)";
+  if (c.family == "position_brake") return "Brake pre-trajectory of the position interface";
+  return "Position interface, step " + std::to_string(c.step) + " (time-optimal)";
 }
 
 }  // namespace
@@ -117,8 +124,8 @@ EmittedSolver emit_solver(const derive::CaseDerivation& c, const derive::Symbols
   counts.total += counts.durations;
 
   std::ostringstream os;
-  os << kBanner << "// Case " << c.title() << " of the position interface, step " << c.step
-     << " (time-optimal), normalized to jMax = 1, p0 = 0.\n";
+  os << kBanner << "// " << describe_family(c) << ": " << c.title()
+     << ". Normalized: jMax = 1, p0 = 0, direction UP.\n";
   if (c.has_polynomial()) {
     os << "// Unknown u = " << c.unknown << ": polynomial of degree " << c.degree() << ", "
        << c.candidates() << " candidate roots.\n";
@@ -170,6 +177,16 @@ struct CasePolynomial {
 
 using Durations = std::array<double, 7>;
 
+// A case of a family's table: its solver, control signs, reached limits, polynomial degree
+// (0: explicit durations) and the jerk of each phase in units of jMax (UP direction).
+struct CaseInfo {
+  const char* solver;
+  const char* signs;
+  const char* limits;
+  int degree;
+  std::array<int, 7> jerk_signs;
+};
+
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 }  // namespace otgen::generated
@@ -203,37 +220,51 @@ std::string op_counts_json(const std::vector<SolverCounts>& all) {
   return os.str();
 }
 
-std::string case_table(const std::vector<derive::CaseDerivation>& cases) {
+// The family's cases in the runtime's case-index order, with dispatch by index.
+std::string case_table(const std::string& family,
+                       const std::vector<const derive::CaseDerivation*>& cases) {
+  std::string upper;  // position_step1 -> PositionStep1
+  bool capital = true;
+  for (char ch : family) {
+    if (ch == '_') {
+      capital = true;
+      continue;
+    }
+    upper += capital ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
+    capital = false;
+  }
   std::ostringstream os;
-  os << kBanner << "// The Step-1 position cases in the runtime's case-index order, and dispatch.\n"
+  os << kBanner << "// The " << family
+     << " cases in the runtime's case-index order, and dispatch.\n"
      << "#pragma once\n\n#include <array>\n\n#include \"generated/case_types.hpp\"\n";
-  for (const auto& c : cases) os << "#include \"generated/" << c.solver_name() << ".hpp\"\n";
+  for (const auto* c : cases) os << "#include \"generated/" << c->solver_name() << ".hpp\"\n";
   os << "\nnamespace otgen::generated {\n\n"
-     << "struct CaseInfo {\n  const char* solver;\n  const char* signs;\n  const char* limits;\n"
-     << "  int degree;  // 0: explicit durations\n  std::array<int, 7> jerk_signs;\n};\n\n"
-     << "inline constexpr int kPositionStep1CaseCount = " << cases.size() << ";\n\n"
-     << "inline constexpr std::array<CaseInfo, " << cases.size() << "> kPositionStep1Cases = {{\n";
-  for (const auto& c : cases) {
-    os << "    {\"" << c.solver_name() << "\", \"" << c.signs << "\", \"" << c.limits << "\", "
-       << c.degree() << ", {";
-    for (std::size_t k = 0; k < 7; ++k) os << (k ? ", " : "") << c.jerk_signs[k];
+     << "inline constexpr int k" << upper << "CaseCount = " << cases.size() << ";\n\n"
+     << "inline constexpr std::array<CaseInfo, " << cases.size() << "> k" << upper
+     << "Cases = {{\n";
+  for (const auto* c : cases) {
+    os << "    {\"" << c->solver_name() << "\", \"" << c->signs << "\", \"" << c->limits << "\", "
+       << c->degree() << ", {";
+    for (std::size_t k = 0; k < 7; ++k) os << (k ? ", " : "") << c->jerk_signs[k];
     os << "}},\n";
   }
   os << "}};\n\n"
      << "// Fills the case's polynomial and returns its degree; 0 for explicit cases.\n"
-     << "inline int position_step1_polynomial(int index, const CaseInput& in, "
-        "CasePolynomial& poly) noexcept {\n  switch (index) {\n";
+     << "inline int " << family << "_polynomial([[maybe_unused]] int index, "
+     << "[[maybe_unused]] const CaseInput& in, [[maybe_unused]] CasePolynomial& poly) noexcept {\n"
+     << "  switch (index) {\n";
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    if (!cases[i].has_polynomial()) continue;
-    os << "    case " << i << ":\n      " << cases[i].solver_name()
+    if (!cases[i]->has_polynomial()) continue;
+    os << "    case " << i << ":\n      " << cases[i]->solver_name()
        << "_polynomial(in, poly);\n      return poly.degree;\n";
   }
   os << "    default:\n      return 0;\n  }\n}\n\n"
      << "// Durations for the root u (ignored by explicit cases); false where singular.\n"
-     << "inline bool position_step1_durations(int index, const CaseInput& in, double u, "
+     << "inline bool " << family
+     << "_durations(int index, const CaseInput& in, double u, "
         "Durations& t) noexcept {\n  switch (index) {\n";
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    os << "    case " << i << ":\n      return " << cases[i].solver_name()
+    os << "    case " << i << ":\n      return " << cases[i]->solver_name()
        << "_durations(in, u, t);\n";
   }
   os << "    default:\n      return false;\n  }\n}\n\n}  // namespace otgen::generated\n";
@@ -252,7 +283,15 @@ std::map<std::string, std::string> emit_all(const std::vector<derive::CaseDeriva
     counts.push_back(e.counts);
   }
   files["case_types.hpp"] = case_types();
-  files["position_step1.hpp"] = case_table(cases);
+  std::map<std::string, std::vector<const derive::CaseDerivation*>> families;
+  std::vector<std::string> order;
+  for (const auto& c : cases) {
+    if (families[c.family].empty()) order.push_back(c.family);
+    families[c.family].push_back(&c);
+  }
+  for (const std::string& family : order) {
+    files[family + ".hpp"] = case_table(family, families[family]);
+  }
   files["op_counts.json"] = op_counts_json(counts);
   return files;
 }

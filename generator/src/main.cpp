@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   const fs::path staging = fs::path(argv[1]) / "generated.partial";
   try {
     const otgen::derive::Symbols s;
-    const auto cases = otgen::derive::derive_position_step1(s);
+    const auto cases = otgen::derive::derive_all(s);
     for (const auto& c : cases) {
       const std::string problem = otgen::derive::self_check(c, s);
       if (!problem.empty()) {

@@ -22,8 +22,9 @@ struct Definition {
 };
 
 struct CaseDerivation {
-  std::string signs;   // "UDDU" or "UDUD"
-  std::string limits;  // "ACC0_ACC1_VEL" ... "NONE"
+  std::string family = "position_step1";  // also "velocity_step1", "position_brake"
+  std::string signs;   // "UDDU", "UDUD"; "UD" for the velocity interface; "" for brakes
+  std::string limits;  // "ACC0_ACC1_VEL" ... "NONE"; for brakes what the brake reaches
   int step = 1;
   std::array<int, 7> jerk_signs{};  // jerk of each phase in units of jMax (UP direction)
 
@@ -45,11 +46,23 @@ struct CaseDerivation {
   int degree() const { return has_polynomial() ? static_cast<int>(coefficients.size()) - 1 : 0; }
   int candidates() const { return has_polynomial() ? degree() : 1; }
   std::string solver_name() const;  // e.g. position_step1_uddu_acc0_vel
-  std::string title() const { return signs + " " + limits; }
+  std::string title() const { return (signs.empty() ? "brake" : signs) + " " + limits; }
 };
 
 // All Step-1 (time-optimal) cases of the position interface: both control-sign patterns
 // times the eight reached-limit cases, in the runtime's case-index order.
 std::vector<CaseDerivation> derive_position_step1(const Symbols& s);
+
+// Step-1 cases of the velocity interface (target v and a only): one ramp up, an optional
+// plateau, one ramp down (UD; the runtime mirrors it for DU).
+std::vector<CaseDerivation> derive_velocity_step1(const Symbols& s);
+
+// The brake pre-trajectory's pieces for a start outside the limits (UP form: the state is
+// too fast or accelerating too much; the runtime mirrors the other side). Each is a ramp
+// with jerk -jMax (t1) and possibly a hold (t2).
+std::vector<CaseDerivation> derive_position_brake(const Symbols& s);
+
+// Every family, in the order generated/ lists them.
+std::vector<CaseDerivation> derive_all(const Symbols& s);
 
 }  // namespace otgen::derive

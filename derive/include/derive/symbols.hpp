@@ -20,6 +20,8 @@ struct Symbols {
   GiNaC::realsymbol u{"u"};
   // Plateau levels: acceleration after phase 1 and after phase 5 (or 3), velocity after 3.
   GiNaC::realsymbol A1{"A1"}, A5{"A5"}, V3{"V3"};
+  // Brake: time past the acceleration's zero crossing (ramps that end beyond the peak).
+  GiNaC::realsymbol S{"S"};
   // Phase durations while they are still unknowns of the equations.
   GiNaC::realsymbol t1{"t1"}, t2{"t2"}, t3{"t3"}, t4{"t4"}, t5{"t5"}, t6{"t6"}, t7{"t7"};
 
