@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "brake.hpp"
 #include "candidate.hpp"
 #include "generated/position_step1.hpp"
+#include "generated/velocity_step1.hpp"
+#include "input_check.hpp"
 #include "normalization.hpp"
 #include "otgen/roots.hpp"
 #include "quartic.hpp"
@@ -17,36 +20,14 @@ namespace otgen {
 
 namespace {
 
-bool finite(double x) noexcept { return std::isfinite(x); }
-
-// Lowest velocity the axis passes through while ramping its acceleration to `a` with
-// maximum jerk, arriving at velocity `v` (and the highest, for a < 0).
-bool arrival_crosses_velocity_limit(double v, double a, const Limits& l) noexcept {
-  const double slack = tolerance::kInputOnLimit * std::max(l.vmax, -l.vmin);
-  const double swing = a * a / (2 * l.jmax);
-  if (a > 0.0) return v - swing < l.vmin - slack;
-  if (a < 0.0) return v + swing > l.vmax + slack;
-  return false;
-}
-
-// The start state must let maximum jerk keep the velocity inside (no degenerated start).
-bool departure_crosses_velocity_limit(double v, double a, const Limits& l) noexcept {
-  const double slack = tolerance::kInputOnLimit * std::max(l.vmax, -l.vmin);
-  const double swing = a * a / (2 * l.jmax);
-  if (a > 0.0) return v + swing > l.vmax + slack;
-  if (a < 0.0) return v - swing < l.vmin - slack;
-  return false;
-}
-
-bool outside(double x, double lo, double hi) noexcept {
-  const double slack = tolerance::kInputOnLimit * std::max(hi, -lo);
-  return x > hi + slack || x < lo - slack;
-}
+// Slots of the velocity interface: its two cases in both directions (all evaluated).
+constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
 struct Search {
   const AxisProblem& problem;
   const detail::Scale& scale;
   AxisSolution& solution;
+  std::size_t cases_per_direction = kStep1Cases;
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
@@ -65,9 +46,11 @@ struct Search {
       target = &solution.valid[solution.valid_count++];
     }
     Profile& p = *target;
-    const std::size_t case_index = slot % kStep1Cases;
-    const Direction direction = slot < kStep1Cases ? Direction::Up : Direction::Down;
-    const auto& info = generated::kPositionStep1Cases[case_index];
+    const std::size_t case_index = slot % cases_per_direction;
+    const Direction direction = slot < cases_per_direction ? Direction::Up : Direction::Down;
+    const auto& info = problem.interface == Interface::Position
+                           ? generated::kPositionStep1Cases[case_index]
+                           : generated::kVelocityStep1Cases[case_index];
     const double sign = direction == Direction::Up ? 1.0 : -1.0;
     const double jerk = sign * problem.limits.jmax;
     for (std::size_t k = 0; k < kPhases; ++k) {
@@ -84,7 +67,9 @@ struct Search {
     p.start = problem.start;
     p.duration = duration;
     p.signs = ControlSigns::UDDU;
-    p.limits = static_cast<ReachedLimits>(case_index);
+    p.limits = problem.interface == Interface::Position ? static_cast<ReachedLimits>(case_index)
+               : case_index == 0                        ? ReachedLimits::ACC0
+                                                        : ReachedLimits::NONE;
     p.direction = direction;
     p.slot = slot;
   }
@@ -109,6 +94,19 @@ struct Search {
       if (detail::validate_candidate(in, jerk, t, candidate)) return true;
     }
     return false;
+  }
+
+  // The velocity interface: explicit cases only.
+  void evaluate_velocity(std::uint8_t slot, const generated::CaseInput& in) noexcept {
+    const int case_index = static_cast<int>(slot % kVelocityCases);
+    ++solution.cases_evaluated;
+    generated::Durations t;
+    detail::Candidate candidate;
+    if (generated::velocity_step1_durations(case_index, in, 0.0, t) &&
+        detail::validate_candidate(in, generated::kVelocityStep1Cases[case_index].jerk_signs, t,
+                                   candidate, Interface::Velocity)) {
+      add(candidate, slot);
+    }
   }
 
   void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
@@ -148,60 +146,28 @@ struct Search {
 
 }  // namespace
 
-Result validate_axis_problem(const AxisProblem& p, const char** message) noexcept {
-  const char* unused = nullptr;
-  const char*& msg = message ? *message : unused;
-  const Limits& l = p.limits;
-  for (double x : {p.start.p, p.start.v, p.start.a, p.target.p, p.target.v, p.target.a, l.vmax,
-                   l.vmin, l.amax, l.amin, l.jmax}) {
-    if (!finite(x)) {
-      msg = "a state or limit is NaN or infinite";
-      return Result::ErrorNonFiniteInput;
-    }
-  }
-  if (!(l.vmax > 0.0) || !(l.vmin < 0.0)) {
-    msg = "velocity limits need vmin < 0 < vmax";
-    return Result::ErrorVelocityLimit;
-  }
-  if (!(l.amax > 0.0) || !(l.amin < 0.0)) {
-    msg = "acceleration limits need amin < 0 < amax";
-    return Result::ErrorAccelerationLimit;
-  }
-  if (!(l.jmax > 0.0)) {
-    msg = "the jerk limit needs jmax > 0";
-    return Result::ErrorJerkLimit;
-  }
-  if (outside(p.target.v, l.vmin, l.vmax) || outside(p.target.a, l.amin, l.amax) ||
-      arrival_crosses_velocity_limit(p.target.v, p.target.a, l)) {
-    msg = "the target state cannot be reached without crossing a velocity limit";
-    return Result::ErrorUnreachableTarget;
-  }
-  if (outside(p.start.v, l.vmin, l.vmax) || outside(p.start.a, l.amin, l.amax) ||
-      departure_crosses_velocity_limit(p.start.v, p.start.a, l)) {
-    msg = "the start state is outside the limits (degenerated start: not supported yet)";
-    return Result::ErrorStartOutsideLimits;
-  }
-  msg = "ok";
-  return Result::Working;
-}
+namespace {
 
-Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
-  const Result valid = validate_axis_problem(problem, nullptr);
-  if (is_error(valid)) return valid;
+// Step 1 from a start inside the limits.
+Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
   const generated::CaseInput inputs[2] = {
       detail::normalized_input(problem, scale, Direction::Up),
       detail::normalized_input(problem, scale, Direction::Down)};
-  // With the target at rest the valid profile is unique: the first one ends the search.
-  const bool unique = problem.target.v == 0.0 && problem.target.a == 0.0;
-
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};
   static const CaseOrder kCold;
-  const CaseOrder& used = order ? *order : kCold;
-  if (unique) {
-    // The one valid profile most likely moves toward the target: that direction first.
+
+  if (problem.interface == Interface::Velocity) {
+    search.cases_per_direction = kVelocityCases;
+    for (std::uint8_t slot = 0; slot < 2 * kVelocityCases; ++slot) {
+      search.evaluate_velocity(slot, inputs[slot < kVelocityCases ? 0 : 1]);
+    }
+  } else if (problem.target.v == 0.0 && problem.target.a == 0.0) {
+    // With the target at rest the valid profile is unique: the first one ends the search,
+    // tried in the previous cycle's order, the direction toward the target first.
+    const CaseOrder& used = order ? *order : kCold;
     const bool up_first = problem.target.p >= problem.start.p;
     for (int pass = 0; pass < 2 && solution.valid_count == 0; ++pass) {
       for (std::uint8_t slot : used.order) {
@@ -219,8 +185,37 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
   std::sort(solution.valid.begin(), solution.valid.begin() + solution.valid_count,
             [](const Profile& a, const Profile& b) { return a.duration < b.duration; });
   solution.optimal = solution.valid[0];
-  if (order) order->move_to_front(solution.optimal.slot);
+  if (order && problem.interface == Interface::Position)
+    order->move_to_front(solution.optimal.slot);
   return Result::Working;
+}
+
+void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) noexcept {
+  p.brake_t = brake.t;
+  p.brake_j = brake.j;
+  p.start = start;
+  p.duration += brake.t[0] + brake.t[1];
+}
+
+}  // namespace
+
+Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
+  const Result valid = validate_axis_problem(problem, nullptr);
+  if (is_error(valid)) return valid;
+  if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order);
+
+  // A start outside the limits: brake back inside, then the time-optimal profile.
+  detail::Brake brake;
+  detail::compute_brake(problem, brake);
+  AxisProblem rest = problem;
+  rest.start = brake.end;
+  const Result r = solve_inside(rest, solution, order);
+  if (is_error(r)) return r;
+  for (std::size_t i = 0; i < solution.valid_count; ++i) {
+    prepend_brake(brake, problem.start, solution.valid[i]);
+  }
+  prepend_brake(brake, problem.start, solution.optimal);
+  return r;
 }
 
 }  // namespace otgen

@@ -24,7 +24,9 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 }  // namespace
 
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                        const generated::Durations& durations, Candidate& out) noexcept {
+                        const generated::Durations& durations, Candidate& out,
+                        Interface interface) noexcept {
+  const bool position = interface == Interface::Position;
   out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
   double total = 0.0;
   for (double tk : durations) {
@@ -37,8 +39,13 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     out.t[k] = std::max(durations[k], 0.0);
   }
 
-  const double v_hi = in.vMax * (1 + tolerance::kLimit), v_lo = in.vMin * (1 + tolerance::kLimit);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double v_hi = position ? in.vMax * (1 + tolerance::kLimit) : inf;
+  const double v_lo = position ? in.vMin * (1 + tolerance::kLimit) : -inf;
   const double a_hi = in.aMax * (1 + tolerance::kLimit), a_lo = in.aMin * (1 + tolerance::kLimit);
+  // After a brake the velocity may still be beyond a limit (an excess the start made
+  // unavoidable): it is allowed until the velocity is back inside, but must not grow.
+  double v_up = std::max(v_hi, in.v0), v_down = std::min(v_lo, in.v0);
   State s{0.0, in.v0, in.a0};
   // Natural scales of the rounding errors: the distance travelled, the velocity and
   // acceleration swings integrated over the profile.
@@ -54,20 +61,22 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     // Interior extremum of v where the acceleration crosses zero inside the phase.
     if (j != 0.0 && s.a * (s.a + j * h) < 0.0) {
       const double v_ext = s.v - s.a * s.a / (2 * j);
-      if (v_ext > v_hi || v_ext < v_lo) return false;
+      if (v_ext > v_up || v_ext < v_down) return false;
     }
     s.p += h * (s.v + h * (s.a / 2 + h * j / 6));
     s.v += h * (s.a + h * j / 2);
     s.a = j != 0.0 ? snap_to_level(s.a + j * h, a_start, h, in) : s.a;
     out.duration += h;
-    if (s.v > v_hi || s.v < v_lo || s.a > a_hi || s.a < a_lo) return false;
+    if (s.v > v_up || s.v < v_down || s.a > a_hi || s.a < a_lo) return false;
+    v_up = std::max(v_hi, s.v);  // a remaining excess may only shrink from here on
+    v_down = std::min(v_lo, s.v);
     path += h * std::max(std::abs(v_start), std::abs(s.v));
     v_swing += h * std::max(std::abs(a_start), std::abs(s.a));
     a_swing += h * std::abs(j);
   }
   out.boundary[7] = s;
   out.position_error = s.p - in.dp;
-  return std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path &&
+  return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path) &&
          std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing &&
          std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing;
 }

@@ -19,7 +19,9 @@ struct Candidate {
 
 // Clamps rounding-level negative durations to zero. Returns false when the candidate is
 // not a valid profile; on success fills `out`.
+// With the velocity interface the position is free and velocity limits do not apply.
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                        const generated::Durations& t, Candidate& out) noexcept;
+                        const generated::Durations& t, Candidate& out,
+                        Interface interface = Interface::Position) noexcept;
 
 }  // namespace otgen::detail

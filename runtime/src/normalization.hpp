@@ -19,6 +19,11 @@ struct Scale {
   double acceleration() const noexcept { return length / (time * time); }
 };
 
+// The position to cover; none with the velocity interface (position free).
+inline double displacement(const AxisProblem& p) noexcept {
+  return p.interface == Interface::Position ? p.target.p - p.start.p : 0.0;
+}
+
 // The time unit is the shortest of the limits' own times (ramping to the acceleration
 // limit, reaching the velocity limit) and the problem's time (its displacement and start
 // and target states): whatever the limits, the quantities that shape the profile are O(1).
@@ -37,7 +42,7 @@ inline Scale scale_of(const AxisProblem& p) noexcept {
 inline generated::CaseInput normalized_input(const AxisProblem& p, const Scale& s,
                                              Direction d) noexcept {
   const double pv = 1.0 / s.velocity(), pa = 1.0 / s.acceleration();
-  generated::CaseInput in{(p.target.p - p.start.p) / s.length,
+  generated::CaseInput in{displacement(p) / s.length,
                           p.start.v * pv,
                           p.start.a * pa,
                           p.target.v * pv,

@@ -1,0 +1,14 @@
+// Input validation of one axis (used by the solve, the CLI and the API), and the test
+// whether a start state lies outside the limits (then the brake brings it back first).
+#pragma once
+
+#include "otgen/axis.hpp"
+
+namespace otgen::detail {
+
+// True when the start state is outside the limits: beyond a velocity or acceleration limit,
+// or moving so that even maximum jerk cannot keep the velocity inside. With the velocity
+// interface only the acceleration limits count.
+bool start_outside_limits(const AxisProblem& p) noexcept;
+
+}  // namespace otgen::detail
