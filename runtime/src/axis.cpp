@@ -197,11 +197,27 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
   p.duration += brake.t[0] + brake.t[1];
 }
 
+// The start already is the target (exactly): the trajectory has zero duration.
+bool at_target(const AxisProblem& p) noexcept {
+  const bool position = p.interface == Interface::Velocity || p.start.p == p.target.p;
+  return position && p.start.v == p.target.v && p.start.a == p.target.a;
+}
+
 }  // namespace
 
 Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
+  if (at_target(problem)) {
+    Profile& p = solution.valid[0];
+    p = Profile{};
+    p.start = problem.start;
+    p.boundary.fill(problem.start);
+    solution.valid_count = 1;
+    solution.cases_evaluated = 0;
+    solution.optimal = p;
+    return Result::Working;
+  }
   if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order);
 
   // A start outside the limits: brake back inside, then the time-optimal profile.

@@ -36,7 +36,7 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
   const double negative_floor = -tolerance::kNegativeDuration * total;
   for (std::size_t k = 0; k < 7; ++k) {
     if (durations[k] < negative_floor) return false;
-    out.t[k] = std::max(durations[k], 0.0);
+    out.t[k] = std::max(0.0, durations[k]);  // never -0
   }
 
   const double inf = std::numeric_limits<double>::infinity();
