@@ -76,3 +76,20 @@ TEST(Api, ControlLoopReachesTheTarget) {
   EXPECT_NEAR(cycles * 0.001, first.duration(), 0.0011);
   EXPECT_NEAR(output.new_state[0].p, 2.0, 1e-9);
 }
+
+TEST(Api, InterfaceChosenPerAxis) {
+  Generator<2> generator(0.001);
+  InputParameter<2> input;
+  input.synchronization = Synchronization::None;
+  input.interface[1] = Interface::Velocity;
+  input.target = {State{5, 0, 0}, State{123.0, 1, 0}};  // the velocity axis ignores p
+  input.limits.fill(Limits{2, -2, 1, -1, 1});
+  Trajectory<2> trajectory;
+  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
+  EXPECT_NEAR(trajectory.independent_min_durations()[1], 2.0, 1e-12);  // up to a = 1 and back
+  std::array<State, 2> s;
+  trajectory.at_time(trajectory.duration(), s);
+  EXPECT_NEAR(s[0].p, 5.0, 1e-12);
+  EXPECT_NEAR(s[1].v, 1.0, 1e-12);
+  EXPECT_NEAR(s[1].a, 0.0, 1e-12);
+}

@@ -2,9 +2,9 @@
 // input parameters, a trajectory that can be sampled at any time, output parameters for
 // the control loop, and result codes (no exceptions). Nothing here allocates.
 //
-// This release fills in independent axes (Synchronization::None, or one active axis) and
-// the position interface; time and phase synchronization of several axes and the velocity
-// interface answer Result::ErrorUnsupported.
+// This release fills in independent axes (Synchronization::None, or one active axis), with
+// the position or the velocity interface chosen per axis; time and phase synchronization of
+// several axes answer Result::ErrorUnsupported.
 #pragma once
 
 #include <algorithm>
@@ -25,11 +25,13 @@ struct InputParameter {
   std::array<Limits, DOFs> limits{};
   std::array<bool, DOFs> enabled = filled(true);  // Kröger's selection vector
   Synchronization synchronization = Synchronization::Time;
-  Interface interface = Interface::Position;
+  std::array<Interface, DOFs> interface = filled_with(Interface::Position);  // per axis
 
  private:
-  static constexpr std::array<bool, DOFs> filled(bool value) {
-    std::array<bool, DOFs> a{};
+  static constexpr std::array<bool, DOFs> filled(bool value) { return filled_with(value); }
+  template <typename T>
+  static constexpr std::array<T, DOFs> filled_with(T value) {
+    std::array<T, DOFs> a{};
     a.fill(value);
     return a;
   }
@@ -73,7 +75,6 @@ class Generator {
   Result calculate(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
     std::size_t active = 0;
     for (bool e : input.enabled) active += e ? 1 : 0;
-    if (input.interface != Interface::Position) return Result::ErrorUnsupported;
     if (active > 1 && input.synchronization != Synchronization::None) {
       return Result::ErrorUnsupported;
     }
@@ -85,7 +86,8 @@ class Generator {
         trajectory.min_durations_[k] = 0.0;
         continue;
       }
-      const AxisProblem problem{input.current[k], input.target[k], input.limits[k]};
+      const AxisProblem problem{input.current[k], input.target[k], input.limits[k],
+                                input.interface[k]};
       const Result r = solve_axis(problem, solutions_[k], &orders_[k]);
       if (is_error(r)) return r;
       p = solutions_[k].optimal;
