@@ -13,9 +13,16 @@ TEST(SelfCheck, EveryStep1CasePasses) {
   for (const auto& c : cases) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 
+TEST(SelfCheck, EveryVelocityAndBrakeCasePasses) {
+  const Symbols s;
+  const auto all = derive_all(s);
+  ASSERT_EQ(all.size(), 16u + 2u + 7u);
+  for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
+}
+
 TEST(SelfCheck, DetectsAWrongDuration) {
   const Symbols s;
-  for (auto c : derive_position_step1(s)) {
+  for (auto c : derive_all(s)) {
     c.durations[0] += GiNaC::numeric(1, 7);
     EXPECT_NE(self_check(c, s), "") << c.solver_name();
   }
@@ -32,7 +39,7 @@ TEST(SelfCheck, DetectsAWrongPolynomial) {
 
 TEST(SelfCheck, DetectsAWrongSquareRootBranch) {
   const Symbols s;
-  for (auto c : derive_position_step1(s)) {
+  for (auto c : derive_all(s)) {
     if (c.definitions.empty()) continue;
     c.definitions[0].sign = -c.definitions[0].sign;
     EXPECT_NE(self_check(c, s), "") << c.solver_name();
