@@ -80,6 +80,7 @@ std::vector<otgen::AxisProblem> load_problems(const std::string& set) {
     if (it == header.end()) fail(path + ": no column " + kColumns[k]);
     column[k] = static_cast<std::size_t>(it - header.begin());
   }
+  const auto interface_column = std::find(header.begin(), header.end(), "interface");
   std::vector<otgen::AxisProblem> problems;
   std::size_t row = 1;
   while (std::getline(in, line)) {
@@ -95,6 +96,10 @@ std::vector<otgen::AxisProblem> load_problems(const std::string& set) {
     p.start = {x[0], x[1], x[2]};
     p.target = {x[3], x[4], x[5]};
     p.limits = {x[6], x[7], x[8], x[9], x[10]};
+    if (interface_column != header.end() &&
+        fields[static_cast<std::size_t>(interface_column - header.begin())] == "velocity") {
+      p.interface = otgen::Interface::Velocity;
+    }
     problems.push_back(p);
   }
   return problems;
@@ -264,7 +269,8 @@ void bm_replan(benchmark::State& state, const ReplanSet* set, Order order) {
 // ---- Registration --------------------------------------------------------------------------
 
 void register_all() {
-  static const char* const kSolveSets[] = {"pos1_inside", "pos1_zero", "edge1", "pos1_uniform"};
+  static const char* const kSolveSets[] = {"pos1_inside", "pos1_zero", "edge1", "pos1_uniform",
+                                           "vel1"};
   static const char* const kReplanSets[] = {"pos1_inside", "pos1_zero"};
   static std::vector<SolvableSet> sets;  // kept alive for the benchmarks' pointers
   sets.reserve(std::size(kSolveSets));
