@@ -64,6 +64,8 @@ struct Search {
       const State& n = c.boundary[k];
       p.boundary[k] = {problem.start.p + sp * n.p, n.v * sv, n.a * sa};
     }
+    p.brake_t = {};  // a brake, if any, is prepended by solve_axis
+    p.brake_j = {};
     p.start = problem.start;
     p.duration = duration;
     p.signs = ControlSigns::UDDU;

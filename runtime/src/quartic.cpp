@@ -63,13 +63,18 @@ bool x_close(double x, double y) noexcept {
 }  // namespace
 
 int quadratic_roots_in_interval(const double* k, double lo, double hi, double* roots) noexcept {
-  const double a = k[2];
-  if (!(std::abs(a) > 1e-8 * std::max(std::abs(k[1]), std::abs(k[0])))) {
+  // The stable form needs no degree test: a small leading coefficient only sends one root
+  // far out (and such roots are real solutions where the interval is unbounded).
+  const double a = k[2], b = k[1], c = k[0];
+  if (a == 0.0) return real_roots_in_interval(k, 2, lo, hi, roots);
+  const double disc = b * b - 4 * a * c;
+  if (std::abs(disc) <= kNearDouble * (b * b + 4 * std::abs(a * c))) {
     return real_roots_in_interval(k, 2, lo, hi, roots);
   }
-  double x[2];
-  int n = 0;
-  if (!quadratic(k[1] / a, k[0] / a, x, n)) return real_roots_in_interval(k, 2, lo, hi, roots);
+  if (disc < 0) return 0;
+  const double q = -0.5 * (b + (b >= 0 ? std::sqrt(disc) : -std::sqrt(disc)));
+  double x[2] = {q / a, q != 0.0 ? c / q : q / a};
+  const int n = q != 0.0 ? 2 : 1;
   if (n == 2 && x[1] < x[0]) std::swap(x[0], x[1]);
   int count = 0;
   for (int i = 0; i < n; ++i) {
