@@ -12,11 +12,9 @@ namespace {
 
 // A ramp is designed to end on a plateau level; where it does up to rounding, make it
 // exact, so that the following plateau does not integrate a 1e-17 residual for 1e10.
-double snap_to_level(double a, double a_start, double h, double clamped,
-                     const generated::CaseInput& in) noexcept {
+double snap_to_level(double a, double a_start, double h, const generated::CaseInput& in) noexcept {
   const double levels[] = {0.0, in.aMax, in.aMin, in.af};
-  const double tol =
-      tolerance::kSnapAcceleration * std::max({std::abs(a), std::abs(a_start), h}) + clamped;
+  const double tol = tolerance::kSnapAcceleration * std::max({std::abs(a), std::abs(a_start), h});
   for (double level : levels) {
     if (std::abs(a - level) <= tol) return level;
   }
@@ -36,14 +34,24 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     total += std::abs(tk);
   }
   const double negative_floor = -tolerance::kNegativeDuration * total;
-  double clamped = 0.0;
+  out.t = durations;
   for (std::size_t k = 0; k < 7; ++k) {
-    if (durations[k] < negative_floor) return false;
-    out.t[k] = std::max(0.0, durations[k]);  // never -0
-    // A ramp clamped by d moves every later acceleration by d: the snap allows for it.
-    if (durations[k] < 0.0 && jerk_signs[k] != 0) clamped -= durations[k];
+    if (out.t[k] < negative_floor) return false;
+    if (!(out.t[k] < 0.0)) {
+      out.t[k] = std::max(0.0, out.t[k]);  // never -0
+      continue;
+    }
+    // A ramp that rounding made slightly negative is dropped; the next ramp takes over
+    // the acceleration change it stood for, so the segments keep their plateau levels.
+    if (jerk_signs[k] != 0) {
+      for (std::size_t m = k + 1; m < 7; ++m) {
+        if (jerk_signs[m] == 0) continue;
+        out.t[m] += out.t[k] * jerk_signs[k] / jerk_signs[m];
+        break;
+      }
+    }
+    out.t[k] = 0.0;
   }
-
   const double inf = std::numeric_limits<double>::infinity();
   const double v_hi = position ? in.vMax * (1 + tolerance::kLimit) : inf;
   const double v_lo = position ? in.vMin * (1 + tolerance::kLimit) : -inf;
@@ -70,7 +78,7 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     }
     s.p += h * (s.v + h * (s.a / 2 + h * j / 6));
     s.v += h * (s.a + h * j / 2);
-    s.a = j != 0.0 ? snap_to_level(s.a + j * h, a_start, h, clamped, in) : s.a;
+    s.a = j != 0.0 ? snap_to_level(s.a + j * h, a_start, h, in) : s.a;
     out.duration += h;
     if (s.v > v_up || s.v < v_down || s.a > a_hi || s.a < a_lo) return false;
     v_up = std::max(v_hi, s.v);  // a remaining excess may only shrink from here on
