@@ -43,12 +43,16 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     }
     // A ramp that rounding made slightly negative is dropped; the next ramp takes over
     // the acceleration change it stood for, so the segments keep their plateau levels.
+    // (The last ramp hands it back to the one before.)
     if (jerk_signs[k] != 0) {
-      for (std::size_t m = k + 1; m < 7; ++m) {
-        if (jerk_signs[m] == 0) continue;
-        out.t[m] += out.t[k] * jerk_signs[k] / jerk_signs[m];
-        break;
+      std::size_t m = k + 1;
+      while (m < 7 && jerk_signs[m] == 0) ++m;
+      if (m == 7) {
+        m = k;
+        while (m > 0 && jerk_signs[--m] == 0) {
+        }
       }
+      if (m != k && jerk_signs[m] != 0) out.t[m] += out.t[k] * jerk_signs[k] / jerk_signs[m];
     }
     out.t[k] = 0.0;
   }
