@@ -15,9 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "accuracy.hpp"
+#include "beul_table.hpp"
 #include "cli_error.hpp"
 #include "json_reader.hpp"
+#include "op_count_report.hpp"
 #include "op_counts.hpp"
+#include "profile_check.hpp"
 
 #ifndef OTGEN_CLI_PATH
 #error "OTGEN_CLI_PATH must name the otgen executable"
@@ -90,12 +94,16 @@ class CliTest : public ::testing::Test {
   // Runs otgen inside the test directory (so messages name the relative file names).
   // `env` is prepended to the command, e.g. "PATH=/nonexistent".
   RunResult run(const std::vector<std::string>& args, const std::string& env = "") const {
-    std::string command =
-        "cd " + shell_quote(dir_.string()) + " && " + env + " " + shell_quote(OTGEN_CLI_PATH);
-    for (const std::string& arg : args) command += " " + shell_quote(arg);
+    // Appended piece by piece: "literal" + std::string trips GCC 12's -Wrestrict (a false
+    // positive, GCC bug 105329) once enough of this is inlined.
+    std::string command = "cd ";
+    command.append(shell_quote(dir_.string())).append(" && ").append(env).append(" ");
+    command.append(shell_quote(OTGEN_CLI_PATH));
+    for (const std::string& arg : args) command.append(" ").append(shell_quote(arg));
     const fs::path out = fs::temp_directory_path() / (dir_.filename().string() + ".out");
     const fs::path err = fs::temp_directory_path() / (dir_.filename().string() + ".err");
-    command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string());
+    command.append(" >").append(shell_quote(out.string()));
+    command.append(" 2>").append(shell_quote(err.string()));
     const int status = std::system(command.c_str());
     RunResult result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -262,7 +270,8 @@ TEST_F(CliTest, HeaderOnlyFileGivesHeaderOnlyResults) {
 TEST_F(CliTest, UnsupportedProblemsAreReportedAndTheRunContinues) {
   write("problems.csv", std::string(kHeader) +
                             "\n"
-                            "vel,time,velocity,0,0,0,0,0,1,0,1,-1,0.5,-0.5,1\n"
+                            "mv,time,velocity,0,0,0,0,0,1,0,1,-1,0.5,-0.5,1\n"
+                            "mv,time,velocity,1,0,0,0,0,-1,0,1,-1,0.5,-0.5,1\n"
                             "m,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
                             "m,time,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,1\n" +
                             kFig2Row + "\n");
@@ -273,12 +282,58 @@ TEST_F(CliTest, UnsupportedProblemsAreReportedAndTheRunContinues) {
   // A multi-axis problem adds the per-axis minimum durations.
   EXPECT_EQ(lines[0], "id,status,duration,calc_us,per_dof_min_durations");
   const auto rows = result_rows("results.csv");
-  EXPECT_EQ(rows[0][0], "vel");
+  // Time synchronization is not implemented yet, for either interface.
+  EXPECT_EQ(rows[0][0], "mv");
   EXPECT_EQ(rows[0][1], "unsupported");
   EXPECT_EQ(rows[0][2], "nan");
   EXPECT_EQ(rows[1][0], "m");
-  EXPECT_EQ(rows[1][1], "unsupported");  // time synchronization is not implemented yet
+  EXPECT_EQ(rows[1][1], "unsupported");
   EXPECT_EQ(rows[2][0], "fig2");
+}
+
+// A velocity-interface problem goes to the runtime (the CLI no longer answers it
+// `unsupported` itself). Needs the runtime's velocity interface: a ramp to a = 1 in 1 s and
+// back to 0 in 1 s gives v = 1, so T = 2 exactly.
+TEST_F(CliTest, VelocityInterfaceIsSolvedByTheRuntime) {
+  write("problems.csv", std::string(kHeader) +
+                            "\n"
+                            "vel,time,velocity,0,0,0,0,123,1,0,2,-2,1,-1,1\n"
+                            "velnone,none,velocity,0,0,0,0,0,1,0,2,-2,1,-1,1\n"
+                            "velnone,none,velocity,1,0,0,0,0,-1,0,2,-2,1,-1,1\n");
+  const RunResult r =
+      run({"batch", "problems.csv", "-o", "results.csv", "--segments", "segments.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0][0], "vel");
+  EXPECT_EQ(rows[0][1], "ok");
+  EXPECT_NEAR(std::stod(rows[0][2]), 2.0, 1e-12);
+  // Several axes without synchronization: each axis solved with the velocity interface.
+  EXPECT_EQ(rows[1][0], "velnone");
+  EXPECT_EQ(rows[1][1], "ok");
+  EXPECT_NEAR(std::stod(rows[1][2]), 2.0, 1e-12);
+  ASSERT_EQ(rows[1].size(), 5u);
+  EXPECT_EQ(split(rows[1][4], ';').size(), 2u);
+
+  // The target position (123) is ignored: the segments reach v = 1, a = 0 wherever.
+  std::vector<std::string> lines = lines_of(read_text(dir_ / "segments.csv"));
+  ASSERT_GE(lines.size(), 3u);
+  double v = 0, a = 0, sum = 0;
+  std::size_t seg = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> f = split(lines[i], ',');
+    ASSERT_EQ(f.size(), 5u);
+    if (f[0] != "vel") continue;
+    EXPECT_EQ(f[2], std::to_string(++seg));
+    const double t = std::stod(f[3]), j = std::stod(f[4]);
+    v += t * (a + t * j / 2);
+    a += t * j;
+    sum += t;
+  }
+  EXPECT_EQ(seg, 2u);
+  EXPECT_NEAR(sum, 2.0, 1e-12);
+  EXPECT_NEAR(v, 1.0, 1e-12);
+  EXPECT_NEAR(a, 0.0, 1e-12);
 }
 
 TEST_F(CliTest, CrlfFilesAreAccepted) {
@@ -391,6 +446,76 @@ TEST_F(CliTest, SyncNoneSolvesEveryAxisOnItsOwn) {
   EXPECT_EQ(segments.find(",-0\n"), std::string::npos) << segments;
 }
 
+// A degenerated start (v0 = 2 beyond vmax = 1): the segments file starts with the brake
+// pre-trajectory's segments, numbers all of them 1, 2, ..., and they sum to the duration
+// and reach the target from the start. Needs the runtime's brake.
+TEST_F(CliTest, SegmentsIncludeTheBrakeOfADegeneratedStart) {
+  write("problems.csv",
+        std::string(kHeader) + "\ndeg,time,position,0,0,2,0,5,0,0,1,-1,0.5,-0.5,1\n");
+  const RunResult r =
+      run({"batch", "problems.csv", "-o", "results.csv", "--segments", "segments.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_EQ(rows[0][1], "ok") << "the runtime's brake is needed";
+  const double duration = std::stod(rows[0][2]);
+
+  const std::vector<std::string> lines = lines_of(read_text(dir_ / "segments.csv"));
+  ASSERT_GE(lines.size(), 2u);
+  EXPECT_EQ(lines[0], "id,dof,seg,t,j");
+  // Integrated from the start state itself, so the brake segments must come first.
+  double p = 0, v = 2, a = 0, sum = 0;
+  double first_j = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> f = split(lines[i], ',');
+    ASSERT_EQ(f.size(), 5u);
+    EXPECT_EQ(f[0], "deg");
+    EXPECT_EQ(f[1], "0");
+    EXPECT_EQ(f[2], std::to_string(i)) << "seg is a running index";
+    const double t = std::stod(f[3]), j = std::stod(f[4]);
+    EXPECT_GT(t, 0.0);
+    if (i == 1) first_j = j;
+    p += t * (v + t * (a / 2 + t * j / 6));
+    v += t * (a + t * j / 2);
+    a += t * j;
+    sum += t;
+  }
+  EXPECT_LT(first_j, 0.0) << "the brake first decelerates";
+  EXPECT_NEAR(sum, duration, 1e-12 * std::max(1.0, duration));
+  EXPECT_NEAR(p, 5.0, 1e-8);
+  EXPECT_NEAR(v, 0.0, 1e-8);
+  EXPECT_NEAR(a, 0.0, 1e-8);
+}
+
+// batch reuses one AxisSolution, as a control loop would: a problem without a brake after
+// a degenerated one must not inherit its brake. Needs the runtime to reset the brake of a
+// reused solution's profiles.
+TEST_F(CliTest, NoBrakeIsCarriedOverToTheNextProblem) {
+  write("problems.csv", std::string(kHeader) +
+                            "\ndeg,time,position,0,0,2,0,5,0,0,1,-1,0.5,-0.5,1\n" + kFig2Row +
+                            "\n");
+  const RunResult r =
+      run({"batch", "problems.csv", "-o", "results.csv", "--segments", "segments.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][1], "ok");
+  EXPECT_NEAR(std::stod(rows[1][2]), 7.5, 1e-12);
+  const double expected_t[7] = {0.5, 1.5, 0.5, 2.5, 0.5, 1.5, 0.5};
+  std::size_t seg = 0;
+  double sum = 0;
+  for (const std::string& line : lines_of(read_text(dir_ / "segments.csv"))) {
+    const std::vector<std::string> f = split(line, ',');
+    if (f.size() != 5 || f[0] != "fig2") continue;
+    ASSERT_LT(seg, 7u) << "fig2 has 7 segments, no brake";
+    EXPECT_NEAR(std::stod(f[3]), expected_t[seg], 1e-12) << "segment " << seg + 1;
+    sum += std::stod(f[3]);
+    ++seg;
+  }
+  EXPECT_EQ(seg, 7u);
+  EXPECT_NEAR(sum, 7.5, 1e-12);
+}
+
 // ---------------------------------------------------------------------------------------
 // otgen plan
 
@@ -452,6 +577,46 @@ TEST_F(CliTest, PlanPlotsSvg) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(read_text(dir_ / "plan.svg").find("<svg"), std::string::npos);
   EXPECT_EQ(files(), std::set<std::string>{"plan.svg"}) << "temporary files must be removed";
+}
+
+// Needs the runtime's velocity interface.
+TEST_F(CliTest, PlanVelocityInterface) {
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "123,1,0", "--limits",
+                           "2,-2,1,-1,1", "--interface", "velocity"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("interface  velocity"), std::string::npos) << r.out;
+  const std::vector<double> T = plan_values(r.out, "T");
+  ASSERT_EQ(T.size(), 1u) << r.out;
+  EXPECT_NEAR(T[0], 2.0, 1e-12);
+  EXPECT_TRUE(plan_values(r.out, "brake").empty()) << "no brake for a start inside the limits";
+}
+
+TEST_F(CliTest, PlanRejectsAnUnknownInterface) {
+  std::vector<std::string> args = kFig2Plan;
+  args.insert(args.end(), {"--interface", "torque"});
+  const RunResult r = run(args);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'--interface'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'torque'"), std::string::npos) << r.err;
+}
+
+// Needs the runtime's brake: v0 = 2 beyond vmax = 1.
+TEST_F(CliTest, PlanPrintsTheBrakeOfADegeneratedStart) {
+  const RunResult r =
+      run({"plan", "--start", "0,2,0", "--target", "5,0,0", "--limits", "1,-1,0.5,-0.5,1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::vector<double> brake = plan_values(r.out, "brake");
+  const std::vector<double> brake_j = plan_values(r.out, "brake_j");
+  ASSERT_EQ(brake.size(), 2u) << r.out;
+  ASSERT_EQ(brake_j.size(), 2u) << r.out;
+  EXPECT_GT(brake[0] + brake[1], 0.0);
+  const std::vector<double> t = plan_values(r.out, "t1..t7");
+  const std::vector<double> T = plan_values(r.out, "T");
+  ASSERT_EQ(t.size(), 7u) << r.out;
+  ASSERT_EQ(T.size(), 1u) << r.out;
+  double sum = brake[0] + brake[1];
+  for (const double x : t) sum += x;
+  EXPECT_NEAR(sum, T[0], 1e-12 * std::max(1.0, T[0])) << "T includes the brake";
 }
 
 TEST_F(CliTest, PlanWithoutGnuplotFailsClearly) {
@@ -537,6 +702,87 @@ TEST_F(ReportTest, WritesBothTables) {
   EXPECT_NE(r.out.find("accuracy.md"), std::string::npos) << r.out;
 }
 
+// The cells of the accuracy table's row for `set` (between the '|'), or empty.
+std::vector<std::string> accuracy_row(const std::string& markdown, const std::string& set) {
+  for (const std::string& line : lines_of(markdown)) {
+    if (!line.starts_with("| " + set + " | ")) continue;
+    std::vector<std::string> cells;
+    for (std::string cell : split(line, '|')) {
+      const std::size_t begin = cell.find_first_not_of(' ');
+      const std::size_t end = cell.find_last_not_of(' ');
+      cells.push_back(begin == std::string::npos ? "" : cell.substr(begin, end - begin + 1));
+    }
+    return {cells.begin() + 1, cells.end() - (line.ends_with("|") ? 1 : 0)};
+  }
+  return {};
+}
+
+constexpr const char* kNewFamiliesJson = R"([
+  {"solver": "position_step1_uddu_acc0_acc1_vel", "case": "UDDU ACC0_ACC1_VEL", "step": 1,
+   "degree": 0, "candidates": 1,
+   "ops": {"add": 10, "mul": 8, "div": 3, "sqrt": 0, "other": 0, "total": 21},
+   "per_switching_time": {"t1": 1, "t2": 4, "t3": 1, "t4": 12, "t5": 1, "t6": 4, "t7": 1}},
+  {"solver": "velocity_step1_ud_acc0", "case": "UD ACC0", "step": 1, "degree": 0, "candidates": 1,
+   "ops": {"add": 6, "mul": 5, "div": 1, "sqrt": 0, "other": 0, "total": 12},
+   "per_switching_time": {"t1": 1, "t2": 10, "t3": 1, "t4": 0, "t5": 0, "t6": 0, "t7": 0}},
+  {"solver": "velocity_step1_ud_none", "case": "UD NONE", "step": 1, "degree": 0, "candidates": 1,
+   "ops": {"add": 7, "mul": 5, "div": 1, "sqrt": 1, "other": 0, "total": 14},
+   "per_switching_time": {"t1": 3, "t2": 0, "t3": 11, "t4": 0, "t5": 0, "t6": 0, "t7": 0}},
+  {"solver": "position_brake_vel_to_vmax", "case": "brake VEL_TO_VMAX", "step": 1, "degree": 0,
+   "candidates": 1, "ops": {"add": 3, "mul": 3, "div": 0, "sqrt": 1, "other": 1, "total": 8},
+   "per_switching_time": {"t1": 8, "t2": 0, "t3": 0, "t4": 0, "t5": 0, "t6": 0, "t7": 0}}
+]
+)";
+
+TEST_F(ReportTest, ListsVelocityAndBrakeSolversWithoutABeulMatch) {
+  write_inputs(kNewFamiliesJson);
+  write("data/beul_table3.csv",
+        std::string(kBeulTable) +
+            "Degenerated Case 1,degenerated ACC0_ACC1_VEL,2,13,1,84,1,14,2,1,117,\n");
+  const RunResult r = run_report();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = read_text(dir_ / "out/op_counts.md");
+  for (const std::string row :
+       {"| `velocity_step1_ud_acc0` | UD ACC0 | 1 |", "| `velocity_step1_ud_none` | UD NONE | 1 |",
+        "| `position_brake_vel_to_vmax` | brake VEL_TO_VMAX | 1 |"}) {
+    const std::size_t at = md.find(row);
+    ASSERT_NE(at, std::string::npos) << row << "\n" << md;
+    const std::string line = md.substr(at, md.find('\n', at) - at);
+    EXPECT_TRUE(line.ends_with("| — |")) << line;  // no Beul & Behnke row beside it
+    EXPECT_EQ(line.find(" / "), std::string::npos) << line;
+  }
+  EXPECT_NE(md.find("21 / 123"), std::string::npos) << md;  // the position case still matches
+  // The Degenerated row stays among the cases without an otgen solver, with the reason.
+  const std::size_t unmatched = md.find("without an otgen solver");
+  ASSERT_NE(unmatched, std::string::npos) << md;
+  EXPECT_GT(md.find("| Degenerated Case 1 |"), unmatched) << md;
+  EXPECT_NE(md.find("pre-trajectory", unmatched), std::string::npos) << md;
+  EXPECT_NE(r.out.find("4 solvers"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 beside a Beul & Behnke case"), std::string::npos) << r.out;
+}
+
+// Needs the runtime's velocity interface: a velocity-only set has no position error to
+// report, and the text explains what is compared.
+TEST_F(ReportTest, VelocitySetComparesVelocityAndAccelerationOnly) {
+  write_inputs();
+  write("data/vel.problems.csv", std::string(kHeader) + "\n" +
+                                     "v-0,time,velocity,0,0,0,0,123,1,0,2,-2,1,-1,1\n" +
+                                     "v-1,time,velocity,0,0,0,0,0,-1,0,2,-2,1,-1,1\n");
+  write("data/vel.reference.csv", "id,status,duration\nv-0,ok,2\nv-1,ok,2\n");
+  const RunResult r = run_report();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = read_text(dir_ / "out/accuracy.md");
+  const std::vector<std::string> row = accuracy_row(md, "vel");
+  ASSERT_EQ(row.size(), 17u) << md;
+  EXPECT_EQ(row[4], "2") << "ok";
+  EXPECT_EQ(row[6], "2") << "match";
+  EXPECT_EQ(row[12], "—") << "max Δp: the position is free";
+  EXPECT_EQ(row[15], "0") << "max limit excess";
+  EXPECT_EQ(row[16], "0") << "malformed";
+  EXPECT_NE(md.find("position is free"), std::string::npos);
+  EXPECT_NE(md.find("brake"), std::string::npos);
+}
+
 TEST_F(ReportTest, MalformedJsonFailsWithPositionAndWritesNothing) {
   write_inputs("[\n  {\"solver\": \"x\",\n   \"case\" \"UDDU\"}\n]\n");
   const RunResult r = run_report();
@@ -552,6 +798,128 @@ TEST_F(ReportTest, MissingOpCountsFails) {
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("op_counts.json"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+// ---------------------------------------------------------------------------------------
+// Unit tests of the long-double profile check (hand-made profiles: no solver needed).
+
+otgen::AxisProblem degenerated_problem() {
+  otgen::AxisProblem problem;
+  problem.start = {0, 2, 0};  // v0 = 2 beyond vmax = 1
+  problem.limits = {1, -1, 0.5, -0.5, 1};
+  return problem;
+}
+
+// Brake: j = -1 for 0.5 s (a -> amin), then hold amin for 1.75 s (v -> vmax = 1); then
+// phase 1 brings a back to 0 and phase 4 cruises. The target is the exact end state.
+otgen::Profile braked_profile(otgen::AxisProblem& problem) {
+  otgen::Profile profile;
+  profile.start = problem.start;
+  profile.brake_t = {0.5, 1.75};
+  profile.brake_j = {-1, 0};
+  profile.t = {0.5, 0, 0, 1, 0, 0, 0};
+  profile.j = {1, 0, 0, 0, 0, 0, 0};
+  profile.duration = 3.75;
+  double p = problem.start.p, v = problem.start.v, a = problem.start.a;
+  const auto step = [&](double t, double j) {
+    p += t * (v + t * (a / 2 + t * j / 6));
+    v += t * (a + t * j / 2);
+    a += t * j;
+  };
+  for (std::size_t k = 0; k < 2; ++k) step(profile.brake_t[k], profile.brake_j[k]);
+  for (std::size_t k = 0; k < 7; ++k) step(profile.t[k], profile.j[k]);
+  problem.target = {p, v, a};
+  return profile;
+}
+
+TEST(ProfileCheck, IntegratesTheBrakeFirstAndSeparatesTheStartExcess) {
+  otgen::AxisProblem problem = degenerated_problem();
+  const otgen::Profile profile = braked_profile(problem);
+  EXPECT_EQ(problem.target.v, 0.875);
+  const otgen::cli::ProfileCheck c = otgen::cli::check_profile(problem, profile);
+  EXPECT_FALSE(c.malformed);
+  EXPECT_LT(c.final_p_error, 1e-12L);
+  EXPECT_LT(c.final_v_error, 1e-12L);
+  EXPECT_LT(c.final_a_error, 1e-12L);
+  EXPECT_EQ(c.start_excess, 1.0L);     // (2 - 1) / 1
+  EXPECT_EQ(c.limit_violation, 0.0L);  // v only falls from its start value
+
+  // Without the brake segments the durations no longer sum to T and the target is missed.
+  otgen::Profile no_brake = profile;
+  no_brake.brake_t = {0, 0};
+  const otgen::cli::ProfileCheck d = otgen::cli::check_profile(problem, no_brake);
+  EXPECT_TRUE(d.malformed);
+  EXPECT_GT(d.final_v_error, 0.1L);
+}
+
+TEST(ProfileCheck, ReportsExcessBeyondTheStartsOwn) {
+  otgen::AxisProblem problem = degenerated_problem();
+  otgen::Profile profile;
+  profile.brake_t = {0.5, 0};  // accelerates first: v rises from 2 to 2.125
+  profile.brake_j = {1, 0};
+  profile.t = {0.5, 0, 0, 0, 0, 0, 0};
+  profile.j = {-1, 0, 0, 0, 0, 0, 0};
+  profile.duration = 1.0;
+  const otgen::cli::ProfileCheck c = otgen::cli::check_profile(problem, profile);
+  EXPECT_FALSE(c.malformed);
+  EXPECT_NEAR(static_cast<double>(c.limit_violation), 0.25, 1e-15);  // (2.25 - 2) / vmax
+
+  // Inside the limits but a0 carries v over vmax: v0 + a0^2 / (2 jmax) is unavoidable.
+  problem.start = {0, 0.9, 0.5};
+  profile.brake_t = {0, 0};
+  profile.t = {0.5, 0, 0, 0, 0, 0, 0};
+  profile.j = {-1, 0, 0, 0, 0, 0, 0};
+  profile.duration = 0.5;
+  const otgen::cli::ProfileCheck d = otgen::cli::check_profile(problem, profile);
+  EXPECT_NEAR(static_cast<double>(d.start_excess), 0.025, 1e-15);
+  EXPECT_EQ(d.limit_violation, 0.0L);
+}
+
+TEST(ProfileCheck, VelocityInterfaceIgnoresPositionAndVelocityLimits) {
+  otgen::AxisProblem problem;
+  problem.start = {0, 0, 0};
+  problem.target = {123, 3, 0};  // the position is free; v = 3 is beyond vmax = 1
+  problem.limits = {1, -1, 1, -1, 1};
+  problem.interface = otgen::Interface::Velocity;
+  otgen::Profile profile;
+  profile.t = {1, 2, 1, 0, 0, 0, 0};
+  profile.j = {1, 0, -1, 0, 0, 0, 0};
+  profile.duration = 4;
+  const otgen::cli::ProfileCheck c = otgen::cli::check_profile(problem, profile);
+  EXPECT_FALSE(c.position_checked);
+  EXPECT_EQ(c.final_p_error, 0.0L);
+  EXPECT_LT(c.final_v_error, 1e-15L);
+  EXPECT_EQ(c.limit_violation, 0.0L);
+  // The acceleration limit still counts.
+  problem.limits.amax = 0.5;
+  EXPECT_NEAR(static_cast<double>(otgen::cli::check_profile(problem, profile).limit_violation), 1.0,
+              1e-15);
+  // The same profile with the position interface misses p and exceeds vmax.
+  problem.interface = otgen::Interface::Position;
+  problem.limits.amax = 1;
+  const otgen::cli::ProfileCheck d = otgen::cli::check_profile(problem, profile);
+  EXPECT_TRUE(d.position_checked);
+  EXPECT_GT(d.final_p_error, 100.0L);
+  EXPECT_NEAR(static_cast<double>(d.limit_violation), 2.0, 1e-15);
+}
+
+TEST(OpCountReport, NewFamiliesNeverMatchABeulRow) {
+  const std::vector<otgen::cli::BeulRow> beul = {
+      {"Case 7", "UDDU ACC0", {}, {}, {}, ""},
+      {"Degenerated Case 1", "degenerated ACC0_ACC1_VEL", {}, {}, {}, ""}};
+  otgen::cli::SolverOpCounts s;
+  s.step = 1;
+  s.solver = "position_step1_uddu_acc0";
+  s.case_name = "UDDU ACC0";
+  EXPECT_EQ(otgen::cli::match_beul_row(s, beul), &beul[0]);
+  s.solver = "velocity_step1_uddu_acc0";  // even if a velocity case were named alike
+  EXPECT_EQ(otgen::cli::match_beul_row(s, beul), nullptr);
+  s.solver = "position_brake_acc_to_amax";
+  s.case_name = "brake ACC_TO_AMAX";
+  EXPECT_EQ(otgen::cli::match_beul_row(s, beul), nullptr);
+  s.solver = "position_step1_something_new";
+  s.case_name = "SOMETHING NEW";
+  EXPECT_EQ(otgen::cli::match_beul_row(s, beul), nullptr);
 }
 
 // ---------------------------------------------------------------------------------------

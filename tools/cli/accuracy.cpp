@@ -35,7 +35,10 @@ void check_profiles(SetAccuracy& set, const Problem& problem, const ProblemResul
   for (std::size_t k = 0; k < problem.axes.size(); ++k) {
     const ProfileCheck c = check_profile(problem.axes[k], result.profiles[k]);
     const long double worst_final = std::max({set.max_p_error, set.max_v_error, set.max_a_error});
-    set.max_p_error = std::max(set.max_p_error, c.final_p_error);
+    if (c.position_checked) {
+      ++set.position_checked;
+      set.max_p_error = std::max(set.max_p_error, c.final_p_error);
+    }
     set.max_v_error = std::max(set.max_v_error, c.final_v_error);
     set.max_a_error = std::max(set.max_a_error, c.final_a_error);
     if (std::max({c.final_p_error, c.final_v_error, c.final_a_error}) > worst_final) {
@@ -108,14 +111,24 @@ void write_accuracy_markdown(std::ostream& os, std::span<const SetAccuracy> sets
              "solved a problem Ruckig did not; *failed, ref. ok*: otgen returned an error "
              "(other than unsupported) where Ruckig found a trajectory. Final-state errors "
              "are absolute, from integrating each otgen profile in long double from the "
-             "problem's start state; the limit excess is relative to the limit (0: all "
-             "limits hold, checked at phase ends and at velocity extrema inside phases). "
+             "problem's start state, the brake pre-trajectory's segments (degenerated "
+             "starts) first, then the 7 phases. Velocity-interface problems fix only the "
+             "target velocity and acceleration: their position is free, so they count for "
+             "Δv and Δa only (Δp is over the position-interface axes; — when there are "
+             "none), and their velocity limits are not checked. The limit excess is "
+             "relative to the limit (0: all limits hold, checked at segment ends and at "
+             "velocity extrema inside segments). A degenerated start (outside the limits, or "
+             "inside but with an acceleration that carries the velocity over a limit) "
+             "exceeds a limit whatever the profile does: the excess reported is only the "
+             "part beyond the start's own unavoidable excess, i.e. beyond max(vmax, v0, "
+             "v0 + a0|a0|/(2 jmax)) and max(amax, a0) (likewise below vmin, amin), so 0 "
+             "means the profile never goes further out than its start forces. "
              "Integrating segments (t, j) carries each plateau acceleration to a few ulps "
              "only, so over a plateau of length T the velocity drifts by up to about "
              "4 eps |a|max T: that is what the edge sets' cruises of 1e4 to 1e6 s show here "
              "(the test verifier judges excess beyond that drift). "
-             "*malformed*: axis profiles with a negative or non-finite phase duration or "
-             "durations that do not sum to T.\n\n",
+             "*malformed*: axis profiles with a negative or non-finite segment duration or "
+             "durations (brake and phases) that do not sum to T.\n\n",
              data_source, kDurationTolerance);
   if (sets.empty()) {
     fmt::print(os, "No reference sets (NAME.problems.csv with NAME.reference.csv) found.\n");
@@ -141,7 +154,8 @@ void write_accuracy_markdown(std::ostream& os, std::span<const SetAccuracy> sets
                "| {} | {} |\n",
                s.name, s.problems, s.unsupported, s.errors, s.ok, s.reference_ok, s.match,
                s.shorter, s.longer, s.ok_reference_failed, s.failed_reference_ok,
-               compared ? sci(s.max_duration_error) : "—", checked ? sci(s.max_p_error) : "—",
+               compared ? sci(s.max_duration_error) : "—",
+               s.position_checked > 0 ? sci(s.max_p_error) : "—",
                checked ? sci(s.max_v_error) : "—", checked ? sci(s.max_a_error) : "—",
                checked ? sci(s.max_limit_violation) : "—", s.malformed);
   }

@@ -38,12 +38,14 @@ struct SetAccuracy {
   std::size_t ok_reference_failed = 0;
   std::size_t failed_reference_ok = 0;
 
-  // Over every axis of every problem otgen solved (long double integration):
+  // Over every axis of every problem otgen solved (long double integration, brake
+  // segments first); the position error only over position-interface axes:
+  std::size_t position_checked = 0;  // axes whose final position counts
   long double max_p_error = 0;
   long double max_v_error = 0;
   long double max_a_error = 0;
-  std::string worst_final_id;  // largest of the three
-  long double max_limit_violation = 0;
+  std::string worst_final_id;           // largest of the three
+  long double max_limit_violation = 0;  // beyond a degenerated start's own excess
   std::string worst_limit_id;
   std::size_t malformed = 0;  // profiles with bad phase durations
 

@@ -28,8 +28,10 @@ constexpr std::string_view kUsage =
     "Solves every problem of PROBLEMS.csv (the reference-set format: header\n"
     "id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax) and writes\n"
     "  RESULTS.csv   id,status,duration,calc_us[,per_dof_min_durations]\n"
-    "  SEGMENTS.csv  id,dof,seg,t,j: each axis' non-zero constant-jerk phases in order\n"
-    "                (seg = phase number 1..7 of the 7-phase profile)\n"
+    "  SEGMENTS.csv  id,dof,seg,t,j: each axis' non-zero constant-jerk segments in order:\n"
+    "                the brake pre-trajectory's (degenerated starts only), then the 7-phase\n"
+    "                profile's; seg numbers them 1, 2, ... per axis (brake included), and\n"
+    "                the t of an axis sum to its duration\n"
     "calc_us is the solve time per problem, timed back to back after a warm-up pass.\n";
 
 constexpr std::array<OptionSpec, 2> kOptions = {{
@@ -62,11 +64,15 @@ void write_segments(std::ostream& os, const std::vector<Problem>& problems,
     if (is_error(results[i].status)) continue;
     for (std::size_t k = 0; k < results[i].profiles.size(); ++k) {
       const Profile& profile = results[i].profiles[k];
-      for (std::size_t phase = 0; phase < kPhases; ++phase) {
-        if (!(profile.t[phase] > 0.0)) continue;  // zero-length phases are not segments
-        fmt::print(os, "{},{},{},{},{}\n", problems[i].id, k, phase + 1,
-                   format_double(profile.t[phase]), format_double(profile.j[phase]));
-      }
+      std::size_t seg = 0;
+      const auto write = [&](double t, double j) {
+        if (!(t > 0.0)) return;  // zero-length phases (and an unused brake) are not segments
+        fmt::print(os, "{},{},{},{},{}\n", problems[i].id, k, ++seg, format_double(t),
+                   format_double(j));
+      };
+      for (std::size_t b = 0; b < kBrakePhases; ++b) write(profile.brake_t[b], profile.brake_j[b]);
+      for (std::size_t phase = 0; phase < kPhases; ++phase)
+        write(profile.t[phase], profile.j[phase]);
     }
   }
 }

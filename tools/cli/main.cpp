@@ -22,7 +22,7 @@ constexpr std::string_view kUsage =
     "  batch PROBLEMS.csv -o RESULTS.csv [--segments SEGMENTS.csv]\n"
     "                      solve a problem file (reference-set format)\n"
     "  plan --start P,V,A --target P,V,A --limits VMAX,VMIN,AMAX,AMIN,JMAX\n"
-    "       [--samples FILE.csv] [--plot FILE.svg]\n"
+    "       [--interface position|velocity] [--samples FILE.csv] [--plot FILE.svg]\n"
     "                      plan one axis and print its profile\n"
     "  report [--out DIR] [--generated DIR] [--data DIR]\n"
     "                      write op-count and accuracy tables (Markdown)\n"

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -26,9 +27,20 @@ std::string_view limits_part(std::string_view case_name) {
   return space == std::string_view::npos ? case_name : case_name.substr(space + 1);
 }
 
+bool is_brake_solver(const SolverOpCounts& s) {
+  return s.solver.starts_with("position_brake_") || s.case_name.starts_with("brake");
+}
+
+bool is_velocity_solver(const SolverOpCounts& s) { return s.solver.starts_with("velocity_"); }
+
+bool is_degenerated_row(const BeulRow& row) { return row.ours.starts_with("degenerated"); }
+
 }  // namespace
 
 const BeulRow* match_beul_row(const SolverOpCounts& solver, std::span<const BeulRow> beul) {
+  // Beul & Behnke's table is for the position interface, and their degenerated cases are
+  // whole 7-phase profiles, not otgen's brake pre-trajectory: no counterpart for either.
+  if (is_brake_solver(solver) || is_velocity_solver(solver)) return nullptr;
   const std::string key = solver.step == 2
                               ? fmt::format("fixed duration {}", limits_part(solver.case_name))
                               : solver.case_name;
@@ -76,6 +88,30 @@ void write_op_count_markdown(std::ostream& os, std::span<const SolverOpCounts> s
                  : std::string("—"));
   }
   fmt::print(os, "\n{} solvers, {} operations in total.\n", solvers.size(), total);
+  std::size_t brake_solvers = 0;
+  std::size_t velocity_solvers = 0;
+  for (const SolverOpCounts& s : solvers) {
+    brake_solvers += is_brake_solver(s) ? 1 : 0;
+    velocity_solvers += is_velocity_solver(s) ? 1 : 0;
+  }
+  if (velocity_solvers > 0) {
+    fmt::print(os,
+               "\nThe {} velocity-interface solver{} (`velocity_*`) reach a target velocity and "
+               "acceleration only; Beul & Behnke's table is for the full (position) state, so "
+               "they have no counterpart there.\n",
+               velocity_solvers, velocity_solvers == 1 ? "" : "s");
+  }
+  if (brake_solvers > 0) {
+    fmt::print(os,
+               "\nThe {} brake solver{} (`position_brake_*`) compute the pre-trajectory that "
+               "brings a degenerated start back inside the limits (at most two constant-jerk "
+               "segments: their t1 and t2 are the brake's two durations); no Beul & Behnke "
+               "case corresponds to them (see below).\n",
+               brake_solvers, brake_solvers == 1 ? "" : "s");
+  }
+  fmt::print(os,
+             "\nSolvers whose case has no Beul & Behnke row are listed with `—` in the last "
+             "column.\n");
 
   std::vector<const BeulRow*> unmatched;
   for (const BeulRow& row : beul) {
@@ -92,6 +128,17 @@ void write_op_count_markdown(std::ostream& os, std::span<const SolverOpCounts> s
       fmt::print(os, "| {} | {} |", b->row, b->ours);
       for (const auto& t : b->t) fmt::print(os, " {} |", cell(t));
       fmt::print(os, " {} | {} | {} |\n", cell(b->neq), cell(b->total), b->note);
+    }
+    const bool degenerated = std::any_of(unmatched.begin(), unmatched.end(),
+                                         [](const BeulRow* b) { return is_degenerated_row(*b); });
+    if (degenerated) {
+      fmt::print(os,
+                 "\nThe Degenerated cases have no otgen solver by design: Beul & Behnke solve a "
+                 "degenerated start as one 7-phase profile of its own shape, whereas otgen "
+                 "first brings the start back inside the limits with a brake pre-trajectory "
+                 "(the `position_brake_*` solvers, when generated) and then solves an ordinary "
+                 "case from the state after it. The decompositions differ, so the counts are "
+                 "not compared.\n");
     }
   }
 }

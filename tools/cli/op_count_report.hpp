@@ -13,7 +13,10 @@ namespace otgen::cli {
 
 // The Beul & Behnke row for a solver, or nullptr: step 1 solvers match `ours` exactly
 // ("UDDU ACC0"); step 2 solvers match "fixed duration LIMITS" (their synchronized cases
-// are stated for the reached limits only).
+// are stated for the reached limits only). A case without a row ("UD ACC0", ...) gives
+// nullptr; so do the velocity-interface solvers (`velocity_*`: the table is for the
+// position interface) and the brake solvers (`position_brake_*`, case "brake ..."): otgen's
+// brake is a pre-trajectory, not one of Beul & Behnke's degenerated 7-phase profiles.
 const BeulRow* match_beul_row(const SolverOpCounts& solver, std::span<const BeulRow> beul);
 
 // Writes the Markdown document (title, notes, tables).

@@ -24,20 +24,37 @@ namespace {
 
 constexpr std::string_view kUsage =
     "usage: otgen plan --start P,V,A --target P,V,A --limits VMAX,VMIN,AMAX,AMIN,JMAX\n"
-    "                  [--samples FILE.csv] [--plot FILE.svg]\n"
+    "                  [--interface position|velocity] [--samples FILE.csv] [--plot FILE.svg]\n"
     "\n"
     "Plans the time-optimal single-axis profile and prints its case (control signs,\n"
     "reached limits, direction), the 7 phase durations and jerks, and the duration T.\n"
+    "A degenerated start (outside the limits, or with an acceleration that carries the\n"
+    "velocity over a limit) is first brought back inside by a brake pre-trajectory: then\n"
+    "the lines 'brake' (its two durations) and 'brake_j' (their jerks) come first; T\n"
+    "includes the brake.\n"
+    "  --interface I       position (default): reach the target P,V,A; velocity: reach\n"
+    "                      the target V,A only (the target P is ignored, the position free)\n"
     "  --samples FILE.csv  write t,p,v,a,j at 1000 evenly spaced times\n"
     "  --plot FILE.svg     plot p, v, a, j with gnuplot (gnuplot-nox)\n";
 
-constexpr std::array<OptionSpec, 5> kOptions = {{
+constexpr std::array<OptionSpec, 6> kOptions = {{
     {"start", "--start", "", true},
     {"target", "--target", "", true},
     {"limits", "--limits", "", true},
+    {"interface", "--interface", "", true},
     {"samples", "--samples", "", true},
     {"plot", "--plot", "", true},
 }};
+
+Interface parse_interface(const ParsedArgs& parsed) {
+  const std::optional<std::string> word = parsed.value("interface");
+  if (!word || *word == "position") return Interface::Position;
+  if (*word == "velocity") return Interface::Velocity;
+  throw CliError(fmt::format("otgen plan: option '--interface': unknown word '{}' (expected "
+                             "position or velocity)",
+                             *word),
+                 kExitUsage);
+}
 
 // Parses "x,y,z" into exactly names.size() numbers ("nan"/"inf" included: the solver's
 // input check reports them).
@@ -70,7 +87,13 @@ std::array<double, N> parse_numbers(const ParsedArgs& parsed, std::string_view k
   return values;
 }
 
-void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_count) {
+void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_count,
+                   Interface interface) {
+  if (interface == Interface::Velocity) fmt::print(out, "interface  velocity\n");
+  if (profile.brake_duration() > 0.0) {
+    fmt::print(out, "brake      {}\n", join_doubles(profile.brake_t, " "));
+    fmt::print(out, "brake_j    {}\n", join_doubles(profile.brake_j, " "));
+  }
   fmt::print(out, "signs      {}\n", control_signs_name(profile.signs));
   fmt::print(out, "limits     {}\n", reached_limits_name(profile.limits));
   fmt::print(out, "direction  {}\n", direction_name(profile.direction));
@@ -99,6 +122,7 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
   const auto start = parse_numbers<3>(parsed, "start", {"p", "v", "a"});
   const auto target = parse_numbers<3>(parsed, "target", {"p", "v", "a"});
   const auto limits = parse_numbers<5>(parsed, "limits", {"vmax", "vmin", "amax", "amin", "jmax"});
+  const Interface interface = parse_interface(parsed);
   const std::optional<std::string> samples_path = parsed.value("samples");
   const std::optional<std::string> plot_path = parsed.value("plot");
   if (samples_path && plot_path &&
@@ -115,6 +139,7 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
   problem.start = {start[0], start[1], start[2]};
   problem.target = {target[0], target[1], target[2]};
   problem.limits = {limits[0], limits[1], limits[2], limits[3], limits[4]};
+  problem.interface = interface;
   const char* message = nullptr;
   if (const Result check = validate_axis_problem(problem, &message); is_error(check)) {
     fmt::print(err, "otgen plan: {}: {}\n", result_name(check), message ? message : "");
@@ -126,7 +151,7 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
     return kExitFailure;
   }
   const Profile& profile = solution->optimal;
-  print_profile(out, profile, solution->valid_count);
+  print_profile(out, profile, solution->valid_count, interface);
 
   std::optional<AtomicFile> samples;
   if (samples_path || plot_path) {
@@ -137,9 +162,12 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
     samples->close_stream();
   }
   if (plot_path) {
-    const std::string title = fmt::format(
-        "{} {} {}, T = {:.6g} s", control_signs_name(profile.signs),
-        reached_limits_name(profile.limits), direction_name(profile.direction), profile.duration);
+    const std::string title =
+        fmt::format("{}{} {} {}{}, T = {:.6g} s",
+                    interface == Interface::Velocity ? "velocity interface: " : "",
+                    control_signs_name(profile.signs), reached_limits_name(profile.limits),
+                    direction_name(profile.direction),
+                    profile.brake_duration() > 0.0 ? " after a brake" : "", profile.duration);
     plot_samples_svg(samples->temp_path(), *plot_path, title);
   }
   if (samples_path) samples->commit();

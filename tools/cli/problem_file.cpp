@@ -28,9 +28,11 @@ Interface parse_interface(const CsvReader& reader, std::string_view word) {
                     fmt::format("unknown word '{}' (expected position or velocity)", word));
 }
 
-AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_view>& f) {
+AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_view>& f,
+                       Interface interface) {
   const auto num = [&](std::size_t column) { return reader.number(f[column], kColumns[column]); };
   AxisProblem axis;
+  axis.interface = interface;
   axis.start = {num(4), num(5), num(6)};
   axis.target = {num(7), num(8), num(9)};
   axis.limits = {num(10), num(11), num(12), num(13), num(14)};
@@ -67,7 +69,7 @@ std::vector<Problem> read_problem_file(const std::filesystem::path& path) {
     const Sync sync = parse_sync(reader, fields[1]);
     const Interface interface = parse_interface(reader, fields[2]);
     const std::size_t dof = reader.index(fields[3], "dof");
-    const AxisProblem axis = parse_axis(reader, fields);
+    const AxisProblem axis = parse_axis(reader, fields, interface);
 
     const bool continues = !problems.empty() && problems.back().id == id;
     if (!continues) {

@@ -14,13 +14,13 @@
 namespace otgen::cli {
 
 enum class Sync { Time, Phase, None };
-enum class Interface { Position, Velocity };
+// The interface is the runtime's otgen::Interface (every axis' AxisProblem carries it too).
 
 struct Problem {
   std::string id;
   Sync sync = Sync::Time;
   Interface interface = Interface::Position;
-  std::vector<AxisProblem> axes;  // indexed by the `dof` column
+  std::vector<AxisProblem> axes;  // indexed by the `dof` column; each with `interface`
   std::size_t line = 0;           // line of the problem's first row
 };
 

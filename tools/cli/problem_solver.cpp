@@ -14,10 +14,7 @@ void ProblemSolver::prepare(const Problem& problem, ProblemResult& result) {
 
 void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
   const std::size_t axes = problem.axes.size();
-  if (problem.interface == Interface::Velocity) {
-    result.status = Result::ErrorUnsupported;
-    return;
-  }
+  // Both interfaces go to the runtime: each AxisProblem carries the problem's interface.
   if (axes > 1 && problem.sync != Sync::None) {
     for (const AxisProblem& axis : problem.axes) {
       const char* message = nullptr;

@@ -26,9 +26,11 @@ class ProblemSolver {
   // Sizes `result` for `problem` so that solve() does not allocate.
   static void prepare(const Problem& problem, ProblemResult& result);
 
-  // What is supported so far: the position interface, one axis, or several axes without
-  // synchronization (each axis on its own, duration = the longest). Everything else is
-  // ErrorUnsupported — after checking the axes' inputs, so bad input is still reported.
+  // What is supported so far: one axis, or several axes without synchronization (each axis
+  // on its own, duration = the longest), for either interface (passed to solve_axis in each
+  // AxisProblem; the status is the runtime's, ErrorUnsupported included). Several axes with
+  // time or phase synchronization are ErrorUnsupported — after checking the axes' inputs,
+  // so bad input is still reported.
   void solve(const Problem& problem, ProblemResult& result);
 
  private:
