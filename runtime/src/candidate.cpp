@@ -28,33 +28,32 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
                         Interface interface) noexcept {
   const bool position = interface == Interface::Position;
   out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
-  double total = 0.0;
+  double total = 0.0, lowest = 0.0;
   for (double tk : durations) {
     if (!(std::abs(tk) < 1e300)) return false;  // NaN or infinite
     total += std::abs(tk);
+    lowest = std::min(lowest, tk);
   }
-  const double negative_floor = -tolerance::kNegativeDuration * total;
-  out.t = durations;
-  for (std::size_t k = 0; k < 7; ++k) {
-    if (out.t[k] < negative_floor) return false;
-    if (!(out.t[k] < 0.0)) {
-      out.t[k] = std::max(0.0, out.t[k]);  // never -0
-      continue;
-    }
-    // A ramp that rounding made slightly negative is dropped; the next ramp takes over
-    // the acceleration change it stood for, so the segments keep their plateau levels.
-    // (The last ramp hands it back to the one before.)
-    if (jerk_signs[k] != 0) {
-      std::size_t m = k + 1;
-      while (m < 7 && jerk_signs[m] == 0) ++m;
-      if (m == 7) {
-        m = k;
-        while (m > 0 && jerk_signs[--m] == 0) {
+  if (lowest < -tolerance::kNegativeDuration * total) return false;
+  for (std::size_t k = 0; k < 7; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
+  if (lowest < 0.0) {
+    for (std::size_t k = 0; k < 7; ++k) {
+      if (!(out.t[k] < 0.0)) continue;
+      // A ramp that rounding made slightly negative is dropped; the next ramp takes over
+      // the acceleration change it stood for, so the segments keep their plateau levels.
+      // (The last ramp hands it back to the one before.)
+      if (jerk_signs[k] != 0) {
+        std::size_t m = k + 1;
+        while (m < 7 && jerk_signs[m] == 0) ++m;
+        if (m == 7) {
+          m = k;
+          while (m > 0 && jerk_signs[--m] == 0) {
+          }
         }
+        if (m != k && jerk_signs[m] != 0) out.t[m] += out.t[k] * jerk_signs[k] / jerk_signs[m];
       }
-      if (m != k && jerk_signs[m] != 0) out.t[m] += out.t[k] * jerk_signs[k] / jerk_signs[m];
+      out.t[k] = 0.0;
     }
-    out.t[k] = 0.0;
   }
   const double inf = std::numeric_limits<double>::infinity();
   const double v_hi = position ? in.vMax * (1 + tolerance::kLimit) : inf;
