@@ -9,12 +9,10 @@ namespace otgen {
 
 namespace {
 
-// Values on a limit stay valid up to rounding of the input itself.
-double slack(double hi, double lo) noexcept { return tolerance::kInputOnLimit * std::max(hi, -lo); }
-
+// A value on a limit stays valid up to rounding, relative to that limit (the same measure
+// the solver's validation uses, with half its tolerance so the profile from there keeps it).
 bool outside(double x, double lo, double hi) noexcept {
-  const double s = slack(hi, lo);
-  return x > hi + s || x < lo - s;
+  return x > hi * (1 + tolerance::kInputOnLimit) || x < lo * (1 + tolerance::kInputOnLimit);
 }
 
 // The velocity the axis passes through while its acceleration `a` is ramped to zero with

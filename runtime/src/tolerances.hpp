@@ -18,8 +18,9 @@ inline constexpr double kFinalAcceleration = 1e-11;
 // plateau acceleration (~1e-17) drifts the velocity over a long cruise (half the 1e-12
 // that the verification allows).
 inline constexpr double kLimit = 5e-13;
-// Input checks: a start or target state on a limit stays valid up to this relative excess.
-inline constexpr double kInputOnLimit = 1e-12;
+// Input checks: a start or target state on a limit (or on the velocity envelope) stays
+// valid up to this excess relative to that limit; beyond it a start is braked.
+inline constexpr double kInputOnLimit = kLimit / 2;
 // Newton polish of a polynomial root on the original equations: steps, and the relative
 // difference step of its slope.
 inline constexpr int kPolishSteps = 2;

@@ -136,7 +136,41 @@ class Checker {
     Side side;
     const Real jmax = limits_.jmax;
     const double excess = relative_excess(std::fabs(j), -jmax, jmax, &side);
-    if (side != Side::Inside) record(excess, LimitKind::Jerk, segment, time, j);
+    if (side != Side::Inside) {
+      record(excess, LimitKind::Jerk, segment, time, j);
+      if (excess > report_.jerk_violation) {
+        report_.jerk_violation = excess;
+        report_.jerk_violation_segment = segment;
+      }
+    }
+  }
+
+  // Records a check point: plain and committed excess over each limit (header comment).
+  void checkpoint(const Kinematics& s, long segment, Real time) {
+    CheckPoint cp;
+    cp.segment = segment;
+    cp.time = static_cast<double>(time);
+    cp.v = static_cast<double>(s.v);
+    cp.a = static_cast<double>(s.a);
+    const Real vmax = limits_.vmax, vmin = limits_.vmin;
+    const Real amax = limits_.amax, amin = limits_.amin;
+    const Real jmax = limits_.jmax;
+    // Velocity the state cannot avoid reaching: a ramped to zero at maximum jerk.
+    Real swing_up = 0.0L, swing_down = 0.0L;
+    if (s.a > 0.0L) {
+      swing_up = jmax > 0.0L ? s.a * s.a / (2 * jmax) : std::numeric_limits<Real>::infinity();
+    } else if (s.a < 0.0L) {
+      swing_down = jmax > 0.0L ? s.a * s.a / (2 * jmax) : std::numeric_limits<Real>::infinity();
+    }
+    cp.excess[0] = above(s.v, vmax, velocity_rounding_);
+    cp.excess[1] = below(s.v, vmin, velocity_rounding_);
+    cp.excess[2] = above(s.a, amax, 0.0L);
+    cp.excess[3] = below(s.a, amin, 0.0L);
+    cp.committed[0] = above(s.v + swing_up, vmax, velocity_rounding_);
+    cp.committed[1] = below(s.v - swing_down, vmin, velocity_rounding_);
+    cp.committed[2] = cp.excess[2];
+    cp.committed[3] = cp.excess[3];
+    report_.checkpoints.push_back(cp);
   }
 
  private:
@@ -148,6 +182,19 @@ class Checker {
       report_.violation_time = static_cast<double>(time);
       report_.violation_value = static_cast<double>(value);
     }
+  }
+
+  // Relative excess of x over the upper limit hi (below the lower limit lo), less an allowed
+  // drift; a limit of the wrong sign makes any excess infinite.
+  static double above(Real x, Real hi, Real drift) {
+    if (!(x > hi)) return x == x ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    if (!(hi > 0.0L)) return std::numeric_limits<double>::infinity();
+    return static_cast<double>(std::max(0.0L, (x - hi - drift) / hi));
+  }
+  static double below(Real x, Real lo, Real drift) {
+    if (!(x < lo)) return x == x ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    if (!(lo < 0.0L)) return std::numeric_limits<double>::infinity();
+    return static_cast<double>(std::max(0.0L, (lo - x - drift) / -lo));
   }
 
   const Limits& limits_;
@@ -191,6 +238,7 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
   Checker check(limits, report);
   check.velocity(s.v, -1, 0.0L);
   check.acceleration(s.a, -1, 0.0L);
+  check.checkpoint(s, -1, 0.0L);
   report.start_violation = report.limit_violation;
 
   Real time = 0.0L;
@@ -211,7 +259,11 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
     // Interior velocity extremum where a crosses zero strictly inside the segment.
     if (j != 0.0L) {
       const Real tau = -s.a / j;
-      if (tau > 0.0L && tau < h) check.velocity(advance(s, j, tau).v, index, time + tau);
+      if (tau > 0.0L && tau < h) {
+        const Kinematics extremum = advance(s, j, tau);
+        check.velocity(extremum.v, index, time + tau);
+        check.checkpoint({extremum.p, extremum.v, 0.0L}, index, time + tau);
+      }
     }
     const Kinematics e = advance(s, j, h);
     travel_p += abs_integral_velocity(s, j, h);
@@ -222,6 +274,7 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
     check.set_velocity_rounding(kSegmentRounding * a_peak * time);
     check.velocity(e.v, index, time);
     check.acceleration(e.a, index, time);
+    check.checkpoint(e, index, time);
     s = e;
   }
 
@@ -247,28 +300,106 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
 }
 
 VerifyReport verify_segments(const Profile& profile, const State& target, const Limits& limits) {
-  std::array<Segment, kPhases> segs{};
-  for (std::size_t k = 0; k < kPhases; ++k) segs[k] = Segment{profile.t[k], profile.j[k]};
+  std::array<Segment, kBrakePhases + kPhases> segs{};
+  for (std::size_t k = 0; k < kBrakePhases; ++k) {
+    segs[k] = Segment{profile.brake_t[k], profile.brake_j[k]};
+  }
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    segs[kBrakePhases + k] = Segment{profile.t[k], profile.j[k]};
+  }
   return verify_segments(profile.start, target, limits, segs.data(), segs.size());
 }
 
 bool ok(const VerifyReport& report, const Tolerances& tol) { return failures(report, tol).empty(); }
 
 std::string describe(const VerifyReport& r) {
+  double start_committed = 0.0;
+  if (!r.checkpoints.empty()) {
+    for (double e : r.checkpoints.front().committed) start_committed = std::max(start_committed, e);
+  }
   char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "T=%.17Lg final=(%.17Lg, %.17Lg, %.17Lg) err_abs=(%.3g, %.3g, %.3g) "
                 "err_scaled=(%.3g, %.3g, %.3g) scales=(%.3g, %.3g, %.3g) v=[%.17g, %.17g] "
                 "a=[%.17g, %.17g] |j|<=%.17g violation=%.3g (%s, segment %ld, t=%.17g, "
-                "value %.17g) start_violation=%.3g negative=%zu non_finite=%zu",
+                "value %.17g) start_violation=%.3g start_committed=%.3g negative=%zu "
+                "non_finite=%zu",
                 r.duration, r.final_p, r.final_v, r.final_a, r.error_p, r.error_v, r.error_a,
                 r.scaled_error_p, r.scaled_error_v, r.scaled_error_a, r.scale_p, r.scale_v,
                 r.scale_a, r.v_lowest, r.v_highest, r.a_lowest, r.a_highest, r.j_largest,
                 r.limit_violation, limit_kind_name(r.violation_kind), r.violation_segment,
-                r.violation_time, r.violation_value, r.start_violation, r.negative_durations,
-                r.non_finite);
+                r.violation_time, r.violation_value, r.start_violation, start_committed,
+                r.negative_durations, r.non_finite);
   return buf;
 }
+
+namespace {
+
+constexpr std::array<LimitKind, 4> kCheckPointKinds{LimitKind::VelocityMax, LimitKind::VelocityMin,
+                                                    LimitKind::AccelerationMax,
+                                                    LimitKind::AccelerationMin};
+
+// The limit checks of failures() when the velocity limits are ignored or a degenerated start
+// is allowed: the rule of the header comment, on the report's check points. Only the first
+// failure of each kind is reported.
+template <typename Add>
+void limit_failures(const VerifyReport& r, const Tolerances& tol, Add add) {
+  char buf[256];
+  if (!(r.jerk_violation <= tol.limits)) {
+    std::snprintf(buf, sizeof buf, "jmax exceeded by %.3g relative (segment %ld)", r.jerk_violation,
+                  r.jerk_violation_segment);
+    add(buf);
+  }
+  const std::size_t first_kind = tol.check_velocity_limits ? 0 : 2;
+  if (r.checkpoints.empty()) return;
+  const CheckPoint& start = r.checkpoints.front();
+  auto is_outside = [&](const CheckPoint& cp) {
+    for (std::size_t L = first_kind; L < 4; ++L) {
+      if (!(cp.committed[L] <= tol.limits)) return true;
+    }
+    return false;
+  };
+  bool outside = tol.allow_start_excess && is_outside(start);
+  bool grew = false, beyond_start = false, left = false;
+  for (std::size_t k = 0; k < r.checkpoints.size(); ++k) {
+    const CheckPoint& cp = r.checkpoints[k];
+    if (outside && k > 0) {
+      const CheckPoint& prev = r.checkpoints[k - 1];
+      for (std::size_t L = first_kind; L < 4; ++L) {
+        const char* name = limit_kind_name(kCheckPointKinds[L]);
+        if (!grew && !(cp.committed[L] <= prev.committed[L] + tol.excess_increase)) {
+          grew = true;
+          std::snprintf(buf, sizeof buf,
+                        "degenerated start: committed %s excess grows from %.3g to %.3g "
+                        "(segment %ld, t=%.17g, v=%.17g, a=%.17g)",
+                        name, prev.committed[L], cp.committed[L], cp.segment, cp.time, cp.v, cp.a);
+          add(buf);
+        }
+        if (!beyond_start && !(cp.committed[L] <= start.committed[L] + tol.excess_increase)) {
+          beyond_start = true;
+          std::snprintf(buf, sizeof buf,
+                        "degenerated start: committed %s excess %.3g beyond the start's %.3g "
+                        "(segment %ld, t=%.17g)",
+                        name, cp.committed[L], start.committed[L], cp.segment, cp.time);
+          add(buf);
+        }
+      }
+      outside = is_outside(cp);
+    }
+    if (outside) continue;
+    for (std::size_t L = first_kind; L < 4; ++L) {
+      if (!left && !(cp.excess[L] <= tol.limits)) {
+        left = true;
+        std::snprintf(buf, sizeof buf, "%s exceeded by %.3g relative (segment %ld, t=%.17g%s)",
+                      limit_kind_name(kCheckPointKinds[L]), cp.excess[L], cp.segment, cp.time,
+                      tol.allow_start_excess && k > 0 ? ", after the state was inside" : "");
+        add(buf);
+      }
+    }
+  }
+}
+
+}  // namespace
 
 std::string failures(const VerifyReport& r, const Tolerances& tol) {
   std::string out;
@@ -286,7 +417,7 @@ std::string failures(const VerifyReport& r, const Tolerances& tol) {
     add(buf);
   }
   // Written as !(x <= tol) so that NaN errors fail.
-  if (!(r.scaled_error_p <= tol.p)) {
+  if (tol.compare_position && !(r.scaled_error_p <= tol.p)) {
     std::snprintf(buf, sizeof buf, "position error %.3g (scaled %.3g > %.3g)", r.error_p,
                   r.scaled_error_p, tol.p);
     add(buf);
@@ -301,12 +432,16 @@ std::string failures(const VerifyReport& r, const Tolerances& tol) {
                   r.scaled_error_a, tol.a);
     add(buf);
   }
-  if (!(r.limit_violation <= tol.limits)) {
-    std::snprintf(buf, sizeof buf, "%s exceeded by %.3g relative (segment %ld, t=%.17g)",
-                  limit_kind_name(r.violation_kind), r.limit_violation, r.violation_segment,
-                  r.violation_time);
-    add(buf);
+  if (!tol.allow_start_excess && tol.check_velocity_limits) {
+    if (!(r.limit_violation <= tol.limits)) {
+      std::snprintf(buf, sizeof buf, "%s exceeded by %.3g relative (segment %ld, t=%.17g)",
+                    limit_kind_name(r.violation_kind), r.limit_violation, r.violation_segment,
+                    r.violation_time);
+      add(buf);
+    }
+    return out;
   }
+  limit_failures(r, tol, add);
   return out;
 }
 

@@ -3,8 +3,9 @@
 // Integrates a list of constant-jerk segments exactly (in long double) from a start state and
 // compares the result with the target state and the limits. It deliberately shares no code
 // with the runtime: it uses only the plain data types State, Limits and Profile (of which it
-// reads the fields t, j and start, never the member functions), so a bug in the runtime's own
-// integration or validation cannot hide itself here.
+// reads the fields brake_t, brake_j, t, j and start, never the member functions or the
+// boundary states), so a bug in the runtime's own integration or validation cannot hide itself
+// here.
 //
 // Error scales. A final-state error is reported both absolutely and relative to the
 // magnitude of the quantity in the problem:
@@ -33,11 +34,52 @@
 // (vmin - v) / -vmin, and so on. The start state itself is part of the trajectory: a start
 // outside the limits is a violation, and is also reported separately (start_violation), for
 // the degenerated problems whose trajectories cannot avoid it.
+//
+// Degenerated starts (Tolerances::allow_start_excess). A start outside the limits (v0 beyond
+// vmax or vmin, a0 beyond amax or amin, or v0 + a0 |a0| / (2 jmax) beyond a velocity limit, so
+// that even maximum jerk cannot keep the velocity inside) cannot avoid exceeding a limit at
+// first; the trajectory must bring the state back inside, and the only excess it may show is
+// the one the start commits it to. Each check point (the start, every segment end, every
+// interior velocity extremum) gets a *committed* excess over each of the four limits,
+// relative to that limit like the violations above:
+//
+//   vmax: v + max(a, 0)^2 / (2 jmax) - vmax   (the velocity v still reaches with a ramped down
+//                                              at maximum jerk; 0 when below)
+//   vmin: vmin - (v - min(a, 0)^2 / (2 jmax)) (mirrored)
+//   amax: a - amax,  amin: amin - a           (the acceleration itself)
+//
+// The committed excess is never below the plain excess of v or a at that point, and it stays
+// constant while the acceleration is ramped down at maximum jerk (d/dt (v + a^2/(2 jmax)) = 0
+// for j = -jmax), then falls with the velocity: it is what braking as hard as possible keeps.
+// The rule, with tol = Tolerances::limits and inc = Tolerances::excess_increase:
+//
+//   1. The state is *outside* while the committed excess over some limit exceeds tol; the
+//      start is the first check point.
+//   2. While it is outside, the committed excess over each limit is non-increasing from one
+//      check point to the next (at most inc larger than at the previous one) and never larger
+//      than at the start (+ inc). So the only excess is the start's own, including its
+//      unavoidable overshoot v0 + a0^2 / (2 jmax) - vmax for a0 > 0 (and mirrored), and it
+//      shrinks monotonically.
+//   3. From the first check point where the state is inside on, it stays inside: the plain
+//      excess of v and a at every later check point is within tol (the ordinary rule; the
+//      committed excess is not required there, since a target may lie on or beyond the edge
+//      of the envelope that it is approached from).
+//   4. Jerk is never allowed to exceed jmax.
+//
+// For a start inside the limits the rule reduces to the ordinary check. The velocity drift
+// that the segment representation allows (see "Segment rounding") is subtracted from the
+// velocity excesses, as for the ordinary check.
+//
+// Velocity interface. Tolerances::compare_position = false ignores the final position, and
+// check_velocity_limits = false ignores the velocity limits (only acceleration and jerk limits
+// constrain a velocity-interface trajectory).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "otgen/types.hpp"
 
@@ -60,6 +102,17 @@ enum class LimitKind : std::uint8_t {
 };
 
 const char* limit_kind_name(LimitKind kind) noexcept;
+
+// Excess over the limits at one check point (see "Degenerated starts" above). Index order of
+// the arrays: vmax, vmin, amax, amin. Values are relative to the limit, 0 inside.
+struct CheckPoint {
+  long segment = -1;  // -1: the start state
+  double time = 0.0;
+  double v = 0.0;
+  double a = 0.0;
+  std::array<double, 4> excess{};     // of v and a themselves
+  std::array<double, 4> committed{};  // including the unavoidable velocity overshoot
+};
 
 struct VerifyReport {
   std::size_t segments = 0;
@@ -99,6 +152,11 @@ struct VerifyReport {
   double violation_value = 0.0;  // the offending v, a or j
   // Relative violation of the start state alone (v0 and a0).
   double start_violation = 0.0;
+  // Largest relative jerk violation (0 when |j| <= jmax everywhere).
+  double jerk_violation = 0.0;
+  long jerk_violation_segment = -1;
+  // Every check point in time order: the start, interior velocity extrema, segment ends.
+  std::vector<CheckPoint> checkpoints;
 
   // Input defects.
   std::size_t negative_durations = 0;
@@ -110,17 +168,25 @@ struct Tolerances {
   double v = 1e-9;        // scaled final velocity error
   double a = 1e-10;       // scaled final acceleration error
   double limits = 1e-12;  // relative limit violation
+  // Degenerated starts: accept the start's own, shrinking excess (rule in the header comment).
+  bool allow_start_excess = false;
+  double excess_increase = 1e-12;  // relative growth of a committed excess still accepted
+  // Velocity interface: the final position is free and the velocity limits do not apply.
+  bool compare_position = true;
+  bool check_velocity_limits = true;
 };
 
 // Verifies the segments segs[0..n) from `start`. `segs` may be null when n == 0.
 VerifyReport verify_segments(const State& start, const State& target, const Limits& limits,
                              const Segment* segs, std::size_t n);
 
-// Verifies a runtime profile: its 7 phases (p.t, p.j) from p.start. Reads nothing else.
+// Verifies a runtime profile: its brake pre-trajectory (p.brake_t, p.brake_j), then its 7 phases
+// (p.t, p.j), from p.start. Reads nothing else.
 VerifyReport verify_segments(const Profile& profile, const State& target, const Limits& limits);
 
 // True when no duration is negative, every value is finite, the scaled final-state errors are
-// within the tolerances and no limit is exceeded by more than tol.limits (relative).
+// within the tolerances and no limit is exceeded by more than tol.limits (relative), or, with
+// tol.allow_start_excess, the limits are kept by the degenerated-start rule above.
 bool ok(const VerifyReport& report, const Tolerances& tol = Tolerances{});
 
 // Human-readable summary (one line), and the list of failed checks ("" when ok).
