@@ -26,6 +26,7 @@
 
 #include "otgen/axis.hpp"
 #include "otgen/types.hpp"
+#include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
 #include "support/verifier.hpp"
 
@@ -35,55 +36,6 @@ namespace {
 constexpr double kDurationTolerance = 1e-9;
 constexpr double kDurationConsistency = 1e-12;
 constexpr std::size_t kMaxPrinted = 20;
-
-const ReferenceSet& reference_set(const std::string& name) {
-  static std::map<std::string, ReferenceSet> cache;
-  auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, load_reference_set(name)).first;
-  return it->second;
-}
-
-// Collects failures; prints the first kMaxPrinted (with the problem as scoped trace) and
-// asserts that there are none.
-class FailureLog {
- public:
-  explicit FailureLog(std::string what) : what_(std::move(what)) {}
-  void add(std::string where, std::string message) {
-    entries_.push_back({std::move(where), std::move(message)});
-  }
-  std::size_t size() const { return entries_.size(); }
-  void report() const {
-    for (std::size_t i = 0; i < entries_.size() && i < kMaxPrinted; ++i) {
-      SCOPED_TRACE(entries_[i].where);
-      ADD_FAILURE() << what_ << ": " << entries_[i].message;
-    }
-    if (entries_.size() > kMaxPrinted) {
-      std::printf("[ %s ] %zu more failures not printed\n", what_.c_str(),
-                  entries_.size() - kMaxPrinted);
-    }
-    EXPECT_EQ(entries_.size(), 0u)
-        << what_ << ": failures (first " << kMaxPrinted << " printed above)";
-  }
-
- private:
-  struct Entry {
-    std::string where;
-    std::string message;
-  };
-  std::string what_;
-  std::vector<Entry> entries_;
-};
-
-std::string format(const char* fmt, double a, double b, double c) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
-
-bool is_ruckig_failure(const std::string& status) {
-  return status == "ErrorExecutionTimeCalculation" || status == "ErrorSynchronizationCalculation" ||
-         status == "ErrorTrajectoryDuration";
-}
 
 // The test's own classification of a degenerated start, without any slack: v0 or a0 beyond a
 // limit, or a velocity limit crossed even with maximum jerk (position interface); for the

@@ -56,6 +56,7 @@
 
 #include "otgen/axis.hpp"
 #include "otgen/types.hpp"
+#include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
 #include "support/verifier.hpp"
 
@@ -79,43 +80,6 @@ bool long_tests() {
 
 std::size_t count(std::size_t default_count) {
   return long_tests() ? 100 * default_count : default_count;
-}
-
-class FailureLog {
- public:
-  explicit FailureLog(std::string what) : what_(std::move(what)) {}
-  void add(std::string where, std::string message) {
-    entries_.push_back({std::move(where), std::move(message)});
-  }
-  std::size_t size() const { return entries_.size(); }
-  void report() const {
-    // OTGEN_TEST_PRINT_ALL=1 prints every failure (for analysis).
-    const char* all = std::getenv("OTGEN_TEST_PRINT_ALL");
-    const std::size_t printed = all && std::string(all) == "1" ? entries_.size() : kMaxPrinted;
-    for (std::size_t i = 0; i < entries_.size() && i < printed; ++i) {
-      SCOPED_TRACE(entries_[i].where);
-      ADD_FAILURE() << what_ << ": " << entries_[i].message;
-    }
-    if (entries_.size() > printed) {
-      std::printf("[ %s ] %zu more failures not printed\n", what_.c_str(),
-                  entries_.size() - printed);
-    }
-    EXPECT_EQ(entries_.size(), 0u) << what_ << ": failures (first " << printed << " printed above)";
-  }
-
- private:
-  struct Entry {
-    std::string where;
-    std::string message;
-  };
-  std::string what_;
-  std::vector<Entry> entries_;
-};
-
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
 }
 
 // Portable, reproducible random numbers (splitmix64; the standard distributions are not

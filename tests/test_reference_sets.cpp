@@ -14,6 +14,7 @@
 
 #include "otgen/axis.hpp"
 #include "otgen/types.hpp"
+#include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
 #include "support/verifier.hpp"
 
@@ -27,13 +28,6 @@ constexpr double kDurationConsistency = 1e-12;
 // Failures (and informational cases) printed in full; the rest are only counted.
 constexpr std::size_t kMaxPrinted = 20;
 
-const ReferenceSet& reference_set(const std::string& name) {
-  static std::map<std::string, ReferenceSet> cache;
-  auto it = cache.find(name);
-  if (it == cache.end()) it = cache.emplace(name, load_reference_set(name)).first;
-  return it->second;
-}
-
 AxisProblem axis_problem(const ReferenceAxis& axis) {
   AxisProblem problem;
   problem.start = axis.start;
@@ -44,52 +38,6 @@ AxisProblem axis_problem(const ReferenceAxis& axis) {
 
 std::string context(const ReferenceSet& set, const ReferenceProblem& problem) {
   return set.name + " " + problem.id + ": " + describe_axis(problem.axes.at(0));
-}
-
-// Collects failures so that a broken solver does not print ten thousand of them: the first
-// kMaxPrinted are reported as test failures (with the problem id and inputs as scoped
-// trace), then the total count is asserted to be zero.
-class FailureLog {
- public:
-  explicit FailureLog(std::string what) : what_(std::move(what)) {}
-
-  void add(std::string where, std::string message) {
-    entries_.push_back({std::move(where), std::move(message)});
-  }
-  std::size_t size() const { return entries_.size(); }
-
-  void report() const {
-    for (std::size_t i = 0; i < entries_.size() && i < kMaxPrinted; ++i) {
-      SCOPED_TRACE(entries_[i].where);
-      ADD_FAILURE() << what_ << ": " << entries_[i].message;
-    }
-    if (entries_.size() > kMaxPrinted) {
-      std::printf("[ %s ] %zu more failures not printed\n", what_.c_str(),
-                  entries_.size() - kMaxPrinted);
-    }
-    EXPECT_EQ(entries_.size(), 0u)
-        << what_ << ": failures (first " << kMaxPrinted << " printed above)";
-  }
-
- private:
-  struct Entry {
-    std::string where;
-    std::string message;
-  };
-  std::string what_;
-  std::vector<Entry> entries_;
-};
-
-std::string format(const char* fmt, double a, double b, double c) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
-  return buf;
-}
-
-bool is_ruckig_failure(const std::string& status) {
-  // Ruckig failed or hit its duration cap; the problem itself is valid (reference README).
-  return status == "ErrorExecutionTimeCalculation" || status == "ErrorSynchronizationCalculation" ||
-         status == "ErrorTrajectoryDuration";
 }
 
 struct Summary {

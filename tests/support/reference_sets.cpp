@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -211,6 +212,18 @@ std::string describe_axis(const State& start, const State& target, const Limits&
 
 std::string describe_axis(const ReferenceAxis& axis) {
   return describe_axis(axis.start, axis.target, axis.limits);
+}
+
+const ReferenceSet& reference_set(const std::string& name) {
+  static std::map<std::string, ReferenceSet> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) it = cache.emplace(name, load_reference_set(name)).first;
+  return it->second;
+}
+
+bool is_ruckig_failure(const std::string& status) {
+  return status == "ErrorExecutionTimeCalculation" || status == "ErrorSynchronizationCalculation" ||
+         status == "ErrorTrajectoryDuration";
 }
 
 }  // namespace otgen::testing

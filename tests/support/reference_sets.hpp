@@ -55,6 +55,13 @@ std::string test_data_path(const std::string& file_name);
 // line, or problems and results that do not pair up one to one in the same order.
 ReferenceSet load_reference_set(const std::string& name);
 
+// The same, loaded once per test binary.
+const ReferenceSet& reference_set(const std::string& name);
+
+// The reference generator failed or hit its duration cap on a problem that is valid
+// (tests/data/README.md): ErrorExecutionTimeCalculation, ...Synchronization..., ...Duration.
+bool is_ruckig_failure(const std::string& status);
+
 // "p0=... v0=... a0=... pf=... vf=... af=... vmax=... vmin=... amax=... amin=... jmax=..."
 // with every value printed round-trip exactly (%.17g), for failure messages.
 std::string describe_axis(const ReferenceAxis& axis);
