@@ -29,7 +29,7 @@ struct CaseOrder {
 
 struct AxisProblem {
   State start;
-  State target;   // with Interface::Velocity, target.p is ignored
+  State target;  // with Interface::Velocity, target.p is ignored
   Limits limits;
   Interface interface = Interface::Position;
 };

@@ -80,7 +80,7 @@ struct Profile {
   std::array<double, kBrakePhases> brake_j{};
   std::array<double, kPhases> t{};
   std::array<double, kPhases> j{};
-  State start{};      // the axis' start state (before the brake)
+  State start{};          // the axis' start state (before the brake)
   double duration = 0.0;  // brake and phases
   double brake_duration() const noexcept { return brake_t[0] + brake_t[1]; }
   ControlSigns signs = ControlSigns::UDDU;
