@@ -1,0 +1,35 @@
+// Time synchronization, Step 1 (MATH.md section 2): from each axis' valid Step-1 profiles,
+// the durations in which it can reach its target, and the synchronization time of several
+// axes. (Step 2, each axis' profile of exactly that duration, comes with the fixed-duration
+// cases; until then Generator::calculate answers ErrorUnsupported for synchronized axes.)
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "otgen/axis.hpp"
+
+namespace otgen {
+
+// Valid Step-1 profiles come as t_min, then pairs bounding the inoperative intervals in
+// which the axis cannot reach its target (only with a non-zero target velocity or
+// acceleration): durations T1 < T2 < T3 block the open interval (T2, T3).
+constexpr std::size_t kMaxInoperativeIntervals = (kMaxValidProfiles - 1) / 2;
+
+struct Interval {
+  double begin = 0.0, end = 0.0;  // open: begin and end themselves are reachable
+};
+
+struct AxisDurations {
+  double t_min = 0.0;
+  std::size_t interval_count = 0;
+  std::array<Interval, kMaxInoperativeIntervals> inoperative{};
+};
+
+// The reachable durations of a solved axis (its valid profiles are sorted by duration).
+AxisDurations reachable_durations(const AxisSolution& solution) noexcept;
+
+// The smallest duration, at least every axis' minimum, in no axis' inoperative interval.
+double synchronization_time(const AxisDurations* axes, std::size_t count) noexcept;
+
+}  // namespace otgen
