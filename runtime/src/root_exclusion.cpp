@@ -63,7 +63,7 @@ bool certainly_no_root(const double* c, int degree, double lo, double hi) noexce
     return false;
   }
   // Taylor shift to lo (synthetic division), tracking magnitudes for the rounding bound.
-  double r[kMax], m[kMax];
+  double r[kMax] = {}, m[kMax] = {};
   for (int k = 0; k <= degree; ++k) {
     r[k] = c[k];
     m[k] = std::abs(c[k]);

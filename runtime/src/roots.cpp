@@ -371,7 +371,7 @@ inline void classify_points(const double* v, const bool* zero, const bool* cross
 template <int D>
 int roots_in_interval(const double* c, double lo, double hi, double* out) noexcept {
   static_assert(D >= 1 && D <= kMaxPolynomialDegree);
-  double x[kMaxPoints];
+  double x[kMaxPoints] = {};
   int m = 0;
   x[m++] = lo;
   if (lo < hi) {
