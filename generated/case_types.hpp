@@ -7,9 +7,10 @@
 
 namespace otgen::generated {
 
-// A case's inputs, normalized by the runtime: jMax = 1, p0 = 0, direction UP.
+// A case's inputs, normalized by the runtime: jMax = 1, p0 = 0, direction UP; tf is the
+// total duration of a fixed-duration (Step 2) case.
 struct CaseInput {
-  double dp, v0, a0, vf, af, vMax, vMin, aMax, aMin;
+  double dp, v0, a0, vf, af, vMax, vMin, aMax, aMin, tf = 0.0;
 };
 
 // Ascending coefficients c[k] of u^k; the admissible roots lie in [lo, hi].

@@ -97,6 +97,7 @@ std::vector<CaseDerivation> derive_all(const Symbols& s) {
   std::vector<CaseDerivation> all = derive_position_step1(s);
   for (auto& c : derive_velocity_step1(s)) all.push_back(c);
   for (auto& c : derive_position_brake(s)) all.push_back(c);
+  for (auto& c : derive_position_step2(s)) all.push_back(c);
   return all;
 }
 

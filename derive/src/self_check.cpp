@@ -31,7 +31,9 @@ std::array<ex, 7> true_durations(const CaseDerivation& c, const ex& a0) {
     t[3] = numeric(2, 5);
     // Where both plateaus sit at the same limit, the second peak must equal the first.
     const bool same_limit = acc0 && acc1 && c.jerk_signs[4] > 0;
-    t[4] = same_limit ? a1 : ex(numeric(1, 2));
+    // A second plateau at aMax (UDUD) without the first one there must peak above it.
+    const bool second_higher = !acc0 && acc1 && c.jerk_signs[4] > 0;
+    t[4] = same_limit ? a1 : second_higher ? a1 + numeric(1, 4) : ex(numeric(1, 2));
   } else {
     const bool same_limit = acc0 && acc1 && c.jerk_signs[2] > 0;
     t[2] = same_limit ? numeric(0) : numeric(5, 4);
@@ -47,7 +49,7 @@ std::array<ex, 7> true_durations(const CaseDerivation& c, const ex& a0) {
 struct Instance {
   std::array<ex, 7> t;
   lst inputs;
-  ex A1, A5, S;  // the true values of the levels the definitions stand for
+  ex A1, A5, S, V3;  // the true values of the levels the definitions and u stand for
 };
 
 Instance step1_instance(const CaseDerivation& c, const Symbols& s) {
@@ -58,9 +60,11 @@ Instance step1_instance(const CaseDerivation& c, const Symbols& s) {
     for (std::size_t k = 3; k < 7; ++k) in.t[k] = 0;  // one ramp up, a plateau, one down
   }
   const auto states = integrate_profile({0, v0, a0}, in.t, c.jerk_signs);
-  const bool vel = c.family == "position_step1" && has_limit(c.limits, "VEL");
+  const bool cruise = c.family != "velocity_step1" && has_limit(c.limits, "VEL");
+  const bool vel = c.family == "position_step1" && cruise;  // the cruise at vMax
   in.A1 = states[0].a;
-  in.A5 = vel ? states[4].a : states[2].a;
+  in.A5 = cruise ? states[4].a : states[2].a;
+  in.V3 = states[2].v;
   const ex V3 = states[2].v;
 
   // Reached limits take the profile's levels; the others sit well away.
@@ -69,13 +73,16 @@ Instance step1_instance(const CaseDerivation& c, const Symbols& s) {
   ex aMin = ex(n1 < n5 ? n1 : n5) - 1;
   if (has_limit(c.limits, "ACC0")) aMax = in.A1;
   if (has_limit(c.limits, "ACC1")) {
-    const int ramp = vel ? c.jerk_signs[4] : c.jerk_signs[2];
+    const int ramp = cruise ? c.jerk_signs[4] : c.jerk_signs[2];
     (ramp > 0 ? aMax : aMin) = in.A5;
   }
   const ex vMax = vel ? V3 : V3 + 5;
   in.inputs = lst{s.dp == states[6].p,   s.v0 == v0,          s.a0 == a0,
                   s.vf == states[6].v,   s.af == states[6].a, s.vMax == vMax,
                   s.vMin == numeric(-7), s.aMax == aMax,      s.aMin == aMin};
+  ex total = 0;
+  for (const ex& tk : in.t) total += tk;
+  in.inputs.append(s.tf == total);
   return in;
 }
 
@@ -144,6 +151,9 @@ std::string self_check(const CaseDerivation& c, const Symbols& s) {
         break;
       case 2:
         u_true = t[2];
+        break;
+      case 3:
+        u_true = instance.V3;
         break;
       default:
         u_true = A5;

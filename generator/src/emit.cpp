@@ -35,7 +35,8 @@ struct Lowered {
 };
 
 void lower_inputs(Lowered& l, const derive::Symbols& s) {
-  static const char* kNames[] = {"dp", "v0", "a0", "vf", "af", "vMax", "vMin", "aMax", "aMin"};
+  static const char* kNames[] = {"dp",   "v0",   "a0",   "vf",   "af",
+                                 "vMax", "vMin", "aMax", "aMin", "tf"};
   const auto inputs = s.inputs();
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     l.variables.push_back({inputs[i], l.program.input(std::string("in.") + kNames[i])});
@@ -163,9 +164,10 @@ std::string case_types() {
 
 namespace otgen::generated {
 
-// A case's inputs, normalized by the runtime: jMax = 1, p0 = 0, direction UP.
+// A case's inputs, normalized by the runtime: jMax = 1, p0 = 0, direction UP; tf is the
+// total duration of a fixed-duration (Step 2) case.
 struct CaseInput {
-  double dp, v0, a0, vf, af, vMax, vMin, aMax, aMin;
+  double dp, v0, a0, vf, af, vMax, vMin, aMax, aMin, tf = 0.0;
 };
 
 // Ascending coefficients c[k] of u^k; the admissible roots lie in [lo, hi].

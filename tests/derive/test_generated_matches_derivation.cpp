@@ -8,6 +8,7 @@
 #include "derive/case_derivation.hpp"
 #include "generated/position_brake.hpp"
 #include "generated/position_step1.hpp"
+#include "generated/position_step2.hpp"
 #include "generated/velocity_step1.hpp"
 
 using namespace otgen::derive;
@@ -42,20 +43,22 @@ TEST(GeneratedMatchesDerivation, RandomInputs) {
       {derive_position_step1(s), g::position_step1_polynomial, g::position_step1_durations},
       {derive_velocity_step1(s), g::velocity_step1_polynomial, g::velocity_step1_durations},
       {derive_position_brake(s), g::position_brake_polynomial, g::position_brake_durations},
+      {derive_position_step2(s), g::position_step2_polynomial, g::position_step2_durations},
   };
   ASSERT_EQ(static_cast<int>(families[0].cases.size()), g::kPositionStep1CaseCount);
   ASSERT_EQ(static_cast<int>(families[1].cases.size()), g::kVelocityStep1CaseCount);
   ASSERT_EQ(static_cast<int>(families[2].cases.size()), g::kPositionBrakeCaseCount);
+  ASSERT_EQ(static_cast<int>(families[3].cases.size()), g::kPositionStep2CaseCount);
   std::mt19937_64 rng(20261213);
   std::uniform_real_distribution<double> sym(-1.0, 1.0), pos(0.2, 2.0);
   int compared = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const g::CaseInput in{3 * sym(rng),   sym(rng),     0.5 * sym(rng), sym(rng),
                           0.5 * sym(rng), 1 + pos(rng), -1 - pos(rng),  1.0,
-                          -pos(rng)};
-    GiNaC::lst at{s.dp == in.dp,     s.v0 == in.v0,     s.a0 == in.a0,
-                  s.vf == in.vf,     s.af == in.af,     s.vMax == in.vMax,
-                  s.vMin == in.vMin, s.aMax == in.aMax, s.aMin == in.aMin};
+                          -pos(rng),      5 * pos(rng)};
+    GiNaC::lst at{s.tf == in.tf,     s.dp == in.dp,    s.v0 == in.v0,     s.a0 == in.a0,
+                  s.vf == in.vf,     s.af == in.af,    s.vMax == in.vMax, s.vMin == in.vMin,
+                  s.aMax == in.aMax, s.aMin == in.aMin};
     const double u = sym(rng);
     for (const Family& family : families) {
       for (int i = 0; i < static_cast<int>(family.cases.size()); ++i) {

@@ -13,10 +13,10 @@ TEST(SelfCheck, EveryStep1CasePasses) {
   for (const auto& c : cases) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 
-TEST(SelfCheck, EveryVelocityAndBrakeCasePasses) {
+TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   const Symbols s;
   const auto all = derive_all(s);
-  ASSERT_EQ(all.size(), 16u + 2u + 7u);
+  ASSERT_EQ(all.size(), 16u + 2u + 7u + 6u);
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 

@@ -62,6 +62,10 @@ std::vector<CaseDerivation> derive_velocity_step1(const Symbols& s);
 // with jerk -jMax (t1) and possibly a hold (t2).
 std::vector<CaseDerivation> derive_position_brake(const Symbols& s);
 
+// Step 2 (fixed duration tf) of the position interface for the cases with a velocity
+// plateau, whose cruise velocity becomes free.
+std::vector<CaseDerivation> derive_position_step2(const Symbols& s);
+
 // Every family, in the order generated/ lists them.
 std::vector<CaseDerivation> derive_all(const Symbols& s);
 
