@@ -8,21 +8,29 @@
 #include "generated/position_step2_uddu_acc0_acc1_vel.hpp"
 #include "generated/position_step2_uddu_acc1_vel.hpp"
 #include "generated/position_step2_uddu_acc0_vel.hpp"
+#include "generated/position_step2_uddu_acc0_plateau1.hpp"
+#include "generated/position_step2_uddu_plateau0_acc1.hpp"
 #include "generated/position_step2_udud_acc0_acc1_vel.hpp"
 #include "generated/position_step2_udud_acc1_vel.hpp"
 #include "generated/position_step2_udud_acc0_vel.hpp"
+#include "generated/position_step2_udud_acc0_plateau1.hpp"
+#include "generated/position_step2_udud_plateau0_acc1.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep2CaseCount = 6;
+inline constexpr int kPositionStep2CaseCount = 10;
 
-inline constexpr std::array<CaseInfo, 6> kPositionStep2Cases = {{
+inline constexpr std::array<CaseInfo, 10> kPositionStep2Cases = {{
     {"position_step2_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc1_vel", "UDDU", "ACC1_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc0_vel", "UDDU", "ACC0_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_acc0_plateau1", "UDDU", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_plateau0_acc1", "UDDU", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", 1, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_acc1_vel", "UDUD", "ACC1_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_acc0_vel", "UDUD", "ACC0_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_acc0_plateau1", "UDUD", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_plateau0_acc1", "UDUD", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -38,13 +46,25 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
       position_step2_uddu_acc0_vel_polynomial(in, poly);
       return poly.degree;
     case 3:
-      position_step2_udud_acc0_acc1_vel_polynomial(in, poly);
+      position_step2_uddu_acc0_plateau1_polynomial(in, poly);
       return poly.degree;
     case 4:
-      position_step2_udud_acc1_vel_polynomial(in, poly);
+      position_step2_uddu_plateau0_acc1_polynomial(in, poly);
       return poly.degree;
     case 5:
+      position_step2_udud_acc0_acc1_vel_polynomial(in, poly);
+      return poly.degree;
+    case 6:
+      position_step2_udud_acc1_vel_polynomial(in, poly);
+      return poly.degree;
+    case 7:
       position_step2_udud_acc0_vel_polynomial(in, poly);
+      return poly.degree;
+    case 8:
+      position_step2_udud_acc0_plateau1_polynomial(in, poly);
+      return poly.degree;
+    case 9:
+      position_step2_udud_plateau0_acc1_polynomial(in, poly);
       return poly.degree;
     default:
       return 0;
@@ -61,11 +81,19 @@ inline bool position_step2_durations(int index, const CaseInput& in, double u, D
     case 2:
       return position_step2_uddu_acc0_vel_durations(in, u, t);
     case 3:
-      return position_step2_udud_acc0_acc1_vel_durations(in, u, t);
+      return position_step2_uddu_acc0_plateau1_durations(in, u, t);
     case 4:
-      return position_step2_udud_acc1_vel_durations(in, u, t);
+      return position_step2_uddu_plateau0_acc1_durations(in, u, t);
     case 5:
+      return position_step2_udud_acc0_acc1_vel_durations(in, u, t);
+    case 6:
+      return position_step2_udud_acc1_vel_durations(in, u, t);
+    case 7:
       return position_step2_udud_acc0_vel_durations(in, u, t);
+    case 8:
+      return position_step2_udud_acc0_plateau1_durations(in, u, t);
+    case 9:
+      return position_step2_udud_plateau0_acc1_durations(in, u, t);
     default:
       return false;
   }

@@ -1,7 +1,8 @@
-// Step 2 (fixed duration) of the position interface, for the cases with a velocity
-// plateau: the cruise velocity V3 is free (no longer at vMax) and the total duration is the
-// extra equation. (Beul & Behnke's synchronized cases stretch the same plateau; the cases
-// without a plateau, and VEL with both peaks free, are future work.)
+// Step 2 (fixed duration) of the position interface: the total duration tf is an extra
+// equation, so one plateau level becomes free. With a velocity plateau the cruise velocity
+// V3 is free (Beul & Behnke's synchronized cases stretch the same plateau); without one, an
+// acceleration plateau holds a free level (PLATEAU0: phase 2, PLATEAU1: phase 6) instead of
+// a limit. (VEL with both peaks free is future work.)
 #include "derive/case_derivation.hpp"
 #include "derive/phase_integration.hpp"
 #include "derive/solve.hpp"
@@ -89,12 +90,76 @@ CaseDerivation derive_fixed_duration(const Symbols& s, const Step2Spec& spec, bo
   return c;
 }
 
+// Without a velocity plateau: phase 3 ramps from A1 to A5; each acceleration plateau is
+// absent, at its limit, or at a free level. Exactly one free level makes the system square.
+enum class Plateau { None, Limit, Free };
+
+struct RampSpec {
+  const char* name;
+  Plateau first, second;
+};
+
+// (A single free plateau without the other one leaves the free level as the root of a
+// quadratic with a linear term, two branches: not derived yet.)
+constexpr RampSpec kRampCases[] = {{"ACC0_PLATEAU1", Plateau::Limit, Plateau::Free},
+                                   {"PLATEAU0_ACC1", Plateau::Free, Plateau::Limit}};
+
+CaseDerivation derive_free_plateau(const Symbols& s, const RampSpec& spec, bool udud) {
+  CaseDerivation c;
+  c.family = "position_step2";
+  c.step = 2;
+  c.signs = udud ? "UDUD" : "UDDU";
+  c.limits = spec.name;
+  c.jerk_signs =
+      udud ? std::array<int, 7>{1, 0, -1, 0, 1, 0, -1} : std::array<int, 7>{1, 0, -1, 0, -1, 0, 1};
+  const ex t2 = spec.first != Plateau::None ? ex(s.t2) : ex(0);
+  const ex t6 = spec.second != Plateau::None ? ex(s.t6) : ex(0);
+  const std::array<ex, 7> t = {s.t1, t2, s.t3, 0, 0, t6, s.t7};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  const ex ramps = GiNaC::lsolve(lst{states[0].a == s.A1, states[2].a == s.A5, states[6].a == s.af},
+                                 lst{s.t1, s.t3, s.t7});
+  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
+  lst levels;
+  if (spec.first == Plateau::Limit) levels.append(s.A1 == s.aMax);
+  if (spec.second == Plateau::Limit) levels.append(s.A5 == (c.jerk_signs[2] > 0 ? s.aMax : s.aMin));
+  ex total = 0;
+  for (const ex& tk : t) total += sub(tk);
+  const ex velocity = GiNaC::normal((sub(states[6].v) - s.vf).subs(levels));
+  const ex position = GiNaC::normal((sub(states[6].p) - s.dp).subs(levels));
+  const ex duration = GiNaC::normal((total - s.tf).subs(levels));
+
+  // The unknown is the free level; both hold durations follow linearly from the duration
+  // and the velocity, and the position leaves one polynomial.
+  const bool first_free = spec.first == Plateau::Free;
+  const GiNaC::symbol& kept = first_free ? s.A1 : s.A5;  // the unknown u
+  c.unknown =
+      first_free ? "A1 (free level of the first plateau)" : "A5 (free level of the second plateau)";
+  c.root_phase = first_free ? 0 : 6;
+  lst back;
+  // Two holds, linear in both: from the duration and the velocity; the position remains.
+  const ex holds = GiNaC::lsolve(lst{duration == 0, velocity == 0}, lst{s.t2, s.t6});
+  const ex residual = GiNaC::normal(position.subs(holds));
+  back.append(kept == s.u);
+  for (std::size_t i = 0; i < holds.nops(); ++i) {
+    back.append(holds.op(i).lhs() == holds.op(i).rhs().subs(kept == s.u));
+  }
+  c.coefficients = polynomial_coefficients(residual.subs(kept == s.u), s.u);
+  for (std::size_t k = 0; k < 7; ++k) {
+    c.durations[k] = GiNaC::normal(sub(t[k]).subs(levels).subs(back).subs(back).subs(back));
+  }
+  c.lower_bounds.push_back(s.aMin);
+  c.upper_bounds.push_back(s.aMax);
+  add_linear_duration_bounds(c, s.u);
+  return c;
+}
+
 }  // namespace
 
 std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
   std::vector<CaseDerivation> cases;
   for (bool udud : {false, true}) {
     for (const Step2Spec& spec : kStep2Cases) cases.push_back(derive_fixed_duration(s, spec, udud));
+    for (const RampSpec& spec : kRampCases) cases.push_back(derive_free_plateau(s, spec, udud));
   }
   return cases;
 }

@@ -24,7 +24,9 @@ std::array<ex, 7> true_durations(const CaseDerivation& c, const ex& a0) {
   const bool vel = has_limit(c.limits, "VEL");
   std::array<ex, 7> t;
   t[0] = numeric(1, 2);
-  t[1] = acc0 ? numeric(1, 3) : numeric(0);
+  const bool hold0 = acc0 || c.limits.find("PLATEAU0") != std::string::npos;
+  const bool hold1 = acc1 || c.limits.find("PLATEAU1") != std::string::npos;
+  t[1] = hold0 ? numeric(1, 3) : numeric(0);
   const ex a1 = a0 + c.jerk_signs[0] * t[0];
   if (vel) {
     t[2] = a1;  // down to zero acceleration before the cruise
@@ -40,7 +42,7 @@ std::array<ex, 7> true_durations(const CaseDerivation& c, const ex& a0) {
     t[3] = 0;
     t[4] = 0;
   }
-  t[5] = acc1 ? numeric(1, 4) : numeric(0);
+  t[5] = hold1 ? numeric(1, 4) : numeric(0);
   t[6] = c.last_ramp_pinned ? numeric(0) : numeric(3, 4);
   return t;
 }

@@ -12,6 +12,7 @@
 #include "input_check.hpp"
 #include "normalization.hpp"
 #include "otgen/roots.hpp"
+#include "profile_builder.hpp"
 #include "quartic.hpp"
 #include "root_exclusion.hpp"
 #include "tolerances.hpp"
@@ -51,28 +52,11 @@ struct Search {
     const auto& info = problem.interface == Interface::Position
                            ? generated::kPositionStep1Cases[case_index]
                            : generated::kVelocityStep1Cases[case_index];
-    const double sign = direction == Direction::Up ? 1.0 : -1.0;
-    const double jerk = sign * problem.limits.jmax;
-    for (std::size_t k = 0; k < kPhases; ++k) {
-      p.t[k] = c.t[k] * scale.time;
-      p.j[k] = info.jerk_signs[k] * jerk;
-    }
-    const double sp = sign * scale.length, sv = sign * scale.velocity();
-    const double sa = sign * scale.acceleration();
-    p.boundary[0] = problem.start;
-    for (std::size_t k = 1; k <= kPhases; ++k) {
-      const State& n = c.boundary[k];
-      p.boundary[k] = {problem.start.p + sp * n.p, n.v * sv, n.a * sa};
-    }
-    p.brake_t = {};  // a brake, if any, is prepended by solve_axis
-    p.brake_j = {};
-    p.start = problem.start;
+    detail::fill_profile(c, info, direction, problem, scale, p);
     p.duration = duration;
-    p.signs = ControlSigns::UDDU;
     p.limits = problem.interface == Interface::Position ? static_cast<ReachedLimits>(case_index)
                : case_index == 0                        ? ReachedLimits::ACC0
                                                         : ReachedLimits::NONE;
-    p.direction = direction;
     p.slot = slot;
   }
 

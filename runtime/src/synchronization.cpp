@@ -1,6 +1,7 @@
 #include "otgen/synchronization.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace otgen {
 
@@ -43,6 +44,46 @@ double synchronization_time(const AxisDurations* axes, std::size_t count) noexce
     }
   }
   return best;
+}
+
+Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::size_t count,
+                        AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
+                        double* min_durations, double& duration) noexcept {
+  if (count > kMaxSynchronizedAxes) return Result::ErrorInvalidInput;
+  std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
+  std::size_t active = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    min_durations[k] = 0.0;
+    if (!enabled[k]) continue;
+    const Result r = solve_axis(problems[k], solutions[k], orders ? &orders[k] : nullptr);
+    if (is_error(r)) return r;
+    reachable[active++] = reachable_durations(solutions[k]);
+    min_durations[k] = solutions[k].optimal.duration;
+  }
+  duration = synchronization_time(reachable.data(), active);
+  for (std::size_t k = 0; k < count; ++k) {
+    Profile& p = profiles[k];
+    if (!enabled[k]) {
+      p = Profile{};
+      p.start = problems[k].start;
+      p.boundary.fill(problems[k].start);
+      continue;
+    }
+    // A valid Step-1 profile of the synchronization time (the slowest axis' optimum, or the
+    // end of an inoperative interval) is taken as it is; otherwise Step 2.
+    const AxisSolution& s = solutions[k];
+    bool found = false;
+    for (std::size_t i = 0; i < s.valid_count && !found; ++i) {
+      if (std::abs(s.valid[i].duration - duration) <= 1e-12 * std::max(1.0, duration)) {
+        p = s.valid[i];
+        found = true;
+      }
+    }
+    if (found) continue;
+    const Result r = solve_fixed_duration(problems[k], duration, p);
+    if (is_error(r)) return r;
+  }
+  return Result::Working;
 }
 
 }  // namespace otgen

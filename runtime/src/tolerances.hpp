@@ -25,6 +25,8 @@ inline constexpr double kInputOnLimit = kLimit / 2;
 // difference step of its slope.
 inline constexpr int kPolishSteps = 2;
 inline constexpr double kPolishDifference = 1e-7;
+// A fixed-duration (Step 2) profile must last the requested duration to this, relative.
+inline constexpr double kFixedDuration = 1e-12;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
 

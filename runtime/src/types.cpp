@@ -28,6 +28,8 @@ const char* result_name(Result r) noexcept {
       return "ErrorStartOutsideLimits";
     case Result::ErrorNoProfile:
       return "ErrorNoProfile";
+    case Result::ErrorSynchronization:
+      return "ErrorSynchronization";
     case Result::ErrorUnsupported:
       return "unsupported";
   }

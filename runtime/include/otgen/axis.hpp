@@ -50,4 +50,9 @@ Result validate_axis_problem(const AxisProblem& problem, const char** message) n
 Result solve_axis(const AxisProblem& problem, AxisSolution& solution,
                   CaseOrder* order = nullptr) noexcept;
 
+// Step 2: a profile of exactly `duration` (at least the axis' minimum, outside its
+// inoperative intervals), through the fixed-duration cases. ErrorSynchronization when none
+// of them has one (the cases without a velocity plateau are not derived yet).
+Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out) noexcept;
+
 }  // namespace otgen

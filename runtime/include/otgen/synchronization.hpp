@@ -1,7 +1,7 @@
-// Time synchronization, Step 1 (MATH.md section 2): from each axis' valid Step-1 profiles,
-// the durations in which it can reach its target, and the synchronization time of several
-// axes. (Step 2, each axis' profile of exactly that duration, comes with the fixed-duration
-// cases; until then Generator::calculate answers ErrorUnsupported for synchronized axes.)
+// Time synchronization (MATH.md section 2): from each axis' valid Step-1 profiles, the
+// durations in which it can reach its target, the synchronization time of several axes, and
+// (Step 2) each axis' profile of exactly that duration from the fixed-duration
+// cases: an axis for which none of the derived ones fits gets ErrorSynchronization.)
 #pragma once
 
 #include <array>
@@ -31,5 +31,14 @@ AxisDurations reachable_durations(const AxisSolution& solution) noexcept;
 
 // The smallest duration, at least every axis' minimum, in no axis' inoperative interval.
 double synchronization_time(const AxisDurations* axes, std::size_t count) noexcept;
+
+constexpr std::size_t kMaxSynchronizedAxes = 32;
+
+// Time synchronization of `count` axes (<= kMaxSynchronizedAxes; disabled ones hold still):
+// Step 1 per axis, the synchronization time, then per axis a valid Step-1 profile of that
+// duration or a Step-2 one. Writes profiles[k] and each axis' own minimum.
+Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::size_t count,
+                        AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
+                        double* min_durations, double& duration) noexcept;
 
 }  // namespace otgen

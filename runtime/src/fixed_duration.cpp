@@ -1,0 +1,90 @@
+// Step 2 of one axis: a profile of a given duration from the fixed-duration cases.
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include "brake.hpp"
+#include "candidate.hpp"
+#include "generated/position_step2.hpp"
+#include "input_check.hpp"
+#include "normalization.hpp"
+#include "otgen/axis.hpp"
+#include "otgen/roots.hpp"
+#include "profile_builder.hpp"
+#include "quartic.hpp"
+#include "tolerances.hpp"
+
+namespace otgen {
+
+namespace {
+
+int roots_of(const generated::CasePolynomial& poly, int degree, double* roots) noexcept {
+  if (degree == 4) return detail::quartic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
+  if (degree == 2) {
+    return detail::quadratic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
+  }
+  return real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
+}
+
+// The first fixed-duration candidate of the inside problem that is valid and lasts `tf`.
+bool search(const AxisProblem& problem, double duration, Profile& out) noexcept {
+  const detail::Scale scale = detail::scale_of(problem);
+  const double tf = duration / scale.time;
+  for (const Direction direction : {Direction::Up, Direction::Down}) {
+    generated::CaseInput in = detail::normalized_input(problem, scale, direction);
+    in.tf = tf;
+    for (int i = 0; i < generated::kPositionStep2CaseCount; ++i) {
+      const auto& info = generated::kPositionStep2Cases[i];
+      generated::CasePolynomial poly;
+      const int degree = generated::position_step2_polynomial(i, in, poly);
+      double roots[kMaxPolynomialDegree];
+      const int n = roots_of(poly, degree, roots);
+      for (int r = 0; r < n; ++r) {
+        generated::Durations t;
+        detail::Candidate c;
+        if (!generated::position_step2_durations(i, in, roots[r], t) ||
+            !detail::validate_candidate(in, info.jerk_signs, t, c) ||
+            !(std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf)) {
+          continue;
+        }
+        detail::fill_profile(c, info, direction, problem, scale, out);
+        out.duration = duration;
+        // Per control-sign pattern the table lists ACC0_ACC1_VEL, ACC1_VEL, ACC0_VEL (free
+        // cruise), ACC0_PLATEAU1 and PLATEAU0_ACC1 (a free acceleration plateau), reported
+        // by the limit they reach.
+        static constexpr ReachedLimits kLimits[] = {
+            ReachedLimits::ACC0_ACC1_VEL, ReachedLimits::ACC1_VEL, ReachedLimits::ACC0_VEL,
+            ReachedLimits::ACC0, ReachedLimits::ACC1};
+        constexpr int kPerPattern = static_cast<int>(std::size(kLimits));
+        static_assert(generated::kPositionStep2CaseCount == 2 * kPerPattern);
+        out.limits = kLimits[i % kPerPattern];
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out) noexcept {
+  const Result valid = validate_axis_problem(problem, nullptr);
+  if (is_error(valid)) return valid;
+  if (problem.interface != Interface::Position) return Result::ErrorUnsupported;
+  if (!detail::start_outside_limits(problem)) {
+    return search(problem, duration, out) ? Result::Working : Result::ErrorSynchronization;
+  }
+  detail::Brake brake;
+  detail::compute_brake(problem, brake);
+  AxisProblem rest = problem;
+  rest.start = brake.end;
+  const double remaining = duration - (brake.t[0] + brake.t[1]);
+  if (!(remaining > 0.0) || !search(rest, remaining, out)) return Result::ErrorSynchronization;
+  out.brake_t = brake.t;
+  out.brake_j = brake.j;
+  out.start = problem.start;
+  out.duration = duration;
+  return Result::Working;
+}
+
+}  // namespace otgen
