@@ -169,7 +169,7 @@ CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, boo
     c.upper_bounds.clear();
     return c;
   }
-  c.coefficients = polynomial_coefficients(residual, s.u);
+  c.coefficients = polynomial_coefficients(residual, s.u, s.inputs());
   add_linear_duration_bounds(c, s.u);
   return c;
 }

@@ -82,7 +82,7 @@ CaseDerivation derive_fixed_duration(const Symbols& s, const Step2Spec& spec, bo
   }
   ex total = 0;
   for (const ex& tk : t) total += sub(tk);
-  c.coefficients = polynomial_coefficients(resolve(total).subs(unknown) - s.tf, s.u);
+  c.coefficients = polynomial_coefficients(resolve(total).subs(unknown) - s.tf, s.u, s.inputs());
   for (std::size_t k = 0; k < 7; ++k) {
     c.durations[k] = GiNaC::normal(resolve(sub(t[k])).subs(unknown));
   }
@@ -143,7 +143,7 @@ CaseDerivation derive_free_plateau(const Symbols& s, const RampSpec& spec, bool 
   for (std::size_t i = 0; i < holds.nops(); ++i) {
     back.append(holds.op(i).lhs() == holds.op(i).rhs().subs(kept == s.u));
   }
-  c.coefficients = polynomial_coefficients(residual.subs(kept == s.u), s.u);
+  c.coefficients = polynomial_coefficients(residual.subs(kept == s.u), s.u, s.inputs());
   for (std::size_t k = 0; k < 7; ++k) {
     c.durations[k] = GiNaC::normal(sub(t[k]).subs(levels).subs(back).subs(back).subs(back));
   }

@@ -37,7 +37,19 @@ Definition solve_pure_quadratic(const ex& zero_expr, const GiNaC::symbol& x, int
   return d;
 }
 
-std::vector<ex> polynomial_coefficients(const ex& zero_expr, const GiNaC::symbol& u) {
+namespace {
+// The numeric coefficient of e's leading term along `order` (e a polynomial in them).
+GiNaC::numeric leading_numeric(const ex& e, const std::vector<ex>& order, std::size_t first) {
+  for (std::size_t i = first; i < order.size(); ++i) {
+    if (!e.has(order[i])) continue;
+    return leading_numeric(e.coeff(order[i], e.degree(order[i])), order, i + 1);
+  }
+  return GiNaC::is_a<GiNaC::numeric>(e) ? GiNaC::ex_to<GiNaC::numeric>(e) : GiNaC::numeric(1);
+}
+}  // namespace
+
+std::vector<ex> polynomial_coefficients(const ex& zero_expr, const GiNaC::symbol& u,
+                                        const std::vector<ex>& order) {
   ex n = GiNaC::expand(GiNaC::numer(GiNaC::normal(zero_expr)));
   while (!n.is_zero() && n.coeff(u, 0).is_zero()) n = GiNaC::expand(n / u);
   if (n.is_zero()) throw std::runtime_error("polynomial_coefficients: identically zero");
@@ -47,8 +59,12 @@ std::vector<ex> polynomial_coefficients(const ex& zero_expr, const GiNaC::symbol
                              " above 4");
   }
   ex scale = n.integer_content();
-  const ex lead = n.coeff(u, degree);
-  if (GiNaC::is_a<GiNaC::numeric>(lead)) scale = lead;
+  const ex lead = GiNaC::expand(n.coeff(u, degree));
+  if (GiNaC::is_a<GiNaC::numeric>(lead)) {
+    scale = lead;
+  } else if (leading_numeric(lead, order, 0).is_negative()) {
+    scale = -scale;
+  }
   std::vector<ex> c;
   for (int k = 0; k <= degree; ++k) c.push_back(GiNaC::expand(n.coeff(u, k) / scale));
   return c;

@@ -16,8 +16,11 @@ GiNaC::ex solve_linear(const GiNaC::ex& zero_expr, const GiNaC::symbol& x);
 Definition solve_pure_quadratic(const GiNaC::ex& zero_expr, const GiNaC::symbol& x, int sign);
 
 // Ascending coefficients of the numerator of zero_expr in u, with common factors u^k and
-// numeric content removed (a numeric leading coefficient becomes 1). Throws above degree 4.
-std::vector<GiNaC::ex> polynomial_coefficients(const GiNaC::ex& zero_expr, const GiNaC::symbol& u);
+// numeric content removed (a numeric leading coefficient becomes 1). The overall sign is made
+// canonical (GiNaC's numer() sign depends on term order): the leading coefficient's first
+// term along `order` is positive. Throws above degree 4.
+std::vector<GiNaC::ex> polynomial_coefficients(const GiNaC::ex& zero_expr, const GiNaC::symbol& u,
+                                               const std::vector<GiNaC::ex>& order);
 
 // Every duration that is linear in u with a numeric slope bounds u (durations are >= 0).
 void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u);
