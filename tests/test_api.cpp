@@ -40,13 +40,23 @@ TEST(Api, IndependentAxesAndSelectionVector) {
   EXPECT_EQ(s[2].p, 2.0);  // the disabled axis stays where it is
 }
 
-TEST(Api, SynchronizedSeveralAxesAreNotSupportedYet) {
+TEST(Api, TimeSynchronizedAxesEndTogether) {
   Generator<2> generator(0.001);
   InputParameter<2> input;
-  input.target = {State{1, 0, 0}, State{2, 0, 0}};
+  input.target = {State{5, 0, 0}, State{1, 0, 0}};
+  input.limits.fill(Limits{1, -1, 0.5, -0.5, 1});
   Trajectory<2> trajectory;
+  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
+  EXPECT_NEAR(trajectory.duration(), 7.5, 1e-12);  // the slower axis' minimum (Fig. 2)
+  EXPECT_NEAR(trajectory.profile(1).duration, 7.5, 1e-12);
+  EXPECT_LT(trajectory.independent_min_durations()[1], 7.5);
+  std::array<State, 2> s;
+  trajectory.at_time(7.5, s);
+  EXPECT_NEAR(s[1].p, 1.0, 1e-9);
+  EXPECT_NEAR(s[1].v, 0.0, 1e-9);
+  input.synchronization = Synchronization::Phase;
   EXPECT_EQ(generator.calculate(input, trajectory), Result::ErrorUnsupported);
-  input.enabled[1] = false;  // one active axis: time synchronization is trivial
+  input.enabled[1] = false;  // one active axis: synchronization is trivial
   EXPECT_EQ(generator.calculate(input, trajectory), Result::Working);
 }
 

@@ -28,10 +28,10 @@ TEST(SynchronizationTime, IntervalsAreOpenAndSkipped) {
 }
 
 // Durations agree with the reference when |T - T_ref| <= 1e-9 * max(1, T_ref).
-void check_set(const std::string& name) {
+void check_set(const std::string& name, std::size_t min_coverage_percent) {
   const ReferenceSet& set = reference_set(name);
   FailureLog failures(name + " synchronization time");
-  std::size_t compared = 0, beyond_minimum = 0, shorter_axis = 0;
+  std::size_t compared = 0, beyond_minimum = 0, shorter_axis = 0, synchronized = 0;
   for (std::size_t i = 0; i < set.problems.size(); ++i) {
     const ReferenceProblem& problem = set.problems[i];
     const ReferenceResult& ref = set.results[i];
@@ -75,18 +75,57 @@ void check_set(const std::string& name) {
       failures.add(problem.id,
                    format("synchronization time %.17g, reference %.17g", t_sync, ref.duration));
     }
+    // Step 2: where the fixed-duration cases derived so far give every axis a profile of the
+    // synchronization time, each one must verify independently and end at that time.
+    const std::size_t n = problem.axes.size();
+    std::vector<AxisProblem> problems;
+    for (const ReferenceAxis& axis : problem.axes) {
+      problems.push_back({axis.start, axis.target, axis.limits});
+    }
+    std::vector<AxisSolution> solutions(n);
+    std::vector<Profile> profiles(n);
+    std::vector<double> minima(n);
+    bool enabled[kMaxSynchronizedAxes];
+    for (std::size_t k = 0; k < n; ++k) enabled[k] = true;
+    double duration = 0.0;
+    const Result r = synchronize_time(problems.data(), enabled, n, solutions.data(), nullptr,
+                                      profiles.data(), minima.data(), duration);
+    if (r == Result::ErrorSynchronization) continue;
+    if (is_error(r)) {
+      failures.add(problem.id, std::string("synchronize_time: ") + result_name(r));
+      continue;
+    }
+    ++synchronized;
+    if (!(std::abs(duration - t_sync) <= 1e-12 * std::max(1.0, t_sync))) {
+      failures.add(problem.id,
+                   format("synchronized %.17g, synchronization time %.17g", duration, t_sync));
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const VerifyReport report =
+          verify_segments(profiles[k], problem.axes[k].target, problem.axes[k].limits);
+      const double got = static_cast<double>(report.duration);
+      if (!ok(report) || !(std::abs(got - duration) <= 1e-9 * std::max(1.0, duration))) {
+        failures.add(problem.id, "axis " + std::to_string(k) + ": " + testing::failures(report) +
+                                     format(" (duration %.17g of %.17g)", got, duration));
+      }
+    }
   }
   std::printf(
       "[ %s ] %zu problems compared, %zu synchronized beyond the slowest axis' "
-      "minimum, %zu with a verified axis faster than the reference's\n",
-      name.c_str(), compared, beyond_minimum, shorter_axis);
+      "minimum, %zu with a verified axis faster than the reference's; Step 2 gave all "
+      "axes a profile in %zu (%.1f%%)\n",
+      name.c_str(), compared, beyond_minimum, shorter_axis, synchronized,
+      compared ? 100.0 * static_cast<double>(synchronized) / compared : 0.0);
   EXPECT_GT(compared, 0u);
+  // Coverage of the fixed-duration cases derived so far (measured: pos3_time 39.6%,
+  // pos7_time 5.2%, edge3 18%): a floor against regressions, to be raised with the cases.
+  EXPECT_GE(synchronized * 100, compared * min_coverage_percent);
   failures.report();
 }
 
-TEST(SynchronizationTime, Pos3TimeMatchesReference) { check_set("pos3_time"); }
-TEST(SynchronizationTime, Pos7TimeMatchesReference) { check_set("pos7_time"); }
-TEST(SynchronizationTime, Edge3MatchesReferenceWhereItSolved) { check_set("edge3"); }
+TEST(SynchronizationTime, Pos3TimeMatchesReference) { check_set("pos3_time", 35); }
+TEST(SynchronizationTime, Pos7TimeMatchesReference) { check_set("pos7_time", 4); }
+TEST(SynchronizationTime, Edge3MatchesReferenceWhereItSolved) { check_set("edge3", 15); }
 
 }  // namespace
 }  // namespace otgen::testing

@@ -2,9 +2,10 @@
 // input parameters, a trajectory that can be sampled at any time, output parameters for
 // the control loop, and result codes (no exceptions). Nothing here allocates.
 //
-// This release fills in independent axes (Synchronization::None, or one active axis), with
-// the position or the velocity interface chosen per axis; time and phase synchronization of
-// several axes answer Result::ErrorUnsupported.
+// Independent axes (Synchronization::None, or one active axis) with the position or the
+// velocity interface chosen per axis; time synchronization of position axes through the
+// fixed-duration cases derived so far (ErrorSynchronization where none fits); phase
+// synchronization answers Result::ErrorUnsupported.
 #pragma once
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <cstddef>
 
 #include "otgen/axis.hpp"
+#include "otgen/synchronization.hpp"
 #include "otgen/types.hpp"
 
 namespace otgen {
@@ -75,8 +77,18 @@ class Generator {
   Result calculate(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
     std::size_t active = 0;
     for (bool e : input.enabled) active += e ? 1 : 0;
-    if (active > 1 && input.synchronization != Synchronization::None) {
+    if (active > 1 && input.synchronization == Synchronization::Phase) {
       return Result::ErrorUnsupported;
+    }
+    if (active > 1 && input.synchronization == Synchronization::Time) {
+      static_assert(DOFs <= kMaxSynchronizedAxes);
+      std::array<AxisProblem, DOFs> problems;
+      for (std::size_t k = 0; k < DOFs; ++k) {
+        problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
+      }
+      return synchronize_time(problems.data(), input.enabled.data(), DOFs, solutions_.data(),
+                              orders_.data(), trajectory.profiles_.data(),
+                              trajectory.min_durations_.data(), trajectory.duration_);
     }
     trajectory.duration_ = 0.0;
     for (std::size_t k = 0; k < DOFs; ++k) {
