@@ -270,10 +270,10 @@ TEST_F(CliTest, HeaderOnlyFileGivesHeaderOnlyResults) {
 TEST_F(CliTest, UnsupportedProblemsAreReportedAndTheRunContinues) {
   write("problems.csv", std::string(kHeader) +
                             "\n"
-                            "mv,time,velocity,0,0,0,0,0,1,0,1,-1,0.5,-0.5,1\n"
-                            "mv,time,velocity,1,0,0,0,0,-1,0,1,-1,0.5,-0.5,1\n"
-                            "m,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
-                            "m,time,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,1\n" +
+                            "mv,phase,velocity,0,0,0,0,0,1,0,1,-1,0.5,-0.5,1\n"
+                            "mv,phase,velocity,1,0,0,0,0,-1,0,1,-1,0.5,-0.5,1\n"
+                            "m,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "m,phase,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,1\n" +
                             kFig2Row + "\n");
   const RunResult r = run({"batch", "problems.csv", "-o", "results.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -282,7 +282,7 @@ TEST_F(CliTest, UnsupportedProblemsAreReportedAndTheRunContinues) {
   // A multi-axis problem adds the per-axis minimum durations.
   EXPECT_EQ(lines[0], "id,status,duration,calc_us,per_dof_min_durations");
   const auto rows = result_rows("results.csv");
-  // Time synchronization is not implemented yet, for either interface.
+  // Phase synchronization is not implemented yet, for either interface.
   EXPECT_EQ(rows[0][0], "mv");
   EXPECT_EQ(rows[0][1], "unsupported");
   EXPECT_EQ(rows[0][2], "nan");
@@ -676,8 +676,8 @@ class ReportTest : public CliTest {
                                         "p-1,time,velocity,0,0,0,0,0,1,0,1,-1,0.5,-0.5,1\n");
     write("data/tiny.reference.csv", "id,status,duration\np-0,ok,7.5\np-1,ok,2\n");
     write("data/multi.problems.csv", std::string(kHeader) + "\n" +
-                                         "m-0,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n" +
-                                         "m-0,time,position,1,0,0,0,1,0,0,1,-1,0.5,-0.5,1\n");
+                                         "m-0,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n" +
+                                         "m-0,phase,position,1,0,0,0,1,0,0,1,-1,0.5,-0.5,1\n");
     write("data/multi.reference.csv",
           "id,status,duration,per_dof_min_durations\nm-0,ok,7.5,7.5;3\n");
   }
@@ -697,7 +697,7 @@ TEST_F(ReportTest, WritesBothTables) {
   EXPECT_NE(op_counts.find("Synchronized Case 5"), std::string::npos);    // unmatched row
   const std::string accuracy = read_text(dir_ / "out/accuracy.md");
   EXPECT_NE(accuracy.find("| tiny | 2 |"), std::string::npos) << accuracy;
-  // The multi-axis set is all unsupported for now: listed with its count only.
+  // The phase-synchronized set is all unsupported for now: listed with its count only.
   EXPECT_NE(accuracy.find("| multi | 1 | 1 |"), std::string::npos) << accuracy;
   EXPECT_NE(r.out.find("accuracy.md"), std::string::npos) << r.out;
 }
@@ -973,3 +973,18 @@ TEST(JsonReader, ParsesStringsNumbersAndLiterals) {
 }
 
 }  // namespace
+
+// Time-synchronized axes end together: the faster axis gets a profile of the slower one's
+// minimum (Beul & Behnke's Fig. 2 limits: 7.5 s for the 5 m axis).
+TEST_F(CliTest, TimeSynchronizedAxesShareTheDuration) {
+  write("problems.csv", std::string(kHeader) +
+                            "\n"
+                            "m,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "m,time,position,1,0,0,0,1,0,0,1,-1,0.5,-0.5,1\n");
+  const RunResult r = run({"batch", "problems.csv", "-o", "results.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0][1], "ok");
+  EXPECT_EQ(rows[0][2], "7.5");
+}

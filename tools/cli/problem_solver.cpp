@@ -15,6 +15,18 @@ void ProblemSolver::prepare(const Problem& problem, ProblemResult& result) {
 void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
   const std::size_t axes = problem.axes.size();
   // Both interfaces go to the runtime: each AxisProblem carries the problem's interface.
+  if (orders_.size() < axes) orders_.resize(axes);  // grows only on a new, larger dof count
+  if (axes > 1 && problem.sync == Sync::Time) {
+    if (solutions_.size() < axes) solutions_.resize(axes);
+    bool enabled[kMaxSynchronizedAxes];
+    std::fill(enabled, enabled + std::min(axes, kMaxSynchronizedAxes), true);
+    double duration = 0.0;
+    result.status =
+        synchronize_time(problem.axes.data(), enabled, axes, solutions_.data(), orders_.data(),
+                         result.profiles.data(), result.axis_durations.data(), duration);
+    result.duration = duration;
+    return;
+  }
   if (axes > 1 && problem.sync != Sync::None) {
     for (const AxisProblem& axis : problem.axes) {
       const char* message = nullptr;
@@ -27,7 +39,6 @@ void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
     result.status = Result::ErrorUnsupported;
     return;
   }
-  if (orders_.size() < axes) orders_.resize(axes);  // grows only on a new, larger dof count
   double duration = 0.0;
   for (std::size_t k = 0; k < axes; ++k) {
     const Result r = solve_axis(problem.axes[k], *scratch_, &orders_[k]);

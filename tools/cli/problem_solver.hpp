@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "otgen/axis.hpp"
+#include "otgen/synchronization.hpp"
 #include "problem_file.hpp"
 
 namespace otgen::cli {
@@ -15,7 +16,7 @@ struct ProblemResult {
   Result status = Result::ErrorUnsupported;
   double duration = 0.0;               // valid when status is not an error
   std::vector<double> axis_durations;  // each axis' own minimum duration
-  std::vector<Profile> profiles;       // each axis' time-optimal profile
+  std::vector<Profile> profiles;       // each axis' profile (synchronized when time-synced)
   double calc_us = 0.0;                // wall time of solve(), when timed
 };
 
@@ -26,15 +27,15 @@ class ProblemSolver {
   // Sizes `result` for `problem` so that solve() does not allocate.
   static void prepare(const Problem& problem, ProblemResult& result);
 
-  // What is supported so far: one axis, or several axes without synchronization (each axis
-  // on its own, duration = the longest), for either interface (passed to solve_axis in each
-  // AxisProblem; the status is the runtime's, ErrorUnsupported included). Several axes with
-  // time or phase synchronization are ErrorUnsupported — after checking the axes' inputs,
-  // so bad input is still reported.
+  // One axis; several axes without synchronization (each axis on its own, duration = the
+  // longest) or time-synchronized (synchronize_time: ErrorSynchronization where the derived
+  // fixed-duration cases give no profile), for either interface (the status is the
+  // runtime's). Phase synchronization is ErrorUnsupported, after checking the axes' inputs.
   void solve(const Problem& problem, ProblemResult& result);
 
  private:
   std::vector<CaseOrder> orders_;          // per axis index, kept across problems
+  std::vector<AxisSolution> solutions_;    // per axis index, for synchronization
   std::unique_ptr<AxisSolution> scratch_;  // large: on the heap, reused
 };
 
