@@ -15,12 +15,13 @@
 #include "generated/position_step2_udud_acc0_vel.hpp"
 #include "generated/position_step2_udud_acc0_plateau1.hpp"
 #include "generated/position_step2_udud_plateau0_acc1.hpp"
+#include "generated/position_step2_uddu_vel.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep2CaseCount = 10;
+inline constexpr int kPositionStep2CaseCount = 11;
 
-inline constexpr std::array<CaseInfo, 10> kPositionStep2Cases = {{
+inline constexpr std::array<CaseInfo, 11> kPositionStep2Cases = {{
     {"position_step2_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc1_vel", "UDDU", "ACC1_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc0_vel", "UDDU", "ACC0_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
@@ -31,6 +32,7 @@ inline constexpr std::array<CaseInfo, 10> kPositionStep2Cases = {{
     {"position_step2_udud_acc0_vel", "UDUD", "ACC0_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_acc0_plateau1", "UDUD", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_plateau0_acc1", "UDUD", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_uddu_vel", "UDDU", "VEL", 5, {1, 0, -1, 0, -1, 0, 1}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -66,6 +68,9 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
     case 9:
       position_step2_udud_plateau0_acc1_polynomial(in, poly);
       return poly.degree;
+    case 10:
+      position_step2_uddu_vel_polynomial(in, poly);
+      return poly.degree;
     default:
       return 0;
   }
@@ -94,6 +99,8 @@ inline bool position_step2_durations(int index, const CaseInput& in, double u, D
       return position_step2_udud_acc0_plateau1_durations(in, u, t);
     case 9:
       return position_step2_udud_plateau0_acc1_durations(in, u, t);
+    case 10:
+      return position_step2_uddu_vel_durations(in, u, t);
     default:
       return false;
   }

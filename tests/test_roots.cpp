@@ -429,7 +429,7 @@ TEST(RealRoots, DegenerateInput) {
   EXPECT_EQ(real_roots_in_interval(c, 2, 3.0, 0.0, roots), 0);  // lo > hi
   EXPECT_EQ(real_roots_in_interval(c, 2, std::nan(""), 3.0, roots), 0);
   EXPECT_EQ(real_roots_in_interval(c, 2, 0.0, std::nan(""), roots), 0);
-  EXPECT_EQ(real_roots_in_interval(c, 5, -kInf, kInf, roots), 0);
+  EXPECT_EQ(real_roots_in_interval(c, kMaxPolynomialDegree + 1, -kInf, kInf, roots), 0);
   EXPECT_EQ(real_roots_in_interval(c, -1, -kInf, kInf, roots), 0);
   EXPECT_EQ(real_roots_in_interval(nullptr, 2, -kInf, kInf, roots), 0);
   EXPECT_EQ(real_roots_in_interval(c, 2, -kInf, kInf, nullptr), 0);
@@ -679,3 +679,22 @@ TEST(RealRoots, RandomCoefficients) {
 }
 
 }  // namespace
+
+// Degrees 5 and 6 serve the fixed-duration cases (the quintic of VEL with free peaks).
+TEST(RealRoots, QuinticAndSexticFromFactors) {
+  // (x - 1)(x - 2)(x + 3)(x - 0.5)(x + 0.25), expanded by repeated multiplication.
+  const double factors[] = {1.0, 2.0, -3.0, 0.5, -0.25, 4.0};
+  for (int degree : {5, 6}) {
+    double c[7] = {1.0};
+    for (int f = 0; f < degree; ++f) {
+      for (int k = f + 1; k >= 1; --k) c[k] = c[k - 1] - factors[f] * c[k];
+      c[0] = -factors[f] * c[0];
+    }
+    double roots[kMaxPolynomialDegree];
+    const int n = real_roots_in_interval(c, degree, -10.0, 10.0, roots);
+    ASSERT_EQ(n, degree);
+    std::vector<double> want(factors, factors + degree);
+    std::sort(want.begin(), want.end());
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(roots[i], want[i], 1e-12) << "degree " << degree;
+  }
+}

@@ -117,15 +117,15 @@ void check_set(const std::string& name, std::size_t min_coverage_percent) {
       name.c_str(), compared, beyond_minimum, shorter_axis, synchronized,
       compared ? 100.0 * static_cast<double>(synchronized) / compared : 0.0);
   EXPECT_GT(compared, 0u);
-  // Coverage of the fixed-duration cases derived so far (measured: pos3_time 39.6%,
-  // pos7_time 5.2%, edge3 18%): a floor against regressions, to be raised with the cases.
+  // Coverage of the fixed-duration cases derived so far (measured: pos3_time 67.5%,
+  // pos7_time 29.9%, edge3 45.5%): a floor against regressions, to be raised with the cases.
   EXPECT_GE(synchronized * 100, compared * min_coverage_percent);
   failures.report();
 }
 
-TEST(SynchronizationTime, Pos3TimeMatchesReference) { check_set("pos3_time", 35); }
-TEST(SynchronizationTime, Pos7TimeMatchesReference) { check_set("pos7_time", 4); }
-TEST(SynchronizationTime, Edge3MatchesReferenceWhereItSolved) { check_set("edge3", 15); }
+TEST(SynchronizationTime, Pos3TimeMatchesReference) { check_set("pos3_time", 65); }
+TEST(SynchronizationTime, Pos7TimeMatchesReference) { check_set("pos7_time", 28); }
+TEST(SynchronizationTime, Edge3MatchesReferenceWhereItSolved) { check_set("edge3", 42); }
 
 }  // namespace
 }  // namespace otgen::testing

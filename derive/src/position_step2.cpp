@@ -2,7 +2,7 @@
 // equation, so one plateau level becomes free. With a velocity plateau the cruise velocity
 // V3 is free (Beul & Behnke's synchronized cases stretch the same plateau); without one, an
 // acceleration plateau holds a free level (PLATEAU0: phase 2, PLATEAU1: phase 6) instead of
-// a limit. (VEL with both peaks free is future work.)
+// a limit; with both peaks free (VEL) the swing between them is the unknown.
 #include "derive/case_derivation.hpp"
 #include "derive/phase_integration.hpp"
 #include "derive/solve.hpp"
@@ -153,6 +153,45 @@ CaseDerivation derive_free_plateau(const Symbols& s, const RampSpec& spec, bool 
   return c;
 }
 
+// VEL with both peaks free (UDDU): the cruise velocity is reached from either side, so
+// A1^2 - A5^2 is fixed; in the swing u = A1 - A5 and w = A1 + A5 that is linear in w, and
+// the duration leaves a quintic in u. (For UDUD the relation is a circle: not derived.)
+CaseDerivation derive_free_peaks(const Symbols& s) {
+  CaseDerivation c;
+  c.family = "position_step2";
+  c.step = 2;
+  c.signs = "UDDU";
+  c.limits = "VEL";
+  c.jerk_signs = {1, 0, -1, 0, -1, 0, 1};
+  const std::array<ex, 7> t = {s.t1, 0, s.t3, s.t4, s.t5, 0, s.t7};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  const ex ramps = GiNaC::lsolve(
+      lst{states[0].a == s.A1, states[2].a == 0, states[4].a == s.A5, states[6].a == s.af},
+      lst{s.t1, s.t3, s.t5, s.t7});
+  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
+  lst known{s.V3 == solve_linear(sub(states[2].v) - s.V3, s.V3)};
+  const ex relation = GiNaC::normal(sub(states[6].v).subs(known) - s.vf);
+  known.append(s.t4 == solve_linear(GiNaC::normal(sub(states[6].p).subs(known)) - s.dp, s.t4));
+  const GiNaC::symbol w("w");
+  const lst swing{s.A1 == (s.u + w) / 2, s.A5 == (w - s.u) / 2};
+  const ex w_of_u = solve_linear(GiNaC::normal(relation.subs(swing)), w);
+  const lst back{s.A1 == ((s.u + w) / 2).subs(w == w_of_u),
+                 s.A5 == ((w - s.u) / 2).subs(w == w_of_u)};
+  ex total = 0;
+  for (const ex& tk : t) total += sub(tk);
+  const ex duration = GiNaC::normal(total.subs(known).subs(known)) - s.tf;
+  c.unknown = "A1 - A5 (acceleration swing of the two peaks)";
+  c.root_phase = 4;
+  c.coefficients = polynomial_coefficients(duration.subs(back), s.u, s.inputs());
+  for (std::size_t k = 0; k < 7; ++k) {
+    c.durations[k] = GiNaC::normal(sub(t[k]).subs(known).subs(known).subs(back));
+  }
+  c.lower_bounds.push_back(0);
+  c.upper_bounds.push_back(s.aMax - s.aMin);
+  add_linear_duration_bounds(c, s.u);
+  return c;
+}
+
 }  // namespace
 
 std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
@@ -161,6 +200,7 @@ std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
     for (const Step2Spec& spec : kStep2Cases) cases.push_back(derive_fixed_duration(s, spec, udud));
     for (const RampSpec& spec : kRampCases) cases.push_back(derive_free_plateau(s, spec, udud));
   }
+  cases.push_back(derive_free_peaks(s));
   return cases;
 }
 

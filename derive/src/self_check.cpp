@@ -157,6 +157,9 @@ std::string self_check(const CaseDerivation& c, const Symbols& s) {
       case 3:
         u_true = instance.V3;
         break;
+      case 4:
+        u_true = A1 - A5;
+        break;
       default:
         u_true = A5;
         break;

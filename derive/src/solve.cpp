@@ -54,9 +54,9 @@ std::vector<ex> polynomial_coefficients(const ex& zero_expr, const GiNaC::symbol
   while (!n.is_zero() && n.coeff(u, 0).is_zero()) n = GiNaC::expand(n / u);
   if (n.is_zero()) throw std::runtime_error("polynomial_coefficients: identically zero");
   const int degree = n.degree(u);
-  if (degree > 4) {
+  if (degree > 6) {
     throw std::runtime_error("polynomial_coefficients: degree " + std::to_string(degree) +
-                             " above 4");
+                             " above 6");
   }
   ex scale = n.integer_content();
   const ex lead = GiNaC::expand(n.coeff(u, degree));

@@ -172,7 +172,7 @@ struct CaseInput {
 
 // Ascending coefficients c[k] of u^k; the admissible roots lie in [lo, hi].
 struct CasePolynomial {
-  std::array<double, 5> c{};
+  std::array<double, 7> c{};
   int degree = 0;
   double lo = 0.0, hi = 0.0;
 };

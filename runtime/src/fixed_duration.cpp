@@ -1,7 +1,7 @@
 // Step 2 of one axis: a profile of a given duration from the fixed-duration cases.
 #include <algorithm>
 #include <cmath>
-#include <iterator>
+#include <string_view>
 
 #include "brake.hpp"
 #include "candidate.hpp"
@@ -24,6 +24,20 @@ int roots_of(const generated::CasePolynomial& poly, int degree, double* roots) n
     return detail::quadratic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
   }
   return real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
+}
+
+// The limits a fixed-duration case reaches (a free plateau or cruise reaches none).
+ReachedLimits reported_limits(const char* name) noexcept {
+  const std::string_view n = name;
+  const bool acc0 = n.find("ACC0") != n.npos, acc1 = n.find("ACC1") != n.npos;
+  const bool vel = n.find("VEL") != n.npos;
+  if (vel) {
+    return acc0 && acc1 ? ReachedLimits::ACC0_ACC1_VEL
+           : acc1       ? ReachedLimits::ACC1_VEL
+           : acc0       ? ReachedLimits::ACC0_VEL
+                        : ReachedLimits::VEL;
+  }
+  return acc0 ? ReachedLimits::ACC0 : acc1 ? ReachedLimits::ACC1 : ReachedLimits::NONE;
 }
 
 // The first fixed-duration candidate of the inside problem that is valid and lasts `tf`.
@@ -49,15 +63,7 @@ bool search(const AxisProblem& problem, double duration, Profile& out) noexcept 
         }
         detail::fill_profile(c, info, direction, problem, scale, out);
         out.duration = duration;
-        // Per control-sign pattern the table lists ACC0_ACC1_VEL, ACC1_VEL, ACC0_VEL (free
-        // cruise), ACC0_PLATEAU1 and PLATEAU0_ACC1 (a free acceleration plateau), reported
-        // by the limit they reach.
-        static constexpr ReachedLimits kLimits[] = {
-            ReachedLimits::ACC0_ACC1_VEL, ReachedLimits::ACC1_VEL, ReachedLimits::ACC0_VEL,
-            ReachedLimits::ACC0, ReachedLimits::ACC1};
-        constexpr int kPerPattern = static_cast<int>(std::size(kLimits));
-        static_assert(generated::kPositionStep2CaseCount == 2 * kPerPattern);
-        out.limits = kLimits[i % kPerPattern];
+        out.limits = reported_limits(info.limits);
         return true;
       }
     }

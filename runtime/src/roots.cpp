@@ -22,6 +22,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "high_degree_roots.hpp"
+
 namespace otgen {
 namespace {
 
@@ -400,8 +402,8 @@ int roots_in_interval(const double* c, double lo, double hi, double* out) noexce
   }
   const int last = m - 1;
 
-  double v[kMaxPoints];
-  bool zero[kMaxPoints];
+  double v[kMaxPoints] = {};
+  bool zero[kMaxPoints] = {};
   for (int i = 0; i < m; ++i) {
     v[i] = evaluate<D>(c, x[i]);
     zero[i] = std::abs(v[i]) <= kZeroTolerance * magnitude<D>(c, x[i]);
@@ -411,7 +413,7 @@ int roots_in_interval(const double* c, double lo, double hi, double* out) noexce
     crossing[j] =
         opposite_signs(v[j], v[j + 1]) && !(j == 0 && zero[0]) && !(j + 1 == last && zero[last]);
   }
-  bool report[kMaxPoints];
+  bool report[kMaxPoints] = {};
   classify_points(v, zero, crossing, last, report);
 
   [[maybe_unused]] double smaller = 0.0;  // closed-form roots, computed on first use
@@ -461,6 +463,7 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
                            double* roots) noexcept {
   if (coefficients == nullptr || roots == nullptr) return 0;
   if (degree < 0 || degree > kMaxPolynomialDegree) return 0;
+  if (degree > 4) return detail::high_degree_roots(coefficients, degree, lo, hi, roots);
   if (!(lo <= hi)) return 0;  // also rejects NaN bounds
   double c[kMaxPolynomialDegree + 1];
   double largest = 0.0;

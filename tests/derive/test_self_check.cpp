@@ -16,7 +16,7 @@ TEST(SelfCheck, EveryStep1CasePasses) {
 TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   const Symbols s;
   const auto all = derive_all(s);
-  ASSERT_EQ(all.size(), 16u + 2u + 7u + 10u);
+  ASSERT_EQ(all.size(), 16u + 2u + 7u + 11u);
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 

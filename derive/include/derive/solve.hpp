@@ -18,7 +18,7 @@ Definition solve_pure_quadratic(const GiNaC::ex& zero_expr, const GiNaC::symbol&
 // Ascending coefficients of the numerator of zero_expr in u, with common factors u^k and
 // numeric content removed (a numeric leading coefficient becomes 1). The overall sign is made
 // canonical (GiNaC's numer() sign depends on term order): the leading coefficient's first
-// term along `order` is positive. Throws above degree 4.
+// term along `order` is positive. Throws above degree 6.
 std::vector<GiNaC::ex> polynomial_coefficients(const GiNaC::ex& zero_expr, const GiNaC::symbol& u,
                                                const std::vector<GiNaC::ex>& order);
 

@@ -1,4 +1,5 @@
-// Real roots of univariate polynomials of degree <= 4 inside an interval.
+// Real roots of univariate polynomials of degree <= 6 inside an interval (degrees 5 and 6,
+// from the fixed-duration cases, need a finite interval).
 // Closed form for degree <= 2; for degree 3 and 4 the interval is split at the real roots
 // of the derivative (found recursively), and each monotone piece with a sign change is
 // solved by safeguarded Newton / bisection. Touching roots (double roots) are accepted
@@ -9,7 +10,7 @@
 
 namespace otgen {
 
-constexpr int kMaxPolynomialDegree = 4;
+constexpr int kMaxPolynomialDegree = 6;  // 5 and 6: finite intervals only
 
 // coefficients[k] multiplies x^k (ascending order), degree <= kMaxPolynomialDegree.
 // Leading coefficients that are zero (or negligible against the others) lower the degree.

@@ -20,7 +20,7 @@ enum class Result : int {
   ErrorUnreachableTarget = -105,   // target state needs a velocity-limit crossing
   ErrorStartOutsideLimits = -106,  // degenerated start state (not supported yet)
   ErrorNoProfile = -110,           // no valid profile found (internal failure)
-  ErrorSynchronization = -111,  // no profile of the synchronization duration found
+  ErrorSynchronization = -111,     // no profile of the synchronization duration found
   ErrorUnsupported = -120,         // feature not implemented yet
 };
 
