@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "otgen/axis.hpp"
+#include "otgen/synchronization.hpp"
 #include "otgen/types.hpp"
 
 namespace {
@@ -266,6 +267,75 @@ void bm_replan(benchmark::State& state, const ReplanSet* set, Order order) {
   }
 }
 
+// ---- Time synchronization ---------------------------------------------------------------
+
+// Multi-axis problems: consecutive rows with the same id.
+std::vector<std::vector<otgen::AxisProblem>> load_grouped(const std::string& set) {
+  const std::vector<otgen::AxisProblem> rows = load_problems(set);
+  std::ifstream in(std::string(OTGEN_BENCH_DATA_DIR) + "/" + set + ".problems.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<otgen::AxisProblem>> problems;
+  std::string previous;
+  for (const otgen::AxisProblem& row : rows) {
+    std::getline(in, line);
+    const std::string id = line.substr(0, line.find(','));
+    if (problems.empty() || id != previous) problems.emplace_back();
+    problems.back().push_back(row);
+    previous = id;
+  }
+  return problems;
+}
+
+struct SyncSet {
+  std::vector<std::vector<otgen::AxisProblem>> problems;  // those synchronize_time solves
+  std::size_t skipped = 0;
+};
+
+otgen::Result synchronize(const std::vector<otgen::AxisProblem>& axes,
+                          std::vector<otgen::AxisSolution>& solutions,
+                          std::vector<otgen::Profile>& profiles, std::vector<double>& minima) {
+  bool enabled[otgen::kMaxSynchronizedAxes];
+  std::fill(enabled, enabled + axes.size(), true);
+  double duration = 0.0;
+  return otgen::synchronize_time(axes.data(), enabled, axes.size(), solutions.data(), nullptr,
+                                 profiles.data(), minima.data(), duration);
+}
+
+SyncSet synchronizable(const std::string& name) {
+  SyncSet set;
+  std::vector<otgen::AxisSolution> solutions(otgen::kMaxSynchronizedAxes);
+  std::vector<otgen::Profile> profiles(otgen::kMaxSynchronizedAxes);
+  std::vector<double> minima(otgen::kMaxSynchronizedAxes);
+  for (auto& axes : load_grouped(name)) {
+    if (otgen::is_error(synchronize(axes, solutions, profiles, minima))) {
+      ++set.skipped;
+    } else {
+      set.problems.push_back(std::move(axes));
+    }
+  }
+  return set;
+}
+
+void bm_synchronize(benchmark::State& state, const SyncSet* set) {
+  std::vector<otgen::AxisSolution> solutions(otgen::kMaxSynchronizedAxes);
+  std::vector<otgen::Profile> profiles(otgen::kMaxSynchronizedAxes);
+  std::vector<double> minima(otgen::kMaxSynchronizedAxes);
+  using Clock = std::chrono::steady_clock;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const Clock::time_point begin = Clock::now();
+    for (const auto& axes : set->problems) {
+      benchmark::DoNotOptimize(synchronize(axes, solutions, profiles, minima));
+    }
+    seconds += std::chrono::duration<double>(Clock::now() - begin).count();
+  }
+  const double n = static_cast<double>(set->problems.size() * state.iterations());
+  state.counters["us_per_problem"] = 1e6 * seconds / n;
+  state.counters["problems"] = static_cast<double>(set->problems.size());
+  state.counters["skipped"] = static_cast<double>(set->skipped);  // no Step-2 profile yet
+}
+
 // ---- Registration --------------------------------------------------------------------------
 
 void register_all() {
@@ -281,6 +351,15 @@ void register_all() {
       benchmark::RegisterBenchmark(bm.c_str(), bm_solve, &sets[i], o)
           ->Unit(benchmark::kMillisecond);
     }
+  }
+  static const char* const kSyncSets[] = {"pos3_time", "pos7_time"};
+  static std::vector<SyncSet> syncs;
+  syncs.reserve(std::size(kSyncSets));
+  for (const char* name : kSyncSets) {
+    syncs.push_back(synchronizable(name));
+    const std::string bm = std::string("BM_SynchronizeTime/") + name;
+    benchmark::RegisterBenchmark(bm.c_str(), bm_synchronize, &syncs.back())
+        ->Unit(benchmark::kMillisecond);
   }
   static std::vector<ReplanSet> replans;
   replans.reserve(std::size(kReplanSets));
