@@ -10,4 +10,15 @@ std::string CaseDerivation::solver_name() const {
   return name;
 }
 
+CaseDerivation position_case(const std::string& family, int step, bool udud,
+                             const std::string& limits) {
+  CaseDerivation c;
+  c.family = family;
+  c.step = step;
+  c.signs = udud ? "UDUD" : "UDDU";
+  c.limits = limits;
+  c.jerk_signs = control_jerk_signs(udud);
+  return c;
+}
+
 }  // namespace otgen::derive

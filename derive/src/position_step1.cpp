@@ -32,11 +32,6 @@ constexpr ReachedSpec kReachedLimits[] = {
     {"ACC0", true, false, false},        {"NONE", false, false, false},
 };
 
-std::array<int, 7> jerk_signs_of(bool udud) {
-  if (udud) return {1, 0, -1, 0, 1, 0, -1};
-  return {1, 0, -1, 0, -1, 0, 1};
-}
-
 // The acceleration limit that the second plateau (phase 6) reaches: the limit its ramp
 // drives toward (phase 5 with a velocity plateau, phase 3 without).
 ex second_plateau_limit(const Symbols& s, const std::array<int, 7>& jerk, bool vel_family) {
@@ -48,7 +43,7 @@ CaseDerivation derive_velocity_family(const Symbols& s, const ReachedSpec& spec,
   CaseDerivation c;
   c.signs = udud ? "UDUD" : "UDDU";
   c.limits = spec.name;
-  c.jerk_signs = jerk_signs_of(udud);
+  c.jerk_signs = control_jerk_signs(udud);
   const std::array<ex, 7> t = {s.t1, s.t2, s.t3, s.t4, s.t5, s.t6, s.t7};
   const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
 
@@ -93,7 +88,7 @@ CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, boo
   CaseDerivation c;
   c.signs = udud ? "UDUD" : "UDDU";
   c.limits = spec.name;
-  c.jerk_signs = jerk_signs_of(udud);
+  c.jerk_signs = control_jerk_signs(udud);
   const ex t2 = spec.acc0 ? ex(s.t2) : ex(0);
   const ex t6 = spec.acc1 ? ex(s.t6) : ex(0);
   const std::array<ex, 7> t = {s.t1, t2, s.t3, 0, 0, t6, s.t7};

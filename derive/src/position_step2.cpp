@@ -23,13 +23,7 @@ constexpr Step2Spec kStep2Cases[] = {
     {"ACC0_ACC1_VEL", true, true}, {"ACC1_VEL", false, true}, {"ACC0_VEL", true, false}};
 
 CaseDerivation derive_fixed_duration(const Symbols& s, const Step2Spec& spec, bool udud) {
-  CaseDerivation c;
-  c.family = "position_step2";
-  c.step = 2;
-  c.signs = udud ? "UDUD" : "UDDU";
-  c.limits = spec.name;
-  c.jerk_signs =
-      udud ? std::array<int, 7>{1, 0, -1, 0, 1, 0, -1} : std::array<int, 7>{1, 0, -1, 0, -1, 0, 1};
+  CaseDerivation c = position_case("position_step2", 2, udud, spec.name);
   const ex t2 = spec.acc0 ? ex(s.t2) : ex(0);
   const ex t6 = spec.acc1 ? ex(s.t6) : ex(0);
   const std::array<ex, 7> t = {s.t1, t2, s.t3, s.t4, s.t5, t6, s.t7};
@@ -105,13 +99,7 @@ constexpr RampSpec kRampCases[] = {{"ACC0_PLATEAU1", Plateau::Limit, Plateau::Fr
                                    {"PLATEAU0_ACC1", Plateau::Free, Plateau::Limit}};
 
 CaseDerivation derive_free_plateau(const Symbols& s, const RampSpec& spec, bool udud) {
-  CaseDerivation c;
-  c.family = "position_step2";
-  c.step = 2;
-  c.signs = udud ? "UDUD" : "UDDU";
-  c.limits = spec.name;
-  c.jerk_signs =
-      udud ? std::array<int, 7>{1, 0, -1, 0, 1, 0, -1} : std::array<int, 7>{1, 0, -1, 0, -1, 0, 1};
+  CaseDerivation c = position_case("position_step2", 2, udud, spec.name);
   const ex t2 = spec.first != Plateau::None ? ex(s.t2) : ex(0);
   const ex t6 = spec.second != Plateau::None ? ex(s.t6) : ex(0);
   const std::array<ex, 7> t = {s.t1, t2, s.t3, 0, 0, t6, s.t7};

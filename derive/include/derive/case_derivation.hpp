@@ -49,6 +49,16 @@ struct CaseDerivation {
   std::string title() const { return (signs.empty() ? "brake" : signs) + " " + limits; }
 };
 
+// Jerk of each phase in units of jMax for the control-sign pattern (UP direction).
+inline std::array<int, 7> control_jerk_signs(bool udud) {
+  if (udud) return {1, 0, -1, 0, 1, 0, -1};
+  return {1, 0, -1, 0, -1, 0, 1};
+}
+
+// A position case of the given family, control signs and reached limits, without results.
+CaseDerivation position_case(const std::string& family, int step, bool udud,
+                             const std::string& limits);
+
 // All Step-1 (time-optimal) cases of the position interface: both control-sign patterns
 // times the eight reached-limit cases, in the runtime's case-index order.
 std::vector<CaseDerivation> derive_position_step1(const Symbols& s);
