@@ -1,5 +1,7 @@
 #include "profile_builder.hpp"
 
+#include <string_view>
+
 namespace otgen::detail {
 
 void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction direction,
@@ -21,7 +23,7 @@ void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction
   p.brake_j = {};
   p.start = problem.start;
   p.duration = c.duration * scale.time;
-  p.signs = info.signs[3] == 'D' ? ControlSigns::UDUD : ControlSigns::UDDU;
+  p.signs = std::string_view(info.signs) == "UDUD" ? ControlSigns::UDUD : ControlSigns::UDDU;
   p.direction = direction;
 }
 
