@@ -24,8 +24,6 @@ const char* result_name(Result r) noexcept {
       return "ErrorJerkLimit";
     case Result::ErrorUnreachableTarget:
       return "ErrorUnreachableTarget";
-    case Result::ErrorStartOutsideLimits:
-      return "ErrorStartOutsideLimits";
     case Result::ErrorNoProfile:
       return "ErrorNoProfile";
     case Result::ErrorSynchronization:

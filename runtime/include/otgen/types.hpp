@@ -13,15 +13,14 @@ enum class Result : int {
   Working = 0,   // trajectory calculated (online use: target not reached yet)
   Finished = 1,  // online use: the target has been reached
   ErrorInvalidInput = -100,
-  ErrorNonFiniteInput = -101,      // NaN or infinite value
-  ErrorVelocityLimit = -102,       // vmax <= 0 or vmin >= 0
-  ErrorAccelerationLimit = -103,   // amax <= 0 or amin >= 0
-  ErrorJerkLimit = -104,           // jmax <= 0
-  ErrorUnreachableTarget = -105,   // target state needs a velocity-limit crossing
-  ErrorStartOutsideLimits = -106,  // degenerated start state (not supported yet)
-  ErrorNoProfile = -110,           // no valid profile found (internal failure)
-  ErrorSynchronization = -111,     // no profile of the synchronization duration found
-  ErrorUnsupported = -120,         // feature not implemented yet
+  ErrorNonFiniteInput = -101,     // NaN or infinite value
+  ErrorVelocityLimit = -102,      // vmax <= 0 or vmin >= 0
+  ErrorAccelerationLimit = -103,  // amax <= 0 or amin >= 0
+  ErrorJerkLimit = -104,          // jmax <= 0
+  ErrorUnreachableTarget = -105,  // target state needs a velocity-limit crossing
+  ErrorNoProfile = -110,          // no valid profile found (internal failure)
+  ErrorSynchronization = -111,    // no profile of the synchronization duration found
+  ErrorUnsupported = -120,        // not available yet (phase synchronization)
 };
 
 constexpr bool is_error(Result r) noexcept { return static_cast<int>(r) < 0; }
