@@ -41,10 +41,11 @@ ReachedLimits reported_limits(const char* name) noexcept {
 }
 
 // The first fixed-duration candidate of the inside problem that is valid and lasts `tf`.
-bool search(const AxisProblem& problem, double duration, Profile& out) noexcept {
+bool search(const AxisProblem& problem, double duration, Profile& out, Direction first) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
   const double tf = duration / scale.time;
-  for (const Direction direction : {Direction::Up, Direction::Down}) {
+  const Direction second = first == Direction::Up ? Direction::Down : Direction::Up;
+  for (const Direction direction : {first, second}) {
     generated::CaseInput in = detail::normalized_input(problem, scale, direction);
     in.tf = tf;
     for (int i = 0; i < generated::kPositionStep2CaseCount; ++i) {
@@ -73,19 +74,21 @@ bool search(const AxisProblem& problem, double duration, Profile& out) noexcept 
 
 }  // namespace
 
-Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out) noexcept {
+Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
+                            Direction first) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
   if (problem.interface != Interface::Position) return Result::ErrorUnsupported;
   if (!detail::start_outside_limits(problem)) {
-    return search(problem, duration, out) ? Result::Working : Result::ErrorSynchronization;
+    return search(problem, duration, out, first) ? Result::Working : Result::ErrorSynchronization;
   }
   detail::Brake brake;
   detail::compute_brake(problem, brake);
   AxisProblem rest = problem;
   rest.start = brake.end;
   const double remaining = duration - (brake.t[0] + brake.t[1]);
-  if (!(remaining > 0.0) || !search(rest, remaining, out)) return Result::ErrorSynchronization;
+  if (!(remaining > 0.0) || !search(rest, remaining, out, first))
+    return Result::ErrorSynchronization;
   out.brake_t = brake.t;
   out.brake_j = brake.j;
   out.start = problem.start;

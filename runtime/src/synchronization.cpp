@@ -80,7 +80,8 @@ Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::s
       }
     }
     if (found) continue;
-    const Result r = solve_fixed_duration(problems[k], duration, p);
+    // The axis' own optimum usually moves the way its slower profile has to.
+    const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction);
     if (is_error(r)) return r;
   }
   return Result::Working;

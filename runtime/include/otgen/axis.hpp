@@ -53,6 +53,9 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution,
 // Step 2: a profile of exactly `duration` (at least the axis' minimum, outside its
 // inoperative intervals), through the fixed-duration cases. ErrorSynchronization when none
 // of them has one (the cases without a velocity plateau are not derived yet).
-Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out) noexcept;
+// `first` is the direction tried first (the answer does not depend on it when only one
+// direction has a profile of that duration; otherwise the first found is taken).
+Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
+                            Direction first = Direction::Up) noexcept;
 
 }  // namespace otgen
