@@ -10,29 +10,37 @@
 #include "generated/position_step2_uddu_acc0_vel.hpp"
 #include "generated/position_step2_uddu_acc0_plateau1.hpp"
 #include "generated/position_step2_uddu_plateau0_acc1.hpp"
+#include "generated/position_step2_uddu_plateau0.hpp"
+#include "generated/position_step2_uddu_plateau1.hpp"
 #include "generated/position_step2_udud_acc0_acc1_vel.hpp"
 #include "generated/position_step2_udud_acc1_vel.hpp"
 #include "generated/position_step2_udud_acc0_vel.hpp"
 #include "generated/position_step2_udud_acc0_plateau1.hpp"
 #include "generated/position_step2_udud_plateau0_acc1.hpp"
+#include "generated/position_step2_udud_plateau1.hpp"
 #include "generated/position_step2_uddu_vel.hpp"
+#include "generated/position_step2_udud_vel.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep2CaseCount = 11;
+inline constexpr int kPositionStep2CaseCount = 15;
 
-inline constexpr std::array<CaseInfo, 11> kPositionStep2Cases = {{
+inline constexpr std::array<CaseInfo, 15> kPositionStep2Cases = {{
     {"position_step2_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc1_vel", "UDDU", "ACC1_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc0_vel", "UDDU", "ACC0_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc0_plateau1", "UDDU", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_plateau0_acc1", "UDDU", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_plateau0", "UDDU", "PLATEAU0", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_plateau1", "UDDU", "PLATEAU1", 4, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", 1, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_acc1_vel", "UDUD", "ACC1_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_acc0_vel", "UDUD", "ACC0_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_acc0_plateau1", "UDUD", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_udud_plateau0_acc1", "UDUD", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_plateau1", "UDUD", "PLATEAU1", 4, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_uddu_vel", "UDDU", "VEL", 5, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_udud_vel", "UDUD", "VEL", 6, {1, 0, -1, 0, 1, 0, -1}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -54,22 +62,34 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
       position_step2_uddu_plateau0_acc1_polynomial(in, poly);
       return poly.degree;
     case 5:
-      position_step2_udud_acc0_acc1_vel_polynomial(in, poly);
+      position_step2_uddu_plateau0_polynomial(in, poly);
       return poly.degree;
     case 6:
-      position_step2_udud_acc1_vel_polynomial(in, poly);
+      position_step2_uddu_plateau1_polynomial(in, poly);
       return poly.degree;
     case 7:
-      position_step2_udud_acc0_vel_polynomial(in, poly);
+      position_step2_udud_acc0_acc1_vel_polynomial(in, poly);
       return poly.degree;
     case 8:
-      position_step2_udud_acc0_plateau1_polynomial(in, poly);
+      position_step2_udud_acc1_vel_polynomial(in, poly);
       return poly.degree;
     case 9:
-      position_step2_udud_plateau0_acc1_polynomial(in, poly);
+      position_step2_udud_acc0_vel_polynomial(in, poly);
       return poly.degree;
     case 10:
+      position_step2_udud_acc0_plateau1_polynomial(in, poly);
+      return poly.degree;
+    case 11:
+      position_step2_udud_plateau0_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 12:
+      position_step2_udud_plateau1_polynomial(in, poly);
+      return poly.degree;
+    case 13:
       position_step2_uddu_vel_polynomial(in, poly);
+      return poly.degree;
+    case 14:
+      position_step2_udud_vel_polynomial(in, poly);
       return poly.degree;
     default:
       return 0;
@@ -90,17 +110,25 @@ inline bool position_step2_durations(int index, const CaseInput& in, double u, D
     case 4:
       return position_step2_uddu_plateau0_acc1_durations(in, u, t);
     case 5:
-      return position_step2_udud_acc0_acc1_vel_durations(in, u, t);
+      return position_step2_uddu_plateau0_durations(in, u, t);
     case 6:
-      return position_step2_udud_acc1_vel_durations(in, u, t);
+      return position_step2_uddu_plateau1_durations(in, u, t);
     case 7:
-      return position_step2_udud_acc0_vel_durations(in, u, t);
+      return position_step2_udud_acc0_acc1_vel_durations(in, u, t);
     case 8:
-      return position_step2_udud_acc0_plateau1_durations(in, u, t);
+      return position_step2_udud_acc1_vel_durations(in, u, t);
     case 9:
-      return position_step2_udud_plateau0_acc1_durations(in, u, t);
+      return position_step2_udud_acc0_vel_durations(in, u, t);
     case 10:
+      return position_step2_udud_acc0_plateau1_durations(in, u, t);
+    case 11:
+      return position_step2_udud_plateau0_acc1_durations(in, u, t);
+    case 12:
+      return position_step2_udud_plateau1_durations(in, u, t);
+    case 13:
       return position_step2_uddu_vel_durations(in, u, t);
+    case 14:
+      return position_step2_udud_vel_durations(in, u, t);
     default:
       return false;
   }

@@ -93,8 +93,6 @@ struct RampSpec {
   Plateau first, second;
 };
 
-// (A single free plateau without the other one leaves the free level as the root of a
-// quadratic with a linear term, two branches: not derived yet.)
 constexpr RampSpec kRampCases[] = {{"ACC0_PLATEAU1", Plateau::Limit, Plateau::Free},
                                    {"PLATEAU0_ACC1", Plateau::Free, Plateau::Limit}};
 
@@ -141,9 +139,69 @@ CaseDerivation derive_free_plateau(const Symbols& s, const RampSpec& spec, bool 
   return c;
 }
 
+// A single free plateau (PLATEAU0: phase 2, PLATEAU1: phase 6) and no other: its hold
+// follows linearly from the duration; the velocity and the position leave two equations in
+// both levels, and eliminating the other level leaves one polynomial in the free one.
+CaseDerivation derive_single_plateau(const Symbols& s, bool first_free, bool udud) {
+  CaseDerivation c = position_case("position_step2", 2, udud, first_free ? "PLATEAU0" : "PLATEAU1");
+  const GiNaC::symbol& hold = first_free ? s.t2 : s.t6;
+  const std::array<ex, 7> t = {s.t1, first_free ? ex(s.t2) : ex(0), s.t3, 0,
+                               0,    first_free ? ex(0) : ex(s.t6), s.t7};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  const ex ramps = GiNaC::lsolve(lst{states[0].a == s.A1, states[2].a == s.A5, states[6].a == s.af},
+                                 lst{s.t1, s.t3, s.t7});
+  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
+  ex total = 0;
+  for (const ex& tk : t) total += sub(tk);
+  const ex hold_value = solve_linear(total - s.tf, hold);
+  auto held = [&](const ex& e) { return GiNaC::normal(sub(e).subs(hold == hold_value)); };
+  const GiNaC::symbol& kept = first_free ? s.A1 : s.A5;  // the unknown u
+  const GiNaC::symbol& other = first_free ? s.A5 : s.A1;
+  const Elimination e = eliminate(held(states[6].v) - s.vf, held(states[6].p) - s.dp, other);
+  c.unknown =
+      first_free ? "A1 (free level of the first plateau)" : "A5 (free level of the second plateau)";
+  c.root_phase = first_free ? 0 : 6;
+  c.coefficients = polynomial_coefficients(e.polynomial.subs(kept == s.u), s.u, s.inputs());
+  for (std::size_t k = 0; k < 7; ++k) {
+    c.durations[k] = GiNaC::normal(held(t[k]).subs(other == e.value).subs(kept == s.u));
+  }
+  c.lower_bounds.push_back(s.aMin);
+  c.upper_bounds.push_back(s.aMax);
+  add_linear_duration_bounds(c, s.u);
+  return c;
+}
+
+// VEL with both peaks free (UDUD): the cruise velocity is left upward on both sides, so
+// A1^2 + A5^2 is fixed (a circle); the cruise follows from the duration, and eliminating A5
+// from the circle and the position leaves a polynomial in A1.
+CaseDerivation derive_free_peaks_udud(const Symbols& s) {
+  CaseDerivation c = position_case("position_step2", 2, true, "VEL");
+  const std::array<ex, 7> t = {s.t1, 0, s.t3, s.t4, s.t5, 0, s.t7};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  const ex ramps = GiNaC::lsolve(
+      lst{states[0].a == s.A1, states[2].a == 0, states[4].a == s.A5, states[6].a == s.af},
+      lst{s.t1, s.t3, s.t5, s.t7});
+  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
+  ex total = 0;
+  for (const ex& tk : t) total += sub(tk);
+  const ex cruise = solve_linear(total - s.tf, s.t4);
+  auto held = [&](const ex& e) { return GiNaC::normal(sub(e).subs(s.t4 == cruise)); };
+  const Elimination e = eliminate(held(states[6].v) - s.vf, held(states[6].p) - s.dp, s.A5);
+  c.unknown = "A1 (peak acceleration of phase 1)";
+  c.root_phase = 0;
+  c.coefficients = polynomial_coefficients(e.polynomial.subs(s.A1 == s.u), s.u, s.inputs());
+  for (std::size_t k = 0; k < 7; ++k) {
+    c.durations[k] = GiNaC::normal(held(t[k]).subs(s.A5 == e.value).subs(s.A1 == s.u));
+  }
+  c.lower_bounds.push_back(0);
+  c.upper_bounds.push_back(s.aMax);
+  add_linear_duration_bounds(c, s.u);
+  return c;
+}
+
 // VEL with both peaks free (UDDU): the cruise velocity is reached from either side, so
 // A1^2 - A5^2 is fixed; in the swing u = A1 - A5 and w = A1 + A5 that is linear in w, and
-// the duration leaves a quintic in u. (For UDUD the relation is a circle: not derived.)
+// the duration leaves a quintic in u.
 CaseDerivation derive_free_peaks(const Symbols& s) {
   CaseDerivation c;
   c.family = "position_step2";
@@ -187,8 +245,13 @@ std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
   for (bool udud : {false, true}) {
     for (const Step2Spec& spec : kStep2Cases) cases.push_back(derive_fixed_duration(s, spec, udud));
     for (const RampSpec& spec : kRampCases) cases.push_back(derive_free_plateau(s, spec, udud));
+    // (UDUD PLATEAU0 ramps down twice in a row after the plateau: two levels fewer than
+    // equations, no square system.)
+    if (!udud) cases.push_back(derive_single_plateau(s, true, udud));
+    cases.push_back(derive_single_plateau(s, false, udud));
   }
   cases.push_back(derive_free_peaks(s));
+  cases.push_back(derive_free_peaks_udud(s));
   return cases;
 }
 

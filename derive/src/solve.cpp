@@ -2,6 +2,7 @@
 
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace otgen::derive {
 
@@ -35,6 +36,28 @@ Definition solve_pure_quadratic(const ex& zero_expr, const GiNaC::symbol& x, int
   d.is_sqrt = true;
   d.sign = sign >= 0 ? 1 : -1;
   return d;
+}
+
+Elimination eliminate(const ex& p, const ex& q, const GiNaC::symbol& x) {
+  ex high = GiNaC::expand(GiNaC::numer(GiNaC::normal(p)));
+  ex low = GiNaC::expand(GiNaC::numer(GiNaC::normal(q)));
+  if (low.degree(x) > high.degree(x)) std::swap(high, low);
+  if (low.degree(x) == 1) {
+    const ex value = solve_linear(low, x);
+    return {GiNaC::expand(GiNaC::numer(GiNaC::normal(high.subs(x == value)))), value};
+  }
+  if (low.degree(x) != 2) {
+    throw std::runtime_error("eliminate: lower degree in " + x.get_name() +
+                             " is not 1 or 2: " + str(low));
+  }
+  // The pseudo-remainder vanishes wherever both do; it is linear in x and gives x back.
+  const ex rest = GiNaC::expand(GiNaC::prem(high, low, x));
+  if (rest.degree(x) != 1) {
+    throw std::runtime_error("eliminate: remainder not linear in " + x.get_name() + ": " +
+                             str(rest));
+  }
+  const ex value = solve_linear(rest, x);
+  return {GiNaC::expand(GiNaC::numer(GiNaC::normal(low.subs(x == value)))), value};
 }
 
 namespace {

@@ -22,6 +22,16 @@ Definition solve_pure_quadratic(const GiNaC::ex& zero_expr, const GiNaC::symbol&
 std::vector<GiNaC::ex> polynomial_coefficients(const GiNaC::ex& zero_expr, const GiNaC::symbol& u,
                                                const std::vector<GiNaC::ex>& order);
 
+// Two polynomial equations in x and the unknown, with x eliminated: `polynomial` is free of x
+// (their resultant up to factors free of the unknown) and x follows from the remainder of the
+// higher-degree equation by the lower one, which is linear in x: x = value.
+struct Elimination {
+  GiNaC::ex polynomial;
+  GiNaC::ex value;
+};
+// p and q vanish together; the lower of their degrees in x must be 1 or 2 (throws otherwise).
+Elimination eliminate(const GiNaC::ex& p, const GiNaC::ex& q, const GiNaC::symbol& x);
+
 // Every duration that is linear in u with a numeric slope bounds u (durations are >= 0).
 void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u);
 
