@@ -20,12 +20,57 @@
 #include "generated/position_step2_udud_plateau1.hpp"
 #include "generated/position_step2_uddu_vel.hpp"
 #include "generated/position_step2_udud_vel.hpp"
+#include "generated/position_step2_uddu_t1234.hpp"
+#include "generated/position_step2_uddu_t1345.hpp"
+#include "generated/position_step2_uddu_t2345.hpp"
+#include "generated/position_step2_uddu_t12345_acc0.hpp"
+#include "generated/position_step2_uddu_t12345_vel.hpp"
+#include "generated/position_step2_uddu_t3456.hpp"
+#include "generated/position_step2_uddu_t13456_vel.hpp"
+#include "generated/position_step2_uddu_t1347.hpp"
+#include "generated/position_step2_uddu_t2347.hpp"
+#include "generated/position_step2_uddu_t12347_acc0.hpp"
+#include "generated/position_step2_uddu_t12347_acc_mid.hpp"
+#include "generated/position_step2_uddu_t12347_vel.hpp"
+#include "generated/position_step2_uddu_t1257.hpp"
+#include "generated/position_step2_uddu_t3457.hpp"
+#include "generated/position_step2_uddu_t23457_vel.hpp"
+#include "generated/position_step2_uddu_t14567_vel.hpp"
+#include "generated/position_step2_uddu_t34567_vel.hpp"
+#include "generated/position_step2_uddu_t34567_acc1.hpp"
+#include "generated/position_step2_udud_t1256.hpp"
+#include "generated/position_step2_udud_t1356.hpp"
+#include "generated/position_step2_udud_t2356.hpp"
+#include "generated/position_step2_udud_t12356_acc0.hpp"
+#include "generated/position_step2_udud_t3456.hpp"
+#include "generated/position_step2_udud_t13456_acc_mid.hpp"
+#include "generated/position_step2_udud_t13456_vel.hpp"
+#include "generated/position_step2_udud_t1257.hpp"
+#include "generated/position_step2_udud_t1357.hpp"
+#include "generated/position_step2_udud_t2357.hpp"
+#include "generated/position_step2_udud_t12357_acc0.hpp"
+#include "generated/position_step2_udud_t3457.hpp"
+#include "generated/position_step2_udud_t13457_acc_mid.hpp"
+#include "generated/position_step2_udud_t23457_acc_mid.hpp"
+#include "generated/position_step2_udud_t23457_vel.hpp"
+#include "generated/position_step2_udud_t123457_acc0_acc_mid.hpp"
+#include "generated/position_step2_udud_t2567.hpp"
+#include "generated/position_step2_udud_t12567_acc1.hpp"
+#include "generated/position_step2_udud_t3567.hpp"
+#include "generated/position_step2_udud_t13567_acc1.hpp"
+#include "generated/position_step2_udud_t23567_acc1.hpp"
+#include "generated/position_step2_udud_t123567_acc0_acc1.hpp"
+#include "generated/position_step2_udud_t14567_vel.hpp"
+#include "generated/position_step2_udud_t34567_acc_mid.hpp"
+#include "generated/position_step2_udud_t34567_vel.hpp"
+#include "generated/position_step2_udud_t34567_acc1.hpp"
+#include "generated/position_step2_udud_t134567_acc_mid_acc1.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep2CaseCount = 15;
+inline constexpr int kPositionStep2CaseCount = 60;
 
-inline constexpr std::array<CaseInfo, 15> kPositionStep2Cases = {{
+inline constexpr std::array<CaseInfo, 60> kPositionStep2Cases = {{
     {"position_step2_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc1_vel", "UDDU", "ACC1_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_uddu_acc0_vel", "UDDU", "ACC0_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
@@ -41,6 +86,51 @@ inline constexpr std::array<CaseInfo, 15> kPositionStep2Cases = {{
     {"position_step2_udud_plateau1", "UDUD", "PLATEAU1", 4, {1, 0, -1, 0, 1, 0, -1}},
     {"position_step2_uddu_vel", "UDDU", "VEL", 5, {1, 0, -1, 0, -1, 0, 1}},
     {"position_step2_udud_vel", "UDUD", "VEL", 6, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_uddu_t1234", "UDDU", "T1234", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t1345", "UDDU", "T1345", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t2345", "UDDU", "T2345", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t12345_acc0", "UDDU", "T12345_ACC0", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t12345_vel", "UDDU", "T12345_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t3456", "UDDU", "T3456", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t13456_vel", "UDDU", "T13456_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t1347", "UDDU", "T1347", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t2347", "UDDU", "T2347", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t12347_acc0", "UDDU", "T12347_ACC0", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t12347_acc_mid", "UDDU", "T12347_ACC_MID", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t12347_vel", "UDDU", "T12347_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t1257", "UDDU", "T1257", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t3457", "UDDU", "T3457", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t23457_vel", "UDDU", "T23457_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t14567_vel", "UDDU", "T14567_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t34567_vel", "UDDU", "T34567_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_uddu_t34567_acc1", "UDDU", "T34567_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}},
+    {"position_step2_udud_t1256", "UDUD", "T1256", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t1356", "UDUD", "T1356", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t2356", "UDUD", "T2356", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t12356_acc0", "UDUD", "T12356_ACC0", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t3456", "UDUD", "T3456", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t13456_acc_mid", "UDUD", "T13456_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t13456_vel", "UDUD", "T13456_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t1257", "UDUD", "T1257", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t1357", "UDUD", "T1357", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t2357", "UDUD", "T2357", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t12357_acc0", "UDUD", "T12357_ACC0", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t3457", "UDUD", "T3457", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t13457_acc_mid", "UDUD", "T13457_ACC_MID", 6, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t23457_acc_mid", "UDUD", "T23457_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t23457_vel", "UDUD", "T23457_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t123457_acc0_acc_mid", "UDUD", "T123457_ACC0_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t2567", "UDUD", "T2567", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t12567_acc1", "UDUD", "T12567_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t3567", "UDUD", "T3567", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t13567_acc1", "UDUD", "T13567_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t23567_acc1", "UDUD", "T23567_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t123567_acc0_acc1", "UDUD", "T123567_ACC0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t14567_vel", "UDUD", "T14567_VEL", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t34567_acc_mid", "UDUD", "T34567_ACC_MID", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t34567_vel", "UDUD", "T34567_VEL", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t34567_acc1", "UDUD", "T34567_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step2_udud_t134567_acc_mid_acc1", "UDUD", "T134567_ACC_MID_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -91,6 +181,141 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
     case 14:
       position_step2_udud_vel_polynomial(in, poly);
       return poly.degree;
+    case 15:
+      position_step2_uddu_t1234_polynomial(in, poly);
+      return poly.degree;
+    case 16:
+      position_step2_uddu_t1345_polynomial(in, poly);
+      return poly.degree;
+    case 17:
+      position_step2_uddu_t2345_polynomial(in, poly);
+      return poly.degree;
+    case 18:
+      position_step2_uddu_t12345_acc0_polynomial(in, poly);
+      return poly.degree;
+    case 19:
+      position_step2_uddu_t12345_vel_polynomial(in, poly);
+      return poly.degree;
+    case 20:
+      position_step2_uddu_t3456_polynomial(in, poly);
+      return poly.degree;
+    case 21:
+      position_step2_uddu_t13456_vel_polynomial(in, poly);
+      return poly.degree;
+    case 22:
+      position_step2_uddu_t1347_polynomial(in, poly);
+      return poly.degree;
+    case 23:
+      position_step2_uddu_t2347_polynomial(in, poly);
+      return poly.degree;
+    case 24:
+      position_step2_uddu_t12347_acc0_polynomial(in, poly);
+      return poly.degree;
+    case 25:
+      position_step2_uddu_t12347_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 26:
+      position_step2_uddu_t12347_vel_polynomial(in, poly);
+      return poly.degree;
+    case 27:
+      position_step2_uddu_t1257_polynomial(in, poly);
+      return poly.degree;
+    case 28:
+      position_step2_uddu_t3457_polynomial(in, poly);
+      return poly.degree;
+    case 29:
+      position_step2_uddu_t23457_vel_polynomial(in, poly);
+      return poly.degree;
+    case 30:
+      position_step2_uddu_t14567_vel_polynomial(in, poly);
+      return poly.degree;
+    case 31:
+      position_step2_uddu_t34567_vel_polynomial(in, poly);
+      return poly.degree;
+    case 32:
+      position_step2_uddu_t34567_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 33:
+      position_step2_udud_t1256_polynomial(in, poly);
+      return poly.degree;
+    case 34:
+      position_step2_udud_t1356_polynomial(in, poly);
+      return poly.degree;
+    case 35:
+      position_step2_udud_t2356_polynomial(in, poly);
+      return poly.degree;
+    case 36:
+      position_step2_udud_t12356_acc0_polynomial(in, poly);
+      return poly.degree;
+    case 37:
+      position_step2_udud_t3456_polynomial(in, poly);
+      return poly.degree;
+    case 38:
+      position_step2_udud_t13456_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 39:
+      position_step2_udud_t13456_vel_polynomial(in, poly);
+      return poly.degree;
+    case 40:
+      position_step2_udud_t1257_polynomial(in, poly);
+      return poly.degree;
+    case 41:
+      position_step2_udud_t1357_polynomial(in, poly);
+      return poly.degree;
+    case 42:
+      position_step2_udud_t2357_polynomial(in, poly);
+      return poly.degree;
+    case 43:
+      position_step2_udud_t12357_acc0_polynomial(in, poly);
+      return poly.degree;
+    case 44:
+      position_step2_udud_t3457_polynomial(in, poly);
+      return poly.degree;
+    case 45:
+      position_step2_udud_t13457_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 46:
+      position_step2_udud_t23457_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 47:
+      position_step2_udud_t23457_vel_polynomial(in, poly);
+      return poly.degree;
+    case 48:
+      position_step2_udud_t123457_acc0_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 49:
+      position_step2_udud_t2567_polynomial(in, poly);
+      return poly.degree;
+    case 50:
+      position_step2_udud_t12567_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 51:
+      position_step2_udud_t3567_polynomial(in, poly);
+      return poly.degree;
+    case 52:
+      position_step2_udud_t13567_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 53:
+      position_step2_udud_t23567_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 54:
+      position_step2_udud_t123567_acc0_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 55:
+      position_step2_udud_t14567_vel_polynomial(in, poly);
+      return poly.degree;
+    case 56:
+      position_step2_udud_t34567_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 57:
+      position_step2_udud_t34567_vel_polynomial(in, poly);
+      return poly.degree;
+    case 58:
+      position_step2_udud_t34567_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 59:
+      position_step2_udud_t134567_acc_mid_acc1_polynomial(in, poly);
+      return poly.degree;
     default:
       return 0;
   }
@@ -129,6 +354,96 @@ inline bool position_step2_durations(int index, const CaseInput& in, double u, D
       return position_step2_uddu_vel_durations(in, u, t);
     case 14:
       return position_step2_udud_vel_durations(in, u, t);
+    case 15:
+      return position_step2_uddu_t1234_durations(in, u, t);
+    case 16:
+      return position_step2_uddu_t1345_durations(in, u, t);
+    case 17:
+      return position_step2_uddu_t2345_durations(in, u, t);
+    case 18:
+      return position_step2_uddu_t12345_acc0_durations(in, u, t);
+    case 19:
+      return position_step2_uddu_t12345_vel_durations(in, u, t);
+    case 20:
+      return position_step2_uddu_t3456_durations(in, u, t);
+    case 21:
+      return position_step2_uddu_t13456_vel_durations(in, u, t);
+    case 22:
+      return position_step2_uddu_t1347_durations(in, u, t);
+    case 23:
+      return position_step2_uddu_t2347_durations(in, u, t);
+    case 24:
+      return position_step2_uddu_t12347_acc0_durations(in, u, t);
+    case 25:
+      return position_step2_uddu_t12347_acc_mid_durations(in, u, t);
+    case 26:
+      return position_step2_uddu_t12347_vel_durations(in, u, t);
+    case 27:
+      return position_step2_uddu_t1257_durations(in, u, t);
+    case 28:
+      return position_step2_uddu_t3457_durations(in, u, t);
+    case 29:
+      return position_step2_uddu_t23457_vel_durations(in, u, t);
+    case 30:
+      return position_step2_uddu_t14567_vel_durations(in, u, t);
+    case 31:
+      return position_step2_uddu_t34567_vel_durations(in, u, t);
+    case 32:
+      return position_step2_uddu_t34567_acc1_durations(in, u, t);
+    case 33:
+      return position_step2_udud_t1256_durations(in, u, t);
+    case 34:
+      return position_step2_udud_t1356_durations(in, u, t);
+    case 35:
+      return position_step2_udud_t2356_durations(in, u, t);
+    case 36:
+      return position_step2_udud_t12356_acc0_durations(in, u, t);
+    case 37:
+      return position_step2_udud_t3456_durations(in, u, t);
+    case 38:
+      return position_step2_udud_t13456_acc_mid_durations(in, u, t);
+    case 39:
+      return position_step2_udud_t13456_vel_durations(in, u, t);
+    case 40:
+      return position_step2_udud_t1257_durations(in, u, t);
+    case 41:
+      return position_step2_udud_t1357_durations(in, u, t);
+    case 42:
+      return position_step2_udud_t2357_durations(in, u, t);
+    case 43:
+      return position_step2_udud_t12357_acc0_durations(in, u, t);
+    case 44:
+      return position_step2_udud_t3457_durations(in, u, t);
+    case 45:
+      return position_step2_udud_t13457_acc_mid_durations(in, u, t);
+    case 46:
+      return position_step2_udud_t23457_acc_mid_durations(in, u, t);
+    case 47:
+      return position_step2_udud_t23457_vel_durations(in, u, t);
+    case 48:
+      return position_step2_udud_t123457_acc0_acc_mid_durations(in, u, t);
+    case 49:
+      return position_step2_udud_t2567_durations(in, u, t);
+    case 50:
+      return position_step2_udud_t12567_acc1_durations(in, u, t);
+    case 51:
+      return position_step2_udud_t3567_durations(in, u, t);
+    case 52:
+      return position_step2_udud_t13567_acc1_durations(in, u, t);
+    case 53:
+      return position_step2_udud_t23567_acc1_durations(in, u, t);
+    case 54:
+      return position_step2_udud_t123567_acc0_acc1_durations(in, u, t);
+    case 55:
+      return position_step2_udud_t14567_vel_durations(in, u, t);
+    case 56:
+      return position_step2_udud_t34567_acc_mid_durations(in, u, t);
+    case 57:
+      return position_step2_udud_t34567_vel_durations(in, u, t);
+    case 58:
+      return position_step2_udud_t34567_acc1_durations(in, u, t);
+    case 59:
+      return position_step2_udud_t134567_acc_mid_acc1_durations(in, u, t);
     default:
       return false;
   }

@@ -252,6 +252,7 @@ std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
   }
   cases.push_back(derive_free_peaks(s));
   cases.push_back(derive_free_peaks_udud(s));
+  for (auto& c : derive_position_step2_shapes(s)) cases.push_back(c);
   return cases;
 }
 

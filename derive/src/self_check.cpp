@@ -123,12 +123,28 @@ Instance brake_instance(const CaseDerivation& c, const Symbols& s) {
   return in;
 }
 
+// A case that carries its own exact profile (an enumerated shape).
+Instance known_instance(const CaseDerivation& c, const Symbols& s) {
+  const CaseDerivation::KnownProfile& k = *c.known;
+  Instance in;
+  in.t = k.t;
+  const auto states = integrate_profile({0, k.v0, k.a0}, in.t, c.jerk_signs);
+  ex total = 0;
+  for (const ex& tk : in.t) total += tk;
+  in.inputs =
+      lst{s.dp == states[6].p, s.v0 == k.v0,          s.a0 == k.a0,           s.vf == states[6].v,
+          s.af == states[6].a, s.vMax == numeric(50), s.vMin == numeric(-50), s.aMax == k.aMax,
+          s.aMin == k.aMin,    s.tf == total};
+  return in;
+}
+
 }  // namespace
 
 std::string self_check(const CaseDerivation& c, const Symbols& s) {
   std::ostringstream err;
-  const Instance instance =
-      c.family == "position_brake" ? brake_instance(c, s) : step1_instance(c, s);
+  const Instance instance = c.known                        ? known_instance(c, s)
+                            : c.family == "position_brake" ? brake_instance(c, s)
+                                                           : step1_instance(c, s);
   const auto& t = instance.t;
   const lst& inputs = instance.inputs;
   const ex A1 = instance.A1, A5 = instance.A5;
@@ -144,7 +160,10 @@ std::string self_check(const CaseDerivation& c, const Symbols& s) {
   }
   if (c.has_polynomial()) {
     ex u_true;
-    switch (c.root_phase) {
+    switch (c.known ? -2 : c.root_phase) {
+      case -2:
+        u_true = c.known->u;
+        break;
       case 0:
         u_true = A1;
         break;

@@ -5,6 +5,7 @@
 #include <ginac/ginac.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,15 @@ struct CaseDerivation {
   std::vector<Definition> definitions;
   std::array<GiNaC::ex, 7> durations;  // in the inputs, the definitions and u
 
+  // A profile of the case's own shape with exact durations and the root u it has, for the
+  // self-check. Cases enumerated from a shape description carry one; the others get theirs
+  // from the self-check's reading of their reached limits.
+  struct KnownProfile {
+    std::array<GiNaC::ex, 7> t;
+    GiNaC::ex v0, a0, aMax, aMin, u;
+  };
+  std::optional<KnownProfile> known;
+
   bool has_polynomial() const { return !coefficients.empty(); }
   int degree() const { return has_polynomial() ? static_cast<int>(coefficients.size()) - 1 : 0; }
   int candidates() const { return has_polynomial() ? degree() : 1; }
@@ -75,6 +85,10 @@ std::vector<CaseDerivation> derive_position_brake(const Symbols& s);
 // Step 2 (fixed duration tf) of the position interface for the cases with a velocity
 // plateau, whose cruise velocity becomes free.
 std::vector<CaseDerivation> derive_position_step2(const Symbols& s);
+
+// Further Step-2 shapes, enumerated: every set of phases and hold levels (free, at a limit,
+// or zero for the cruise) that makes a square system and is not one of the cases above.
+std::vector<CaseDerivation> derive_position_step2_shapes(const Symbols& s);
 
 // Every family, in the order generated/ lists them.
 std::vector<CaseDerivation> derive_all(const Symbols& s);

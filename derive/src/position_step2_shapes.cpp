@@ -1,0 +1,331 @@
+// Step-2 shapes by enumeration. A shape is a set of phases of the 7-phase template that
+// have a duration, and for each hold between two ramps where its acceleration sits: free,
+// at the limit its ramp heads for, or at zero (the cruise of phase 4). The unknowns are the
+// hold durations and the free levels between ramps (the ramps follow linearly from the
+// levels); the duration, the final velocity and the final position are the three equations.
+// Shapes with exactly three unknowns are square. Beside the cases with a named reached-limit
+// pattern (position_step2.cpp) these include holds at a free level in the middle of the
+// profile and four ramps without any hold, which a long duration with a moving target
+// needs.
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "derive/case_derivation.hpp"
+#include "derive/phase_integration.hpp"
+#include "derive/solve.hpp"
+
+namespace otgen::derive {
+
+using GiNaC::ex;
+using GiNaC::lst;
+using GiNaC::numeric;
+
+namespace {
+
+enum class Level { Free, Limit, Zero };
+
+struct Shape {
+  bool udud = false;
+  std::array<bool, 7> active{};
+  std::array<Level, 7> hold{};  // for active holds (phases 2, 4, 6)
+
+  // "T1345_VEL": the active phases (1-based) and the constrained holds, in the words of the
+  // reached-limit names (ACC0: phase 2 at its limit, ACC1: phase 6, VEL: phase 4 at zero;
+  // ACC_MID: phase 4 at a limit).
+  std::string name() const {
+    std::ostringstream n;
+    n << "T";
+    for (int k = 0; k < 7; ++k) {
+      if (active[k]) n << k + 1;
+    }
+    if (active[1] && hold[1] == Level::Limit) n << "_ACC0";
+    if (active[3] && hold[3] == Level::Limit) n << "_ACC_MID";
+    if (active[3] && hold[3] == Level::Zero) n << "_VEL";
+    if (active[5] && hold[5] == Level::Limit) n << "_ACC1";
+    return n.str();
+  }
+};
+
+bool is_ramp(int k) { return k % 2 == 0; }
+
+// The shapes position_step2.cpp derives under their reached-limit names.
+bool named_elsewhere(const std::string& name, bool udud) {
+  static const std::set<std::string> kNamed = {"T1234567_ACC0_VEL_ACC1",
+                                               "T134567_VEL_ACC1",
+                                               "T123457_ACC0_VEL",
+                                               "T12367_ACC0",
+                                               "T12367_ACC1",
+                                               "T13457_VEL",
+                                               "T1367"};
+  return kNamed.count(name) > 0 || (!udud && name == "T1237");
+}
+
+// A symbol per junction level (after ramp k) and the value each ramp ends on.
+struct Levels {
+  std::array<ex, 7> end;  // level at the end of each active ramp
+  std::vector<GiNaC::symbol> free;
+};
+
+// Builds the junction levels; false when the shape is not admissible (no ramp, two ramps of
+// one sign meeting without a hold or across a hold at a limit, two holds without a ramp
+// between them, a constrained hold outside a junction).
+bool junction_levels(const Shape& shape, const std::array<int, 7>& signs, const Symbols& s,
+                     Levels& out) {
+  std::vector<int> ramps;
+  for (int k = 0; k < 7; k += 2) {
+    if (shape.active[k]) ramps.push_back(k);
+  }
+  if (ramps.empty()) return false;
+  // Two holds without a ramp between them are one hold.
+  int last_hold = -1;
+  for (int k = 1; k < 7; k += 2) {
+    if (!shape.active[k]) continue;
+    bool ramp_between = last_hold < 0;
+    for (int r = last_hold + 1; r < k && !ramp_between; ++r) ramp_between = shape.active[r];
+    if (!ramp_between) return false;
+    last_hold = k;
+  }
+  for (int k = 1; k < 7; k += 2) {
+    const bool between = shape.active[k] && k > ramps.front() && k < ramps.back();
+    if (shape.active[k] && !between && shape.hold[k] != Level::Free) return false;
+  }
+  for (std::size_t i = 0; i + 1 < ramps.size(); ++i) {
+    const int a = ramps[i], b = ramps[i + 1];
+    int hold = -1;
+    for (int k = a + 1; k < b; ++k) {
+      if (shape.active[k]) hold = k;
+    }
+    if (hold < 0 && signs[a] == signs[b]) return false;
+    // A hold at a limit must be left back inside it.
+    if (hold >= 0 && shape.hold[hold] == Level::Limit && signs[a] == signs[b]) return false;
+    if (hold < 0 || shape.hold[hold] == Level::Free) {
+      static const char* const kNames[] = {"X1", "X2", "X3", "X4", "X5", "X6", "X7"};
+      out.free.emplace_back(kNames[a]);
+      out.end[a] = out.free.back();
+    } else if (shape.hold[hold] == Level::Zero) {
+      out.end[a] = 0;
+    } else {
+      out.end[a] = signs[a] > 0 ? ex(s.aMax) : ex(s.aMin);
+    }
+  }
+  out.end[ramps.back()] = s.af;
+  return true;
+}
+
+// A profile of the shape with exact durations, for the self-check: levels chosen in turn so
+// that every ramp has a positive duration, the limits set where holds sit at them.
+std::optional<CaseDerivation::KnownProfile> known_profile(const Shape& shape,
+                                                          const std::array<int, 7>& signs) {
+  for (const ex& a0 :
+       {ex(numeric(1, 4)), ex(numeric(-1, 4)), ex(numeric(3, 4)), ex(numeric(-3, 4))}) {
+    CaseDerivation::KnownProfile k;
+    k.a0 = a0;
+    k.v0 = numeric(-1, 3);
+    ex level = a0, aMax = 0, aMin = 0, lowest = a0, highest = a0;
+    bool ok = true;
+    for (int p = 0; p < 7 && ok; ++p) {
+      k.t[p] = 0;
+      if (!shape.active[p]) continue;
+      if (!is_ramp(p)) {
+        k.t[p] = numeric(1, 3) + numeric(p, 11);
+        continue;
+      }
+      int next = -1;
+      for (int q = p + 1; q < 7 && next < 0; ++q) {
+        if (shape.active[q]) next = q;
+      }
+      const Level held = next >= 0 && !is_ramp(next) ? shape.hold[next] : Level::Free;
+      // Small steps to free levels, large ones to limits, so free levels stay inside.
+      ex target = level + signs[p] * numeric(1, 4 * (1 + p));
+      if (held == Level::Zero) target = 0;
+      if (held == Level::Limit) {
+        ex& limit = signs[p] > 0 ? aMax : aMin;
+        target = level + signs[p] * (numeric(1) + numeric(p, 13));
+        if (!limit.is_zero()) target = limit;
+        limit = target;
+      }
+      lowest = GiNaC::ex_to<numeric>(target) < GiNaC::ex_to<numeric>(lowest) ? target : lowest;
+      highest = GiNaC::ex_to<numeric>(target) > GiNaC::ex_to<numeric>(highest) ? target : highest;
+      const ex t = GiNaC::normal(signs[p] * (target - level));
+      if (!GiNaC::ex_to<numeric>(t).is_positive()) ok = false;
+      k.t[p] = t;
+      level = target;
+    }
+    // Free levels must stay within the limits that holds sit at.
+    const auto inside = [&](const ex& x) {
+      return (aMax.is_zero() || GiNaC::ex_to<numeric>(x) <= GiNaC::ex_to<numeric>(aMax)) &&
+             (aMin.is_zero() || GiNaC::ex_to<numeric>(x) >= GiNaC::ex_to<numeric>(aMin));
+    };
+    ok = ok && inside(lowest) && inside(highest);
+    if (!ok) continue;
+    // Limits no hold sits at lie beyond every level.
+    k.aMax = aMax.is_zero() ? highest + 1 : aMax;
+    k.aMin = aMin.is_zero() ? lowest - 1 : aMin;
+    return k;
+  }
+  return std::nullopt;
+}
+
+CaseDerivation derive_shape(const Symbols& s, const Shape& shape, const Levels& levels) {
+  CaseDerivation c = position_case("position_step2", 2, shape.udud, shape.name());
+  std::array<ex, 7> t;
+  lst ramp_eqs, ramp_syms, holds;
+  const std::array<GiNaC::symbol, 7> sym = {s.t1, s.t2, s.t3, s.t4, s.t5, s.t6, s.t7};
+  for (int k = 0; k < 7; ++k) t[k] = shape.active[k] ? ex(sym[k]) : ex(0);
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  for (int k = 0; k < 7; k += 2) {
+    if (!shape.active[k]) continue;
+    ramp_eqs.append(states[k].a == levels.end[k]);
+    ramp_syms.append(sym[k]);
+  }
+  for (int k = 1; k < 7; k += 2) {
+    if (shape.active[k]) holds.append(sym[k]);
+  }
+  const ex ramps = GiNaC::lsolve(ramp_eqs, ramp_syms);
+  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
+  ex total = 0;
+  for (const ex& tk : t) total += sub(tk);
+  ex duration = GiNaC::normal(total - s.tf);
+  ex velocity = sub(states[6].v) - s.vf;
+  ex position = sub(states[6].p) - s.dp;
+
+  // The duration and the velocity are linear in the holds: with two holds they give both,
+  // with one the duration gives it; a shape without holds spends the duration on a level.
+  lst back;
+  std::vector<GiNaC::symbol> free = levels.free;
+  bool velocity_is_polynomial = false;
+  if (holds.nops() == 2) {
+    const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, holds);
+    if (h.nops() == 2) {
+      for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
+      position = GiNaC::normal(position.subs(h));
+    } else {
+      // Both holds at one level: the duration and the velocity see only their sum, so the
+      // velocity is the level's polynomial and the position splits the sum (linearly).
+      const GiNaC::symbol& first = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
+      const GiNaC::symbol& second = GiNaC::ex_to<GiNaC::symbol>(holds.op(1));
+      const ex second_value = solve_linear(duration, second);
+      velocity = GiNaC::normal(velocity.subs(second == second_value));
+      const ex first_value =
+          solve_linear(GiNaC::normal(position.subs(second == second_value)), first);
+      back.append(second == second_value);
+      back.append(first == first_value);
+      velocity_is_polynomial = true;
+    }
+  } else if (holds.nops() == 1) {
+    const GiNaC::symbol& h = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
+    back.append(h == solve_linear(duration, h));
+    velocity = GiNaC::normal(velocity.subs(back));
+    position = GiNaC::normal(position.subs(back));
+  } else {
+    bool solved = false;
+    for (std::size_t i = free.size(); i-- > 0 && !solved;) {
+      const ex d = GiNaC::expand(GiNaC::numer(duration));
+      if (d.degree(free[i]) != 1) continue;
+      back.append(free[i] == solve_linear(duration, free[i]));
+      free.erase(free.begin() + static_cast<std::ptrdiff_t>(i));
+      solved = true;
+    }
+    if (!solved) throw std::runtime_error("duration does not fix a level");
+    velocity = GiNaC::normal(velocity.subs(back));
+    position = GiNaC::normal(position.subs(back));
+  }
+
+  // One level left (u): the position is its polynomial. Two: eliminate one of them, taking
+  // the choice of unknown with the lower degree.
+  GiNaC::symbol u_level;
+  ex polynomial, other_value;
+  if (free.size() == 1) {
+    u_level = free[0];
+    polynomial = velocity_is_polynomial ? velocity : position;
+  } else {
+    // Eliminating either level may work; the one that leaves the lower degree is kept.
+    int best = 0;
+    for (int pick = 0; pick < 2; ++pick) {
+      const GiNaC::symbol& keep = free[pick];
+      const GiNaC::symbol& other = free[1 - pick];
+      Elimination e;
+      try {
+        e = eliminate(velocity, position, other);
+      } catch (const std::runtime_error&) {
+        continue;
+      }
+      const int degree = GiNaC::expand(e.polynomial).degree(keep);
+      if (degree < 1 || (best > 0 && degree >= best)) continue;
+      best = degree;
+      u_level = keep;
+      polynomial = e.polynomial;
+      other_value = other == e.value;
+    }
+    if (best == 0) throw std::runtime_error(shape.name() + ": no elimination of the levels");
+    back.append(other_value);
+  }
+  c.unknown = "the acceleration after phase " + u_level.get_name().substr(1);
+  c.root_phase = -1;
+  c.coefficients = polynomial_coefficients(polynomial.subs(u_level == s.u), s.u, s.inputs());
+  for (std::size_t k = 0; k < 7; ++k) {
+    ex d = sub(t[k]);
+    for (int pass = 0; pass < 3; ++pass) d = d.subs(back);
+    c.durations[k] = GiNaC::normal(d.subs(u_level == s.u));
+  }
+  c.lower_bounds.push_back(s.aMin);
+  c.upper_bounds.push_back(s.aMax);
+  add_linear_duration_bounds(c, s.u);
+
+  auto known = known_profile(shape, c.jerk_signs);
+  if (!known) throw std::runtime_error(shape.name() + ": no exact profile for the self-check");
+  // The true root: the level the known profile has where u sits (the end of its ramp).
+  const int ramp = std::stoi(u_level.get_name().substr(1)) - 1;
+  const auto known_states = integrate_profile({0, known->v0, known->a0}, known->t, c.jerk_signs);
+  known->u = known_states[ramp].a;
+  c.known = known;
+  return c;
+}
+
+}  // namespace
+
+std::vector<CaseDerivation> derive_position_step2_shapes(const Symbols& s) {
+  std::vector<CaseDerivation> cases;
+  // The jerk sequence a shape really has: UDDU and UDUD share their first phases.
+  std::set<std::string> seen;
+  const auto sequence = [](const Shape& shape, const std::array<int, 7>& signs) {
+    std::string key;
+    for (int k = 0; k < 7; ++k) {
+      if (!shape.active[k]) continue;
+      key.push_back(is_ramp(k) ? (signs[k] > 0 ? '+' : '-')
+                               : "FLZ"[static_cast<int>(shape.hold[k])]);
+    }
+    return key;
+  };
+  for (bool udud : {false, true}) {
+    const auto signs = control_jerk_signs(udud);
+    for (int mask = 1; mask < 128; ++mask) {
+      Shape shape;
+      shape.udud = udud;
+      for (int k = 0; k < 7; ++k) shape.active[k] = (mask >> k) & 1;
+      // Every combination of hold levels (zero only for the cruise of phase 4).
+      const int choices[7] = {1, shape.active[1] ? 2 : 1, 1, shape.active[3] ? 3 : 1,
+                              1, shape.active[5] ? 2 : 1, 1};
+      for (int combo = 0; combo < choices[1] * choices[3] * choices[5]; ++combo) {
+        shape.hold[1] = static_cast<Level>(combo % choices[1]);
+        shape.hold[3] = static_cast<Level>((combo / choices[1]) % choices[3]);
+        shape.hold[5] = static_cast<Level>(combo / (choices[1] * choices[3]));
+        Levels levels;
+        if (!junction_levels(shape, signs, s, levels)) continue;
+        int holds = 0;
+        for (int k = 1; k < 7; k += 2) holds += shape.active[k] ? 1 : 0;
+        if (holds + static_cast<int>(levels.free.size()) != 3 || holds == 3) continue;
+        if (named_elsewhere(shape.name(), udud) || !seen.insert(sequence(shape, signs)).second) {
+          continue;
+        }
+        cases.push_back(derive_shape(s, shape, levels));
+      }
+    }
+  }
+  return cases;
+}
+
+}  // namespace otgen::derive
