@@ -23,13 +23,16 @@ struct CasePolynomial {
 using Durations = std::array<double, 7>;
 
 // A case of a family's table: its solver, control signs, reached limits, polynomial degree
-// (0: explicit durations) and the jerk of each phase in units of jMax (UP direction).
+// (0: explicit durations), the jerk of each phase in units of jMax (UP direction), and for
+// the enumerated fixed-duration shapes the shape (per phase '.' none, 'R' ramp, or a hold's
+// level: 'F' free, 'L' at the limit its ramp heads for, 'Z' zero; "" otherwise).
 struct CaseInfo {
   const char* solver;
   const char* signs;
   const char* limits;
   int degree;
   std::array<int, 7> jerk_signs;
+  const char* shape;
 };
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();

@@ -18,13 +18,13 @@ namespace otgen::generated {
 inline constexpr int kPositionBrakeCaseCount = 7;
 
 inline constexpr std::array<CaseInfo, 7> kPositionBrakeCases = {{
-    {"position_brake_acc_to_amax", "", "ACC_TO_AMAX", 0, {-1, 0, 0, 0, 0, 0, 0}},
-    {"position_brake_acc_to_amax_hold_to_vmin", "", "ACC_TO_AMAX_HOLD_TO_VMIN", 0, {-1, 0, 0, 0, 0, 0, 0}},
-    {"position_brake_acc_to_amax_hold_to_vmax_envelope", "", "ACC_TO_AMAX_HOLD_TO_VMAX_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}},
-    {"position_brake_vel_to_vmax", "", "VEL_TO_VMAX", 0, {-1, 0, 0, 0, 0, 0, 0}},
-    {"position_brake_vel_to_vmin_envelope", "", "VEL_TO_VMIN_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}},
-    {"position_brake_vel_to_amin_hold_to_vmax", "", "VEL_TO_AMIN_HOLD_TO_VMAX", 0, {-1, 0, 0, 0, 0, 0, 0}},
-    {"position_brake_vel_to_amin_hold_to_vmin_envelope", "", "VEL_TO_AMIN_HOLD_TO_VMIN_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}},
+    {"position_brake_acc_to_amax", "", "ACC_TO_AMAX", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
+    {"position_brake_acc_to_amax_hold_to_vmin", "", "ACC_TO_AMAX_HOLD_TO_VMIN", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
+    {"position_brake_acc_to_amax_hold_to_vmax_envelope", "", "ACC_TO_AMAX_HOLD_TO_VMAX_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
+    {"position_brake_vel_to_vmax", "", "VEL_TO_VMAX", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
+    {"position_brake_vel_to_vmin_envelope", "", "VEL_TO_VMIN_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
+    {"position_brake_vel_to_amin_hold_to_vmax", "", "VEL_TO_AMIN_HOLD_TO_VMAX", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
+    {"position_brake_vel_to_amin_hold_to_vmin_envelope", "", "VEL_TO_AMIN_HOLD_TO_VMIN_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

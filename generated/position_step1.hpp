@@ -27,22 +27,22 @@ namespace otgen::generated {
 inline constexpr int kPositionStep1CaseCount = 16;
 
 inline constexpr std::array<CaseInfo, 16> kPositionStep1Cases = {{
-    {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_uddu_acc0_vel", "UDDU", "ACC0_VEL", 0, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_uddu_vel", "UDDU", "VEL", 0, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_uddu_acc1", "UDDU", "ACC1", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_uddu_acc0", "UDDU", "ACC0", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_uddu_none", "UDDU", "NONE", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step1_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step1_udud_acc0_acc1", "UDUD", "ACC0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step1_udud_acc1_vel", "UDUD", "ACC1_VEL", 0, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step1_udud_acc0_vel", "UDUD", "ACC0_VEL", 0, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step1_udud_vel", "UDUD", "VEL", 0, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step1_udud_acc1", "UDUD", "ACC1", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step1_udud_acc0", "UDUD", "ACC0", 0, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step1_udud_none", "UDUD", "NONE", 0, {1, 0, -1, 0, 1, 0, -1}},
+    {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_acc0_vel", "UDDU", "ACC0_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_vel", "UDDU", "VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_acc1", "UDDU", "ACC1", 4, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_acc0", "UDDU", "ACC0", 4, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_none", "UDDU", "NONE", 4, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_udud_acc0_acc1", "UDUD", "ACC0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_udud_acc1_vel", "UDUD", "ACC1_VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_udud_acc0_vel", "UDUD", "ACC0_VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_udud_vel", "UDUD", "VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_udud_acc1", "UDUD", "ACC1", 4, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_udud_acc0", "UDUD", "ACC0", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_udud_none", "UDUD", "NONE", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

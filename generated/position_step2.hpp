@@ -5,39 +5,35 @@
 #include <array>
 
 #include "generated/case_types.hpp"
-#include "generated/position_step2_uddu_acc0_acc1_vel.hpp"
-#include "generated/position_step2_uddu_acc1_vel.hpp"
+#include "generated/position_step2_uddu_plateau0.hpp"
+#include "generated/position_step2_uddu_vel.hpp"
 #include "generated/position_step2_uddu_acc0_vel.hpp"
+#include "generated/position_step2_uddu_plateau1.hpp"
 #include "generated/position_step2_uddu_acc0_plateau1.hpp"
 #include "generated/position_step2_uddu_plateau0_acc1.hpp"
-#include "generated/position_step2_uddu_plateau0.hpp"
-#include "generated/position_step2_uddu_plateau1.hpp"
-#include "generated/position_step2_udud_acc0_acc1_vel.hpp"
-#include "generated/position_step2_udud_acc1_vel.hpp"
-#include "generated/position_step2_udud_acc0_vel.hpp"
-#include "generated/position_step2_udud_acc0_plateau1.hpp"
-#include "generated/position_step2_udud_plateau0_acc1.hpp"
-#include "generated/position_step2_udud_plateau1.hpp"
-#include "generated/position_step2_uddu_vel.hpp"
+#include "generated/position_step2_uddu_acc1_vel.hpp"
+#include "generated/position_step2_uddu_acc0_acc1_vel.hpp"
 #include "generated/position_step2_udud_vel.hpp"
+#include "generated/position_step2_udud_acc0_vel.hpp"
+#include "generated/position_step2_udud_plateau1.hpp"
+#include "generated/position_step2_udud_acc0_plateau1.hpp"
+#include "generated/position_step2_udud_acc1_vel.hpp"
+#include "generated/position_step2_udud_acc0_acc1_vel.hpp"
 #include "generated/position_step2_uddu_t1234.hpp"
-#include "generated/position_step2_uddu_t1345.hpp"
 #include "generated/position_step2_uddu_t2345.hpp"
-#include "generated/position_step2_uddu_t12345_acc0.hpp"
 #include "generated/position_step2_uddu_t12345_vel.hpp"
 #include "generated/position_step2_uddu_t3456.hpp"
 #include "generated/position_step2_uddu_t13456_vel.hpp"
-#include "generated/position_step2_uddu_t1347.hpp"
+#include "generated/position_step2_uddu_t23456_vel.hpp"
+#include "generated/position_step2_uddu_t123456_acc0_vel.hpp"
 #include "generated/position_step2_uddu_t2347.hpp"
-#include "generated/position_step2_uddu_t12347_acc0.hpp"
-#include "generated/position_step2_uddu_t12347_acc_mid.hpp"
 #include "generated/position_step2_uddu_t12347_vel.hpp"
-#include "generated/position_step2_uddu_t1257.hpp"
 #include "generated/position_step2_uddu_t3457.hpp"
 #include "generated/position_step2_uddu_t23457_vel.hpp"
 #include "generated/position_step2_uddu_t14567_vel.hpp"
 #include "generated/position_step2_uddu_t34567_vel.hpp"
 #include "generated/position_step2_uddu_t34567_acc1.hpp"
+#include "generated/position_step2_uddu_t234567_vel_acc1.hpp"
 #include "generated/position_step2_udud_t1256.hpp"
 #include "generated/position_step2_udud_t1356.hpp"
 #include "generated/position_step2_udud_t2356.hpp"
@@ -45,6 +41,10 @@
 #include "generated/position_step2_udud_t3456.hpp"
 #include "generated/position_step2_udud_t13456_acc_mid.hpp"
 #include "generated/position_step2_udud_t13456_vel.hpp"
+#include "generated/position_step2_udud_t23456_acc_mid.hpp"
+#include "generated/position_step2_udud_t23456_vel.hpp"
+#include "generated/position_step2_udud_t123456_acc0_acc_mid.hpp"
+#include "generated/position_step2_udud_t123456_acc0_vel.hpp"
 #include "generated/position_step2_udud_t1257.hpp"
 #include "generated/position_step2_udud_t1357.hpp"
 #include "generated/position_step2_udud_t2357.hpp"
@@ -65,196 +65,224 @@
 #include "generated/position_step2_udud_t34567_vel.hpp"
 #include "generated/position_step2_udud_t34567_acc1.hpp"
 #include "generated/position_step2_udud_t134567_acc_mid_acc1.hpp"
+#include "generated/position_step2_udud_t234567_acc_mid_acc1.hpp"
+#include "generated/position_step2_udud_t234567_vel_acc1.hpp"
+#include "generated/position_step2_udud_t1234567_acc0_acc_mid_acc1.hpp"
+#include "generated/position_step2_uddu_vel_alt.hpp"
+#include "generated/position_step2_udud_vel_alt.hpp"
+#include "generated/position_step2_udud_plateau1_alt.hpp"
+#include "generated/position_step2_uddu_t3457_alt.hpp"
+#include "generated/position_step2_udud_t1356_alt.hpp"
+#include "generated/position_step2_udud_t1257_alt.hpp"
+#include "generated/position_step2_udud_t1357_alt.hpp"
+#include "generated/position_step2_udud_t2357_alt.hpp"
+#include "generated/position_step2_udud_t12357_acc0_alt.hpp"
+#include "generated/position_step2_udud_t13457_acc_mid_alt.hpp"
+#include "generated/position_step2_udud_t13567_acc1_alt.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep2CaseCount = 60;
+inline constexpr int kPositionStep2CaseCount = 74;
 
-inline constexpr std::array<CaseInfo, 60> kPositionStep2Cases = {{
-    {"position_step2_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_acc1_vel", "UDDU", "ACC1_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_acc0_vel", "UDDU", "ACC0_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_acc0_plateau1", "UDDU", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_plateau0_acc1", "UDDU", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_plateau0", "UDDU", "PLATEAU0", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_plateau1", "UDDU", "PLATEAU1", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", 1, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_acc1_vel", "UDUD", "ACC1_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_acc0_vel", "UDUD", "ACC0_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_acc0_plateau1", "UDUD", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_plateau0_acc1", "UDUD", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_plateau1", "UDUD", "PLATEAU1", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_uddu_vel", "UDDU", "VEL", 5, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_udud_vel", "UDUD", "VEL", 6, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_uddu_t1234", "UDDU", "T1234", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t1345", "UDDU", "T1345", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t2345", "UDDU", "T2345", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t12345_acc0", "UDDU", "T12345_ACC0", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t12345_vel", "UDDU", "T12345_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t3456", "UDDU", "T3456", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t13456_vel", "UDDU", "T13456_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t1347", "UDDU", "T1347", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t2347", "UDDU", "T2347", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t12347_acc0", "UDDU", "T12347_ACC0", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t12347_acc_mid", "UDDU", "T12347_ACC_MID", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t12347_vel", "UDDU", "T12347_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t1257", "UDDU", "T1257", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t3457", "UDDU", "T3457", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t23457_vel", "UDDU", "T23457_VEL", 4, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t14567_vel", "UDDU", "T14567_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t34567_vel", "UDDU", "T34567_VEL", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_uddu_t34567_acc1", "UDDU", "T34567_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}},
-    {"position_step2_udud_t1256", "UDUD", "T1256", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t1356", "UDUD", "T1356", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t2356", "UDUD", "T2356", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t12356_acc0", "UDUD", "T12356_ACC0", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t3456", "UDUD", "T3456", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t13456_acc_mid", "UDUD", "T13456_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t13456_vel", "UDUD", "T13456_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t1257", "UDUD", "T1257", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t1357", "UDUD", "T1357", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t2357", "UDUD", "T2357", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t12357_acc0", "UDUD", "T12357_ACC0", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t3457", "UDUD", "T3457", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t13457_acc_mid", "UDUD", "T13457_ACC_MID", 6, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t23457_acc_mid", "UDUD", "T23457_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t23457_vel", "UDUD", "T23457_VEL", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t123457_acc0_acc_mid", "UDUD", "T123457_ACC0_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t2567", "UDUD", "T2567", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t12567_acc1", "UDUD", "T12567_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t3567", "UDUD", "T3567", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t13567_acc1", "UDUD", "T13567_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t23567_acc1", "UDUD", "T23567_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t123567_acc0_acc1", "UDUD", "T123567_ACC0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t14567_vel", "UDUD", "T14567_VEL", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t34567_acc_mid", "UDUD", "T34567_ACC_MID", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t34567_vel", "UDUD", "T34567_VEL", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t34567_acc1", "UDUD", "T34567_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}},
-    {"position_step2_udud_t134567_acc_mid_acc1", "UDUD", "T134567_ACC_MID_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}},
+inline constexpr std::array<CaseInfo, 74> kPositionStep2Cases = {{
+    {"position_step2_uddu_plateau0", "UDDU", "PLATEAU0", 4, {1, 0, -1, 0, -1, 0, 1}, "RFR...R"},
+    {"position_step2_uddu_vel", "UDDU", "VEL", 5, {1, 0, -1, 0, -1, 0, 1}, "R.RZR.R"},
+    {"position_step2_uddu_acc0_vel", "UDDU", "ACC0_VEL", 4, {1, 0, -1, 0, -1, 0, 1}, "RLRZR.R"},
+    {"position_step2_uddu_plateau1", "UDDU", "PLATEAU1", 4, {1, 0, -1, 0, -1, 0, 1}, "R.R..FR"},
+    {"position_step2_uddu_acc0_plateau1", "UDDU", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, -1, 0, 1}, "RLR..FR"},
+    {"position_step2_uddu_plateau0_acc1", "UDDU", "PLATEAU0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}, "RFR..LR"},
+    {"position_step2_uddu_acc1_vel", "UDDU", "ACC1_VEL", 4, {1, 0, -1, 0, -1, 0, 1}, "R.RZRLR"},
+    {"position_step2_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 2, {1, 0, -1, 0, -1, 0, 1}, "RLRZRLR"},
+    {"position_step2_udud_vel", "UDUD", "VEL", 6, {1, 0, -1, 0, 1, 0, -1}, "R.RZR.R"},
+    {"position_step2_udud_acc0_vel", "UDUD", "ACC0_VEL", 4, {1, 0, -1, 0, 1, 0, -1}, "RLRZR.R"},
+    {"position_step2_udud_plateau1", "UDUD", "PLATEAU1", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R..FR"},
+    {"position_step2_udud_acc0_plateau1", "UDUD", "ACC0_PLATEAU1", 2, {1, 0, -1, 0, 1, 0, -1}, "RLR..FR"},
+    {"position_step2_udud_acc1_vel", "UDUD", "ACC1_VEL", 4, {1, 0, -1, 0, 1, 0, -1}, "R.RZRLR"},
+    {"position_step2_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", 1, {1, 0, -1, 0, 1, 0, -1}, "RLRZRLR"},
+    {"position_step2_uddu_t1234", "UDDU", "T1234", 2, {1, 0, -1, 0, -1, 0, 1}, "RFRF..."},
+    {"position_step2_uddu_t2345", "UDDU", "T2345", 2, {1, 0, -1, 0, -1, 0, 1}, ".FRFR.."},
+    {"position_step2_uddu_t12345_vel", "UDDU", "T12345_VEL", 2, {1, 0, -1, 0, -1, 0, 1}, "RFRZR.."},
+    {"position_step2_uddu_t3456", "UDDU", "T3456", 2, {1, 0, -1, 0, -1, 0, 1}, "..RFRF."},
+    {"position_step2_uddu_t13456_vel", "UDDU", "T13456_VEL", 4, {1, 0, -1, 0, -1, 0, 1}, "R.RZRF."},
+    {"position_step2_uddu_t23456_vel", "UDDU", "T23456_VEL", 2, {1, 0, -1, 0, -1, 0, 1}, ".FRZRF."},
+    {"position_step2_uddu_t123456_acc0_vel", "UDDU", "T123456_ACC0_VEL", 2, {1, 0, -1, 0, -1, 0, 1}, "RLRZRF."},
+    {"position_step2_uddu_t2347", "UDDU", "T2347", 2, {1, 0, -1, 0, -1, 0, 1}, ".FRF..R"},
+    {"position_step2_uddu_t12347_vel", "UDDU", "T12347_VEL", 2, {1, 0, -1, 0, -1, 0, 1}, "RFRZ..R"},
+    {"position_step2_uddu_t3457", "UDDU", "T3457", 4, {1, 0, -1, 0, -1, 0, 1}, "..RFR.R"},
+    {"position_step2_uddu_t23457_vel", "UDDU", "T23457_VEL", 4, {1, 0, -1, 0, -1, 0, 1}, ".FRZR.R"},
+    {"position_step2_uddu_t14567_vel", "UDDU", "T14567_VEL", 2, {1, 0, -1, 0, -1, 0, 1}, "R..ZRFR"},
+    {"position_step2_uddu_t34567_vel", "UDDU", "T34567_VEL", 2, {1, 0, -1, 0, -1, 0, 1}, "..RZRFR"},
+    {"position_step2_uddu_t34567_acc1", "UDDU", "T34567_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}, "..RFRLR"},
+    {"position_step2_uddu_t234567_vel_acc1", "UDDU", "T234567_VEL_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}, ".FRZRLR"},
+    {"position_step2_udud_t1256", "UDUD", "T1256", 2, {1, 0, -1, 0, 1, 0, -1}, "RF..RF."},
+    {"position_step2_udud_t1356", "UDUD", "T1356", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RF."},
+    {"position_step2_udud_t2356", "UDUD", "T2356", 4, {1, 0, -1, 0, 1, 0, -1}, ".FR.RF."},
+    {"position_step2_udud_t12356_acc0", "UDUD", "T12356_ACC0", 4, {1, 0, -1, 0, 1, 0, -1}, "RLR.RF."},
+    {"position_step2_udud_t3456", "UDUD", "T3456", 2, {1, 0, -1, 0, 1, 0, -1}, "..RFRF."},
+    {"position_step2_udud_t13456_acc_mid", "UDUD", "T13456_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}, "R.RLRF."},
+    {"position_step2_udud_t13456_vel", "UDUD", "T13456_VEL", 4, {1, 0, -1, 0, 1, 0, -1}, "R.RZRF."},
+    {"position_step2_udud_t23456_acc_mid", "UDUD", "T23456_ACC_MID", 2, {1, 0, -1, 0, 1, 0, -1}, ".FRLRF."},
+    {"position_step2_udud_t23456_vel", "UDUD", "T23456_VEL", 2, {1, 0, -1, 0, 1, 0, -1}, ".FRZRF."},
+    {"position_step2_udud_t123456_acc0_acc_mid", "UDUD", "T123456_ACC0_ACC_MID", 2, {1, 0, -1, 0, 1, 0, -1}, "RLRLRF."},
+    {"position_step2_udud_t123456_acc0_vel", "UDUD", "T123456_ACC0_VEL", 2, {1, 0, -1, 0, 1, 0, -1}, "RLRZRF."},
+    {"position_step2_udud_t1257", "UDUD", "T1257", 4, {1, 0, -1, 0, 1, 0, -1}, "RF..R.R"},
+    {"position_step2_udud_t1357", "UDUD", "T1357", 2, {1, 0, -1, 0, 1, 0, -1}, "R.R.R.R"},
+    {"position_step2_udud_t2357", "UDUD", "T2357", 4, {1, 0, -1, 0, 1, 0, -1}, ".FR.R.R"},
+    {"position_step2_udud_t12357_acc0", "UDUD", "T12357_ACC0", 4, {1, 0, -1, 0, 1, 0, -1}, "RLR.R.R"},
+    {"position_step2_udud_t3457", "UDUD", "T3457", 4, {1, 0, -1, 0, 1, 0, -1}, "..RFR.R"},
+    {"position_step2_udud_t13457_acc_mid", "UDUD", "T13457_ACC_MID", 6, {1, 0, -1, 0, 1, 0, -1}, "R.RLR.R"},
+    {"position_step2_udud_t23457_acc_mid", "UDUD", "T23457_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}, ".FRLR.R"},
+    {"position_step2_udud_t23457_vel", "UDUD", "T23457_VEL", 4, {1, 0, -1, 0, 1, 0, -1}, ".FRZR.R"},
+    {"position_step2_udud_t123457_acc0_acc_mid", "UDUD", "T123457_ACC0_ACC_MID", 4, {1, 0, -1, 0, 1, 0, -1}, "RLRLR.R"},
+    {"position_step2_udud_t2567", "UDUD", "T2567", 2, {1, 0, -1, 0, 1, 0, -1}, ".F..RFR"},
+    {"position_step2_udud_t12567_acc1", "UDUD", "T12567_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, "RF..RLR"},
+    {"position_step2_udud_t3567", "UDUD", "T3567", 4, {1, 0, -1, 0, 1, 0, -1}, "..R.RFR"},
+    {"position_step2_udud_t13567_acc1", "UDUD", "T13567_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RLR"},
+    {"position_step2_udud_t23567_acc1", "UDUD", "T23567_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}, ".FR.RLR"},
+    {"position_step2_udud_t123567_acc0_acc1", "UDUD", "T123567_ACC0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, "RLR.RLR"},
+    {"position_step2_udud_t14567_vel", "UDUD", "T14567_VEL", 2, {1, 0, -1, 0, 1, 0, -1}, "R..ZRFR"},
+    {"position_step2_udud_t34567_acc_mid", "UDUD", "T34567_ACC_MID", 2, {1, 0, -1, 0, 1, 0, -1}, "..RLRFR"},
+    {"position_step2_udud_t34567_vel", "UDUD", "T34567_VEL", 2, {1, 0, -1, 0, 1, 0, -1}, "..RZRFR"},
+    {"position_step2_udud_t34567_acc1", "UDUD", "T34567_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, "..RFRLR"},
+    {"position_step2_udud_t134567_acc_mid_acc1", "UDUD", "T134567_ACC_MID_ACC1", 4, {1, 0, -1, 0, 1, 0, -1}, "R.RLRLR"},
+    {"position_step2_udud_t234567_acc_mid_acc1", "UDUD", "T234567_ACC_MID_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, ".FRLRLR"},
+    {"position_step2_udud_t234567_vel_acc1", "UDUD", "T234567_VEL_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, ".FRZRLR"},
+    {"position_step2_udud_t1234567_acc0_acc_mid_acc1", "UDUD", "T1234567_ACC0_ACC_MID_ACC1", 1, {1, 0, -1, 0, 1, 0, -1}, "RLRLRLR"},
+    {"position_step2_uddu_vel_alt", "UDDU", "VEL_ALT", 5, {1, 0, -1, 0, -1, 0, 1}, "R.RZR.R"},
+    {"position_step2_udud_vel_alt", "UDUD", "VEL_ALT", 6, {1, 0, -1, 0, 1, 0, -1}, "R.RZR.R"},
+    {"position_step2_udud_plateau1_alt", "UDUD", "PLATEAU1_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R..FR"},
+    {"position_step2_uddu_t3457_alt", "UDDU", "T3457_ALT", 4, {1, 0, -1, 0, -1, 0, 1}, "..RFR.R"},
+    {"position_step2_udud_t1356_alt", "UDUD", "T1356_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RF."},
+    {"position_step2_udud_t1257_alt", "UDUD", "T1257_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "RF..R.R"},
+    {"position_step2_udud_t1357_alt", "UDUD", "T1357_ALT", 2, {1, 0, -1, 0, 1, 0, -1}, "R.R.R.R"},
+    {"position_step2_udud_t2357_alt", "UDUD", "T2357_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, ".FR.R.R"},
+    {"position_step2_udud_t12357_acc0_alt", "UDUD", "T12357_ACC0_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "RLR.R.R"},
+    {"position_step2_udud_t13457_acc_mid_alt", "UDUD", "T13457_ACC_MID_ALT", 6, {1, 0, -1, 0, 1, 0, -1}, "R.RLR.R"},
+    {"position_step2_udud_t13567_acc1_alt", "UDUD", "T13567_ACC1_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RLR"},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
 inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]] const CaseInput& in, [[maybe_unused]] CasePolynomial& poly) noexcept {
   switch (index) {
     case 0:
-      position_step2_uddu_acc0_acc1_vel_polynomial(in, poly);
+      position_step2_uddu_plateau0_polynomial(in, poly);
       return poly.degree;
     case 1:
-      position_step2_uddu_acc1_vel_polynomial(in, poly);
+      position_step2_uddu_vel_polynomial(in, poly);
       return poly.degree;
     case 2:
       position_step2_uddu_acc0_vel_polynomial(in, poly);
       return poly.degree;
     case 3:
-      position_step2_uddu_acc0_plateau1_polynomial(in, poly);
-      return poly.degree;
-    case 4:
-      position_step2_uddu_plateau0_acc1_polynomial(in, poly);
-      return poly.degree;
-    case 5:
-      position_step2_uddu_plateau0_polynomial(in, poly);
-      return poly.degree;
-    case 6:
       position_step2_uddu_plateau1_polynomial(in, poly);
       return poly.degree;
+    case 4:
+      position_step2_uddu_acc0_plateau1_polynomial(in, poly);
+      return poly.degree;
+    case 5:
+      position_step2_uddu_plateau0_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 6:
+      position_step2_uddu_acc1_vel_polynomial(in, poly);
+      return poly.degree;
     case 7:
-      position_step2_udud_acc0_acc1_vel_polynomial(in, poly);
+      position_step2_uddu_acc0_acc1_vel_polynomial(in, poly);
       return poly.degree;
     case 8:
-      position_step2_udud_acc1_vel_polynomial(in, poly);
+      position_step2_udud_vel_polynomial(in, poly);
       return poly.degree;
     case 9:
       position_step2_udud_acc0_vel_polynomial(in, poly);
       return poly.degree;
     case 10:
-      position_step2_udud_acc0_plateau1_polynomial(in, poly);
-      return poly.degree;
-    case 11:
-      position_step2_udud_plateau0_acc1_polynomial(in, poly);
-      return poly.degree;
-    case 12:
       position_step2_udud_plateau1_polynomial(in, poly);
       return poly.degree;
+    case 11:
+      position_step2_udud_acc0_plateau1_polynomial(in, poly);
+      return poly.degree;
+    case 12:
+      position_step2_udud_acc1_vel_polynomial(in, poly);
+      return poly.degree;
     case 13:
-      position_step2_uddu_vel_polynomial(in, poly);
+      position_step2_udud_acc0_acc1_vel_polynomial(in, poly);
       return poly.degree;
     case 14:
-      position_step2_udud_vel_polynomial(in, poly);
-      return poly.degree;
-    case 15:
       position_step2_uddu_t1234_polynomial(in, poly);
       return poly.degree;
-    case 16:
-      position_step2_uddu_t1345_polynomial(in, poly);
-      return poly.degree;
-    case 17:
+    case 15:
       position_step2_uddu_t2345_polynomial(in, poly);
       return poly.degree;
-    case 18:
-      position_step2_uddu_t12345_acc0_polynomial(in, poly);
-      return poly.degree;
-    case 19:
+    case 16:
       position_step2_uddu_t12345_vel_polynomial(in, poly);
       return poly.degree;
-    case 20:
+    case 17:
       position_step2_uddu_t3456_polynomial(in, poly);
       return poly.degree;
-    case 21:
+    case 18:
       position_step2_uddu_t13456_vel_polynomial(in, poly);
       return poly.degree;
-    case 22:
-      position_step2_uddu_t1347_polynomial(in, poly);
+    case 19:
+      position_step2_uddu_t23456_vel_polynomial(in, poly);
       return poly.degree;
-    case 23:
+    case 20:
+      position_step2_uddu_t123456_acc0_vel_polynomial(in, poly);
+      return poly.degree;
+    case 21:
       position_step2_uddu_t2347_polynomial(in, poly);
       return poly.degree;
-    case 24:
-      position_step2_uddu_t12347_acc0_polynomial(in, poly);
-      return poly.degree;
-    case 25:
-      position_step2_uddu_t12347_acc_mid_polynomial(in, poly);
-      return poly.degree;
-    case 26:
+    case 22:
       position_step2_uddu_t12347_vel_polynomial(in, poly);
       return poly.degree;
-    case 27:
-      position_step2_uddu_t1257_polynomial(in, poly);
-      return poly.degree;
-    case 28:
+    case 23:
       position_step2_uddu_t3457_polynomial(in, poly);
       return poly.degree;
-    case 29:
+    case 24:
       position_step2_uddu_t23457_vel_polynomial(in, poly);
       return poly.degree;
-    case 30:
+    case 25:
       position_step2_uddu_t14567_vel_polynomial(in, poly);
       return poly.degree;
-    case 31:
+    case 26:
       position_step2_uddu_t34567_vel_polynomial(in, poly);
       return poly.degree;
-    case 32:
+    case 27:
       position_step2_uddu_t34567_acc1_polynomial(in, poly);
       return poly.degree;
-    case 33:
+    case 28:
+      position_step2_uddu_t234567_vel_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 29:
       position_step2_udud_t1256_polynomial(in, poly);
       return poly.degree;
-    case 34:
+    case 30:
       position_step2_udud_t1356_polynomial(in, poly);
       return poly.degree;
-    case 35:
+    case 31:
       position_step2_udud_t2356_polynomial(in, poly);
       return poly.degree;
-    case 36:
+    case 32:
       position_step2_udud_t12356_acc0_polynomial(in, poly);
       return poly.degree;
-    case 37:
+    case 33:
       position_step2_udud_t3456_polynomial(in, poly);
       return poly.degree;
-    case 38:
+    case 34:
       position_step2_udud_t13456_acc_mid_polynomial(in, poly);
       return poly.degree;
-    case 39:
+    case 35:
       position_step2_udud_t13456_vel_polynomial(in, poly);
+      return poly.degree;
+    case 36:
+      position_step2_udud_t23456_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 37:
+      position_step2_udud_t23456_vel_polynomial(in, poly);
+      return poly.degree;
+    case 38:
+      position_step2_udud_t123456_acc0_acc_mid_polynomial(in, poly);
+      return poly.degree;
+    case 39:
+      position_step2_udud_t123456_acc0_vel_polynomial(in, poly);
       return poly.degree;
     case 40:
       position_step2_udud_t1257_polynomial(in, poly);
@@ -316,6 +344,48 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
     case 59:
       position_step2_udud_t134567_acc_mid_acc1_polynomial(in, poly);
       return poly.degree;
+    case 60:
+      position_step2_udud_t234567_acc_mid_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 61:
+      position_step2_udud_t234567_vel_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 62:
+      position_step2_udud_t1234567_acc0_acc_mid_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 63:
+      position_step2_uddu_vel_alt_polynomial(in, poly);
+      return poly.degree;
+    case 64:
+      position_step2_udud_vel_alt_polynomial(in, poly);
+      return poly.degree;
+    case 65:
+      position_step2_udud_plateau1_alt_polynomial(in, poly);
+      return poly.degree;
+    case 66:
+      position_step2_uddu_t3457_alt_polynomial(in, poly);
+      return poly.degree;
+    case 67:
+      position_step2_udud_t1356_alt_polynomial(in, poly);
+      return poly.degree;
+    case 68:
+      position_step2_udud_t1257_alt_polynomial(in, poly);
+      return poly.degree;
+    case 69:
+      position_step2_udud_t1357_alt_polynomial(in, poly);
+      return poly.degree;
+    case 70:
+      position_step2_udud_t2357_alt_polynomial(in, poly);
+      return poly.degree;
+    case 71:
+      position_step2_udud_t12357_acc0_alt_polynomial(in, poly);
+      return poly.degree;
+    case 72:
+      position_step2_udud_t13457_acc_mid_alt_polynomial(in, poly);
+      return poly.degree;
+    case 73:
+      position_step2_udud_t13567_acc1_alt_polynomial(in, poly);
+      return poly.degree;
     default:
       return 0;
   }
@@ -325,85 +395,85 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
 inline bool position_step2_durations(int index, const CaseInput& in, double u, Durations& t) noexcept {
   switch (index) {
     case 0:
-      return position_step2_uddu_acc0_acc1_vel_durations(in, u, t);
+      return position_step2_uddu_plateau0_durations(in, u, t);
     case 1:
-      return position_step2_uddu_acc1_vel_durations(in, u, t);
+      return position_step2_uddu_vel_durations(in, u, t);
     case 2:
       return position_step2_uddu_acc0_vel_durations(in, u, t);
     case 3:
-      return position_step2_uddu_acc0_plateau1_durations(in, u, t);
-    case 4:
-      return position_step2_uddu_plateau0_acc1_durations(in, u, t);
-    case 5:
-      return position_step2_uddu_plateau0_durations(in, u, t);
-    case 6:
       return position_step2_uddu_plateau1_durations(in, u, t);
+    case 4:
+      return position_step2_uddu_acc0_plateau1_durations(in, u, t);
+    case 5:
+      return position_step2_uddu_plateau0_acc1_durations(in, u, t);
+    case 6:
+      return position_step2_uddu_acc1_vel_durations(in, u, t);
     case 7:
-      return position_step2_udud_acc0_acc1_vel_durations(in, u, t);
+      return position_step2_uddu_acc0_acc1_vel_durations(in, u, t);
     case 8:
-      return position_step2_udud_acc1_vel_durations(in, u, t);
+      return position_step2_udud_vel_durations(in, u, t);
     case 9:
       return position_step2_udud_acc0_vel_durations(in, u, t);
     case 10:
-      return position_step2_udud_acc0_plateau1_durations(in, u, t);
-    case 11:
-      return position_step2_udud_plateau0_acc1_durations(in, u, t);
-    case 12:
       return position_step2_udud_plateau1_durations(in, u, t);
+    case 11:
+      return position_step2_udud_acc0_plateau1_durations(in, u, t);
+    case 12:
+      return position_step2_udud_acc1_vel_durations(in, u, t);
     case 13:
-      return position_step2_uddu_vel_durations(in, u, t);
+      return position_step2_udud_acc0_acc1_vel_durations(in, u, t);
     case 14:
-      return position_step2_udud_vel_durations(in, u, t);
-    case 15:
       return position_step2_uddu_t1234_durations(in, u, t);
-    case 16:
-      return position_step2_uddu_t1345_durations(in, u, t);
-    case 17:
+    case 15:
       return position_step2_uddu_t2345_durations(in, u, t);
-    case 18:
-      return position_step2_uddu_t12345_acc0_durations(in, u, t);
-    case 19:
+    case 16:
       return position_step2_uddu_t12345_vel_durations(in, u, t);
-    case 20:
+    case 17:
       return position_step2_uddu_t3456_durations(in, u, t);
-    case 21:
+    case 18:
       return position_step2_uddu_t13456_vel_durations(in, u, t);
-    case 22:
-      return position_step2_uddu_t1347_durations(in, u, t);
-    case 23:
+    case 19:
+      return position_step2_uddu_t23456_vel_durations(in, u, t);
+    case 20:
+      return position_step2_uddu_t123456_acc0_vel_durations(in, u, t);
+    case 21:
       return position_step2_uddu_t2347_durations(in, u, t);
-    case 24:
-      return position_step2_uddu_t12347_acc0_durations(in, u, t);
-    case 25:
-      return position_step2_uddu_t12347_acc_mid_durations(in, u, t);
-    case 26:
+    case 22:
       return position_step2_uddu_t12347_vel_durations(in, u, t);
-    case 27:
-      return position_step2_uddu_t1257_durations(in, u, t);
-    case 28:
+    case 23:
       return position_step2_uddu_t3457_durations(in, u, t);
-    case 29:
+    case 24:
       return position_step2_uddu_t23457_vel_durations(in, u, t);
-    case 30:
+    case 25:
       return position_step2_uddu_t14567_vel_durations(in, u, t);
-    case 31:
+    case 26:
       return position_step2_uddu_t34567_vel_durations(in, u, t);
-    case 32:
+    case 27:
       return position_step2_uddu_t34567_acc1_durations(in, u, t);
-    case 33:
+    case 28:
+      return position_step2_uddu_t234567_vel_acc1_durations(in, u, t);
+    case 29:
       return position_step2_udud_t1256_durations(in, u, t);
-    case 34:
+    case 30:
       return position_step2_udud_t1356_durations(in, u, t);
-    case 35:
+    case 31:
       return position_step2_udud_t2356_durations(in, u, t);
-    case 36:
+    case 32:
       return position_step2_udud_t12356_acc0_durations(in, u, t);
-    case 37:
+    case 33:
       return position_step2_udud_t3456_durations(in, u, t);
-    case 38:
+    case 34:
       return position_step2_udud_t13456_acc_mid_durations(in, u, t);
-    case 39:
+    case 35:
       return position_step2_udud_t13456_vel_durations(in, u, t);
+    case 36:
+      return position_step2_udud_t23456_acc_mid_durations(in, u, t);
+    case 37:
+      return position_step2_udud_t23456_vel_durations(in, u, t);
+    case 38:
+      return position_step2_udud_t123456_acc0_acc_mid_durations(in, u, t);
+    case 39:
+      return position_step2_udud_t123456_acc0_vel_durations(in, u, t);
     case 40:
       return position_step2_udud_t1257_durations(in, u, t);
     case 41:
@@ -444,6 +514,34 @@ inline bool position_step2_durations(int index, const CaseInput& in, double u, D
       return position_step2_udud_t34567_acc1_durations(in, u, t);
     case 59:
       return position_step2_udud_t134567_acc_mid_acc1_durations(in, u, t);
+    case 60:
+      return position_step2_udud_t234567_acc_mid_acc1_durations(in, u, t);
+    case 61:
+      return position_step2_udud_t234567_vel_acc1_durations(in, u, t);
+    case 62:
+      return position_step2_udud_t1234567_acc0_acc_mid_acc1_durations(in, u, t);
+    case 63:
+      return position_step2_uddu_vel_alt_durations(in, u, t);
+    case 64:
+      return position_step2_udud_vel_alt_durations(in, u, t);
+    case 65:
+      return position_step2_udud_plateau1_alt_durations(in, u, t);
+    case 66:
+      return position_step2_uddu_t3457_alt_durations(in, u, t);
+    case 67:
+      return position_step2_udud_t1356_alt_durations(in, u, t);
+    case 68:
+      return position_step2_udud_t1257_alt_durations(in, u, t);
+    case 69:
+      return position_step2_udud_t1357_alt_durations(in, u, t);
+    case 70:
+      return position_step2_udud_t2357_alt_durations(in, u, t);
+    case 71:
+      return position_step2_udud_t12357_acc0_alt_durations(in, u, t);
+    case 72:
+      return position_step2_udud_t13457_acc_mid_alt_durations(in, u, t);
+    case 73:
+      return position_step2_udud_t13567_acc1_alt_durations(in, u, t);
     default:
       return false;
   }

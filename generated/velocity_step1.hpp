@@ -13,8 +13,8 @@ namespace otgen::generated {
 inline constexpr int kVelocityStep1CaseCount = 2;
 
 inline constexpr std::array<CaseInfo, 2> kVelocityStep1Cases = {{
-    {"velocity_step1_ud_acc0", "UD", "ACC0", 0, {1, 0, -1, 0, 0, 0, 0}},
-    {"velocity_step1_ud_none", "UD", "NONE", 0, {1, 0, -1, 0, 0, 0, 0}},
+    {"velocity_step1_ud_acc0", "UD", "ACC0", 0, {1, 0, -1, 0, 0, 0, 0}, ""},
+    {"velocity_step1_ud_none", "UD", "NONE", 0, {1, 0, -1, 0, 0, 0, 0}, ""},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

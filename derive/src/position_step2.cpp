@@ -1,8 +1,22 @@
-// Step 2 (fixed duration) of the position interface: the total duration tf is an extra
-// equation, so one plateau level becomes free. With a velocity plateau the cruise velocity
-// V3 is free (Beul & Behnke's synchronized cases stretch the same plateau); without one, an
-// acceleration plateau holds a free level (PLATEAU0: phase 2, PLATEAU1: phase 6) instead of
-// a limit; with both peaks free (VEL) the swing between them is the unknown.
+// Step 2 (fixed duration tf) of the position interface, by enumeration of shapes. A shape is
+// a set of phases of the 7-phase template that have a duration, and for each hold between
+// two ramps where its acceleration sits: free, at the limit its ramp heads for, or at zero
+// (the cruise of phase 4). The unknowns are the hold durations and the free levels between
+// ramps (the ramps follow linearly from the levels); the duration, the final velocity and
+// the final position are the three equations, so shapes with exactly three unknowns are
+// square. Besides the reached-limit cases with a free cruise velocity or plateau level
+// (Beul & Behnke's synchronized cases among them) these include holds at a free level in
+// the middle of the profile and four ramps without a hold, which long durations with a
+// moving target need.
+//
+// The holds come out of the duration and the velocity where those are linear in them, so a
+// long hold is as accurate as the duration; the position is the polynomial.
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "derive/case_derivation.hpp"
 #include "derive/phase_integration.hpp"
 #include "derive/solve.hpp"
@@ -11,248 +25,373 @@ namespace otgen::derive {
 
 using GiNaC::ex;
 using GiNaC::lst;
+using GiNaC::numeric;
 
 namespace {
 
-struct Step2Spec {
-  const char* name;
-  bool acc0, acc1;
+enum class Level { Free, Limit, Zero };
+
+struct Shape {
+  bool udud = false;
+  std::array<bool, 7> active{};
+  std::array<Level, 7> hold{};  // for active holds (phases 2, 4, 6)
+
+  // "T1345_VEL": the active phases (1-based) and the constrained holds, in the words of the
+  // reached-limit names (ACC0: phase 2 at its limit, ACC1: phase 6, VEL: phase 4 at zero;
+  // ACC_MID: phase 4 at a limit).
+  std::string name() const {
+    std::ostringstream n;
+    n << "T";
+    for (int k = 0; k < 7; ++k) {
+      if (active[k]) n << k + 1;
+    }
+    if (active[1] && hold[1] == Level::Limit) n << "_ACC0";
+    if (active[3] && hold[3] == Level::Limit) n << "_ACC_MID";
+    if (active[3] && hold[3] == Level::Zero) n << "_VEL";
+    if (active[5] && hold[5] == Level::Limit) n << "_ACC1";
+    return n.str();
+  }
 };
 
-constexpr Step2Spec kStep2Cases[] = {
-    {"ACC0_ACC1_VEL", true, true}, {"ACC1_VEL", false, true}, {"ACC0_VEL", true, false}};
+bool is_ramp(int k) { return k % 2 == 0; }
 
-CaseDerivation derive_fixed_duration(const Symbols& s, const Step2Spec& spec, bool udud) {
-  CaseDerivation c = position_case("position_step2", 2, udud, spec.name);
-  const ex t2 = spec.acc0 ? ex(s.t2) : ex(0);
-  const ex t6 = spec.acc1 ? ex(s.t6) : ex(0);
-  const std::array<ex, 7> t = {s.t1, t2, s.t3, s.t4, s.t5, t6, s.t7};
-  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
-  const ex ramps = GiNaC::lsolve(
-      lst{states[0].a == s.A1, states[2].a == 0, states[4].a == s.A5, states[6].a == s.af},
-      lst{s.t1, s.t3, s.t5, s.t7});
-  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
-  const ex cruise_velocity = sub(states[2].v) - s.V3;
-  const ex final_velocity = sub(states[6].v) - s.vf;
-  const ex second_limit = c.jerk_signs[4] > 0 ? ex(s.aMax) : ex(s.aMin);
-
-  // The unknown: the cruise velocity when both acceleration plateaus are at their limits,
-  // otherwise the free peak, which then fixes the cruise velocity.
-  lst known;
-  if (spec.acc0) {
-    known.append(s.A1 == s.aMax);
-    known.append(s.t2 == solve_linear(cruise_velocity.subs(s.A1 == s.aMax), s.t2));
-  } else {
-    known.append(s.V3 == solve_linear(cruise_velocity, s.V3));
+// The shapes that have a reached-limit name (MATH.md), for the tables and the report; the
+// free levels of the ones without a cruise are PLATEAU (a hold at a free acceleration).
+const char* reached_limit_name(const std::string& shape) {
+  static const std::pair<const char*, const char*> kNames[] = {
+      {"T1234567_ACC0_VEL_ACC1", "ACC0_ACC1_VEL"},
+      {"T134567_VEL_ACC1", "ACC1_VEL"},
+      {"T123457_ACC0_VEL", "ACC0_VEL"},
+      {"T13457_VEL", "VEL"},
+      {"T12367_ACC0", "ACC0_PLATEAU1"},
+      {"T12367_ACC1", "PLATEAU0_ACC1"},
+      {"T1237", "PLATEAU0"},
+      {"T1367", "PLATEAU1"}};
+  for (const auto& [from, to] : kNames) {
+    if (shape == from) return to;
   }
-  auto resolve = [&](const ex& e) { return GiNaC::normal(e.subs(known).subs(known).subs(known)); };
-  if (spec.acc1) {
-    known.append(s.A5 == second_limit);
-    known.append(s.t6 == solve_linear(resolve(final_velocity), s.t6));
-  } else {
-    known.append(s.V3 == solve_linear(resolve(final_velocity), s.V3));
-  }
-  known.append(s.t4 == solve_linear(resolve(sub(states[6].p)) - s.dp, s.t4));
-
-  lst unknown;
-  if (spec.acc0 && spec.acc1) {
-    c.unknown = "V3 (cruise velocity)";
-    c.root_phase = 3;
-    unknown = lst{s.V3 == s.u};
-    c.lower_bounds.push_back(s.vMin);
-    c.upper_bounds.push_back(s.vMax);
-  } else if (spec.acc1) {
-    c.unknown = "A1 (peak acceleration of phase 1)";
-    c.root_phase = 0;
-    unknown = lst{s.A1 == s.u};
-    c.lower_bounds.push_back(0);
-    c.upper_bounds.push_back(s.aMax);
-  } else {
-    c.unknown = "A5 (peak acceleration of phase 5)";
-    c.root_phase = 6;
-    unknown = lst{s.A5 == s.u};
-    (udud ? c.lower_bounds : c.upper_bounds).push_back(0);
-    (udud ? c.upper_bounds : c.lower_bounds).push_back(udud ? ex(s.aMax) : ex(s.aMin));
-  }
-  ex total = 0;
-  for (const ex& tk : t) total += sub(tk);
-  c.coefficients = polynomial_coefficients(resolve(total).subs(unknown) - s.tf, s.u, s.inputs());
-  for (std::size_t k = 0; k < 7; ++k) {
-    c.durations[k] = GiNaC::normal(resolve(sub(t[k])).subs(unknown));
-  }
-  add_linear_duration_bounds(c, s.u);
-  return c;
+  return nullptr;
 }
 
-// Without a velocity plateau: phase 3 ramps from A1 to A5; each acceleration plateau is
-// absent, at its limit, or at a free level. Exactly one free level makes the system square.
-enum class Plateau { None, Limit, Free };
+// The jerk sequence a shape really has: a sign per ramp, the level kind per hold.
+std::string jerk_sequence(const Shape& shape) {
+  const auto signs = control_jerk_signs(shape.udud);
+  std::string key;
+  for (int k = 0; k < 7; ++k) {
+    if (!shape.active[k]) continue;
+    key.push_back(is_ramp(k) ? (signs[k] > 0 ? '+' : '-') : "FLZ"[static_cast<int>(shape.hold[k])]);
+  }
+  return key;
+}
 
-struct RampSpec {
-  const char* name;
-  Plateau first, second;
+// A symbol per junction level (after ramp k) and the value each ramp ends on.
+struct Levels {
+  std::array<ex, 7> end;  // level at the end of each active ramp
+  std::vector<GiNaC::symbol> free;
 };
 
-constexpr RampSpec kRampCases[] = {{"ACC0_PLATEAU1", Plateau::Limit, Plateau::Free},
-                                   {"PLATEAU0_ACC1", Plateau::Free, Plateau::Limit}};
+// Builds the junction levels; false when the shape is not admissible (no ramp, two ramps of
+// one sign meeting without a hold or across a hold at a limit, two holds without a ramp
+// between them, a constrained hold outside a junction).
+bool junction_levels(const Shape& shape, const std::array<int, 7>& signs, const Symbols& s,
+                     Levels& out) {
+  std::vector<int> ramps;
+  for (int k = 0; k < 7; k += 2) {
+    if (shape.active[k]) ramps.push_back(k);
+  }
+  if (ramps.empty()) return false;
+  // Two holds without a ramp between them are one hold.
+  int last_hold = -1;
+  for (int k = 1; k < 7; k += 2) {
+    if (!shape.active[k]) continue;
+    bool ramp_between = last_hold < 0;
+    for (int r = last_hold + 1; r < k && !ramp_between; ++r) ramp_between = shape.active[r];
+    if (!ramp_between) return false;
+    last_hold = k;
+  }
+  for (int k = 1; k < 7; k += 2) {
+    const bool between = shape.active[k] && k > ramps.front() && k < ramps.back();
+    if (shape.active[k] && !between && shape.hold[k] != Level::Free) return false;
+  }
+  for (std::size_t i = 0; i + 1 < ramps.size(); ++i) {
+    const int a = ramps[i], b = ramps[i + 1];
+    int hold = -1;
+    for (int k = a + 1; k < b; ++k) {
+      if (shape.active[k]) hold = k;
+    }
+    if (hold < 0 && signs[a] == signs[b]) return false;
+    // A hold at a limit must be left back inside it.
+    if (hold >= 0 && shape.hold[hold] == Level::Limit && signs[a] == signs[b]) return false;
+    if (hold < 0 || shape.hold[hold] == Level::Free) {
+      static const char* const kNames[] = {"X1", "X2", "X3", "X4", "X5", "X6", "X7"};
+      out.free.emplace_back(kNames[a]);
+      out.end[a] = out.free.back();
+    } else if (shape.hold[hold] == Level::Zero) {
+      out.end[a] = 0;
+    } else {
+      out.end[a] = signs[a] > 0 ? ex(s.aMax) : ex(s.aMin);
+    }
+  }
+  out.end[ramps.back()] = s.af;
+  return true;
+}
 
-CaseDerivation derive_free_plateau(const Symbols& s, const RampSpec& spec, bool udud) {
-  CaseDerivation c = position_case("position_step2", 2, udud, spec.name);
-  const ex t2 = spec.first != Plateau::None ? ex(s.t2) : ex(0);
-  const ex t6 = spec.second != Plateau::None ? ex(s.t6) : ex(0);
-  const std::array<ex, 7> t = {s.t1, t2, s.t3, 0, 0, t6, s.t7};
+// A profile of the shape with exact durations, for the self-check: levels chosen in turn so
+// that every ramp has a positive duration, the limits set where holds sit at them.
+std::optional<CaseDerivation::KnownProfile> known_profile(const Shape& shape,
+                                                          const std::array<int, 7>& signs) {
+  for (const ex& a0 :
+       {ex(numeric(1, 4)), ex(numeric(-1, 4)), ex(numeric(3, 4)), ex(numeric(-3, 4))}) {
+    CaseDerivation::KnownProfile k;
+    k.a0 = a0;
+    k.v0 = numeric(-1, 3);
+    ex level = a0, aMax = 0, aMin = 0, lowest = a0, highest = a0;
+    bool ok = true;
+    for (int p = 0; p < 7 && ok; ++p) {
+      k.t[p] = 0;
+      if (!shape.active[p]) continue;
+      if (!is_ramp(p)) {
+        k.t[p] = numeric(1, 3) + numeric(p, 11);
+        continue;
+      }
+      int next = -1;
+      for (int q = p + 1; q < 7 && next < 0; ++q) {
+        if (shape.active[q]) next = q;
+      }
+      const Level held = next >= 0 && !is_ramp(next) ? shape.hold[next] : Level::Free;
+      // Small steps to free levels, large ones to limits, so free levels stay inside.
+      ex target = level + signs[p] * numeric(1, 4 * (1 + p));
+      if (held == Level::Zero) target = 0;
+      if (held == Level::Limit) {
+        ex& limit = signs[p] > 0 ? aMax : aMin;
+        target = level + signs[p] * (numeric(1) + numeric(p, 13));
+        if (!limit.is_zero()) target = limit;
+        limit = target;
+      }
+      lowest = GiNaC::ex_to<numeric>(target) < GiNaC::ex_to<numeric>(lowest) ? target : lowest;
+      highest = GiNaC::ex_to<numeric>(target) > GiNaC::ex_to<numeric>(highest) ? target : highest;
+      const ex t = GiNaC::normal(signs[p] * (target - level));
+      if (!GiNaC::ex_to<numeric>(t).is_positive()) ok = false;
+      k.t[p] = t;
+      level = target;
+    }
+    // Free levels must stay within the limits that holds sit at.
+    const auto inside = [&](const ex& x) {
+      return (aMax.is_zero() || GiNaC::ex_to<numeric>(x) <= GiNaC::ex_to<numeric>(aMax)) &&
+             (aMin.is_zero() || GiNaC::ex_to<numeric>(x) >= GiNaC::ex_to<numeric>(aMin));
+    };
+    ok = ok && inside(lowest) && inside(highest);
+    if (!ok) continue;
+    // Limits no hold sits at lie beyond every level.
+    k.aMax = aMax.is_zero() ? highest + 1 : aMax;
+    k.aMin = aMin.is_zero() ? lowest - 1 : aMin;
+    return k;
+  }
+  return std::nullopt;
+}
+
+// With two free levels left, `alternate` keeps the other one as the unknown (the level that
+// tells two nearby solutions apart is the well-conditioned unknown; which one that is
+// depends on the problem, so both are generated). Returns false where that has no
+// alternate.
+bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bool alternate,
+                  CaseDerivation& out) {
+  const char* named = reached_limit_name(shape.name());
+  CaseDerivation c =
+      position_case("position_step2", 2, shape.udud,
+                    std::string(named ? named : shape.name().c_str()) + (alternate ? "_ALT" : ""));
+  std::array<ex, 7> t;
+  lst ramp_eqs, ramp_syms, holds;
+  const std::array<GiNaC::symbol, 7> sym = {s.t1, s.t2, s.t3, s.t4, s.t5, s.t6, s.t7};
+  for (int k = 0; k < 7; ++k) t[k] = shape.active[k] ? ex(sym[k]) : ex(0);
   const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
-  const ex ramps = GiNaC::lsolve(lst{states[0].a == s.A1, states[2].a == s.A5, states[6].a == s.af},
-                                 lst{s.t1, s.t3, s.t7});
+  for (int k = 0; k < 7; k += 2) {
+    if (!shape.active[k]) continue;
+    ramp_eqs.append(states[k].a == levels.end[k]);
+    ramp_syms.append(sym[k]);
+  }
+  for (int k = 1; k < 7; k += 2) {
+    if (shape.active[k]) holds.append(sym[k]);
+  }
+  const ex ramps = GiNaC::lsolve(ramp_eqs, ramp_syms);
   auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
-  lst levels;
-  if (spec.first == Plateau::Limit) levels.append(s.A1 == s.aMax);
-  if (spec.second == Plateau::Limit) levels.append(s.A5 == (c.jerk_signs[2] > 0 ? s.aMax : s.aMin));
   ex total = 0;
   for (const ex& tk : t) total += sub(tk);
-  const ex velocity = GiNaC::normal((sub(states[6].v) - s.vf).subs(levels));
-  const ex position = GiNaC::normal((sub(states[6].p) - s.dp).subs(levels));
-  const ex duration = GiNaC::normal((total - s.tf).subs(levels));
+  ex duration = GiNaC::normal(total - s.tf);
+  ex velocity = sub(states[6].v) - s.vf;
+  ex position = sub(states[6].p) - s.dp;
 
-  // The unknown is the free level; both hold durations follow linearly from the duration
-  // and the velocity, and the position leaves one polynomial.
-  const bool first_free = spec.first == Plateau::Free;
-  const GiNaC::symbol& kept = first_free ? s.A1 : s.A5;  // the unknown u
-  c.unknown =
-      first_free ? "A1 (free level of the first plateau)" : "A5 (free level of the second plateau)";
-  c.root_phase = first_free ? 0 : 6;
+  // The duration and the velocity are linear in the holds: with two holds they give both,
+  // with one the duration gives it; a shape without holds spends the duration on a level.
   lst back;
-  // Two holds, linear in both: from the duration and the velocity; the position remains.
-  const ex holds = GiNaC::lsolve(lst{duration == 0, velocity == 0}, lst{s.t2, s.t6});
-  const ex residual = GiNaC::normal(position.subs(holds));
-  back.append(kept == s.u);
-  for (std::size_t i = 0; i < holds.nops(); ++i) {
-    back.append(holds.op(i).lhs() == holds.op(i).rhs().subs(kept == s.u));
+  std::vector<GiNaC::symbol> free = levels.free;
+  bool velocity_is_polynomial = false;
+  int held_unknown = -1;  // with three holds the unknown is one of their durations
+  if (holds.nops() == 3) {
+    // The duration and the velocity give two holds in the third, preferably the cruise.
+    for (const int keep : {3, 1, 5}) {
+      lst pair;
+      for (int k : {1, 3, 5}) {
+        if (k != keep) pair.append(sym[k]);
+      }
+      const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, pair);
+      if (h.nops() != 2) continue;
+      for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
+      position = GiNaC::normal(position.subs(h));
+      held_unknown = keep;
+      break;
+    }
+    if (held_unknown < 0) throw std::runtime_error(shape.name() + ": holds not determined");
+  } else if (holds.nops() == 2) {
+    const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, holds);
+    if (h.nops() == 2) {
+      for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
+      position = GiNaC::normal(position.subs(h));
+    } else {
+      // Both holds at one level: the duration and the velocity see only their sum, so the
+      // velocity is the level's polynomial and the position splits the sum (linearly).
+      const GiNaC::symbol& first = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
+      const GiNaC::symbol& second = GiNaC::ex_to<GiNaC::symbol>(holds.op(1));
+      const ex second_value = solve_linear(duration, second);
+      velocity = GiNaC::normal(velocity.subs(second == second_value));
+      const ex first_value =
+          solve_linear(GiNaC::normal(position.subs(second == second_value)), first);
+      back.append(second == second_value);
+      back.append(first == first_value);
+      velocity_is_polynomial = true;
+    }
+  } else if (holds.nops() == 1) {
+    const GiNaC::symbol& h = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
+    back.append(h == solve_linear(duration, h));
+    velocity = GiNaC::normal(velocity.subs(back));
+    position = GiNaC::normal(position.subs(back));
+  } else {
+    bool solved = false;
+    for (std::size_t i = free.size(); i-- > 0 && !solved;) {
+      const ex d = GiNaC::expand(GiNaC::numer(duration));
+      if (d.degree(free[i]) != 1) continue;
+      back.append(free[i] == solve_linear(duration, free[i]));
+      free.erase(free.begin() + static_cast<std::ptrdiff_t>(i));
+      solved = true;
+    }
+    if (!solved) throw std::runtime_error("duration does not fix a level");
+    velocity = GiNaC::normal(velocity.subs(back));
+    position = GiNaC::normal(position.subs(back));
   }
-  c.coefficients = polynomial_coefficients(residual.subs(kept == s.u), s.u, s.inputs());
-  for (std::size_t k = 0; k < 7; ++k) {
-    c.durations[k] = GiNaC::normal(sub(t[k]).subs(levels).subs(back).subs(back).subs(back));
-  }
-  c.lower_bounds.push_back(s.aMin);
-  c.upper_bounds.push_back(s.aMax);
-  add_linear_duration_bounds(c, s.u);
-  return c;
-}
 
-// A single free plateau (PLATEAU0: phase 2, PLATEAU1: phase 6) and no other: its hold
-// follows linearly from the duration; the velocity and the position leave two equations in
-// both levels, and eliminating the other level leaves one polynomial in the free one.
-CaseDerivation derive_single_plateau(const Symbols& s, bool first_free, bool udud) {
-  CaseDerivation c = position_case("position_step2", 2, udud, first_free ? "PLATEAU0" : "PLATEAU1");
-  const GiNaC::symbol& hold = first_free ? s.t2 : s.t6;
-  const std::array<ex, 7> t = {s.t1, first_free ? ex(s.t2) : ex(0), s.t3, 0,
-                               0,    first_free ? ex(0) : ex(s.t6), s.t7};
-  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
-  const ex ramps = GiNaC::lsolve(lst{states[0].a == s.A1, states[2].a == s.A5, states[6].a == s.af},
-                                 lst{s.t1, s.t3, s.t7});
-  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
-  ex total = 0;
-  for (const ex& tk : t) total += sub(tk);
-  const ex hold_value = solve_linear(total - s.tf, hold);
-  auto held = [&](const ex& e) { return GiNaC::normal(sub(e).subs(hold == hold_value)); };
-  const GiNaC::symbol& kept = first_free ? s.A1 : s.A5;  // the unknown u
-  const GiNaC::symbol& other = first_free ? s.A5 : s.A1;
-  const Elimination e = eliminate(held(states[6].v) - s.vf, held(states[6].p) - s.dp, other);
-  c.unknown =
-      first_free ? "A1 (free level of the first plateau)" : "A5 (free level of the second plateau)";
-  c.root_phase = first_free ? 0 : 6;
-  c.coefficients = polynomial_coefficients(e.polynomial.subs(kept == s.u), s.u, s.inputs());
-  for (std::size_t k = 0; k < 7; ++k) {
-    c.durations[k] = GiNaC::normal(held(t[k]).subs(other == e.value).subs(kept == s.u));
+  // One level left (u): the position is its polynomial. Two: eliminate one of them, taking
+  // the choice of unknown with the lower degree.
+  GiNaC::symbol u_level;
+  ex polynomial, other_value;
+  if (free.size() != 2 && alternate) return false;
+  if (held_unknown >= 0) {
+    u_level = sym[held_unknown];
+    polynomial = position;
+  } else if (free.size() == 1) {
+    u_level = free[0];
+    polynomial = velocity_is_polynomial ? velocity : position;
+  } else {
+    // Eliminating either level may work: the one that leaves the lower degree comes first,
+    // the other is the alternate.
+    Elimination by[2];
+    int degree[2] = {0, 0};
+    for (int pick = 0; pick < 2; ++pick) {
+      try {
+        by[pick] = eliminate(velocity, position, free[1 - pick]);
+        degree[pick] = GiNaC::expand(by[pick].polynomial).degree(free[pick]);
+      } catch (const std::runtime_error&) {
+      }
+      if (degree[pick] > 6) degree[pick] = 0;
+    }
+    if (degree[0] == 0 && degree[1] == 0) {
+      throw std::runtime_error(shape.name() + ": no elimination of the levels");
+    }
+    const int first = degree[0] == 0 || (degree[1] > 0 && degree[1] < degree[0]) ? 1 : 0;
+    const int pick = alternate ? 1 - first : first;
+    if (degree[pick] == 0) return false;
+    u_level = free[pick];
+    polynomial = by[pick].polynomial;
+    back.append(free[1 - pick] == by[pick].value);
   }
-  c.lower_bounds.push_back(s.aMin);
-  c.upper_bounds.push_back(s.aMax);
+  c.unknown = held_unknown >= 0 ? "the duration of phase " + std::to_string(held_unknown + 1)
+                                : "the acceleration after phase " + u_level.get_name().substr(1);
+  c.root_phase = held_unknown;
+  c.coefficients = polynomial_coefficients(polynomial.subs(u_level == s.u), s.u, s.inputs());
+  for (std::size_t k = 0; k < 7; ++k) {
+    ex d = sub(t[k]);
+    for (int pass = 0; pass < 3; ++pass) d = d.subs(back);
+    c.durations[k] = GiNaC::normal(d.subs(u_level == s.u));
+  }
+  if (held_unknown >= 0) {
+    c.lower_bounds.push_back(0);
+    c.upper_bounds.push_back(s.tf);
+  } else {
+    c.lower_bounds.push_back(s.aMin);
+    c.upper_bounds.push_back(s.aMax);
+  }
   add_linear_duration_bounds(c, s.u);
-  return c;
-}
 
-// VEL with both peaks free (UDUD): the cruise velocity is left upward on both sides, so
-// A1^2 + A5^2 is fixed (a circle); the cruise follows from the duration, and eliminating A5
-// from the circle and the position leaves a polynomial in A1.
-CaseDerivation derive_free_peaks_udud(const Symbols& s) {
-  CaseDerivation c = position_case("position_step2", 2, true, "VEL");
-  const std::array<ex, 7> t = {s.t1, 0, s.t3, s.t4, s.t5, 0, s.t7};
-  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
-  const ex ramps = GiNaC::lsolve(
-      lst{states[0].a == s.A1, states[2].a == 0, states[4].a == s.A5, states[6].a == s.af},
-      lst{s.t1, s.t3, s.t5, s.t7});
-  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
-  ex total = 0;
-  for (const ex& tk : t) total += sub(tk);
-  const ex cruise = solve_linear(total - s.tf, s.t4);
-  auto held = [&](const ex& e) { return GiNaC::normal(sub(e).subs(s.t4 == cruise)); };
-  const Elimination e = eliminate(held(states[6].v) - s.vf, held(states[6].p) - s.dp, s.A5);
-  c.unknown = "A1 (peak acceleration of phase 1)";
-  c.root_phase = 0;
-  c.coefficients = polynomial_coefficients(e.polynomial.subs(s.A1 == s.u), s.u, s.inputs());
-  for (std::size_t k = 0; k < 7; ++k) {
-    c.durations[k] = GiNaC::normal(held(t[k]).subs(s.A5 == e.value).subs(s.A1 == s.u));
+  auto known = known_profile(shape, c.jerk_signs);
+  if (!known) throw std::runtime_error(shape.name() + ": no exact profile for the self-check");
+  // The true root: the hold's duration, or the level the known profile has where u sits
+  // (the end of its ramp).
+  if (held_unknown >= 0) {
+    known->u = known->t[held_unknown];
+  } else {
+    const int ramp = std::stoi(u_level.get_name().substr(1)) - 1;
+    const auto states = integrate_profile({0, known->v0, known->a0}, known->t, c.jerk_signs);
+    known->u = states[ramp].a;
   }
-  c.lower_bounds.push_back(0);
-  c.upper_bounds.push_back(s.aMax);
-  add_linear_duration_bounds(c, s.u);
-  return c;
-}
-
-// VEL with both peaks free (UDDU): the cruise velocity is reached from either side, so
-// A1^2 - A5^2 is fixed; in the swing u = A1 - A5 and w = A1 + A5 that is linear in w, and
-// the duration leaves a quintic in u.
-CaseDerivation derive_free_peaks(const Symbols& s) {
-  CaseDerivation c;
-  c.family = "position_step2";
-  c.step = 2;
-  c.signs = "UDDU";
-  c.limits = "VEL";
-  c.jerk_signs = {1, 0, -1, 0, -1, 0, 1};
-  const std::array<ex, 7> t = {s.t1, 0, s.t3, s.t4, s.t5, 0, s.t7};
-  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
-  const ex ramps = GiNaC::lsolve(
-      lst{states[0].a == s.A1, states[2].a == 0, states[4].a == s.A5, states[6].a == s.af},
-      lst{s.t1, s.t3, s.t5, s.t7});
-  auto sub = [&](const ex& e) { return GiNaC::normal(e.subs(ramps)); };
-  lst known{s.V3 == solve_linear(sub(states[2].v) - s.V3, s.V3)};
-  const ex relation = GiNaC::normal(sub(states[6].v).subs(known) - s.vf);
-  known.append(s.t4 == solve_linear(GiNaC::normal(sub(states[6].p).subs(known)) - s.dp, s.t4));
-  const GiNaC::symbol w("w");
-  const lst swing{s.A1 == (s.u + w) / 2, s.A5 == (w - s.u) / 2};
-  const ex w_of_u = solve_linear(GiNaC::normal(relation.subs(swing)), w);
-  const lst back{s.A1 == ((s.u + w) / 2).subs(w == w_of_u),
-                 s.A5 == ((w - s.u) / 2).subs(w == w_of_u)};
-  ex total = 0;
-  for (const ex& tk : t) total += sub(tk);
-  const ex duration = GiNaC::normal(total.subs(known).subs(known)) - s.tf;
-  c.unknown = "A1 - A5 (acceleration swing of the two peaks)";
-  c.root_phase = 4;
-  c.coefficients = polynomial_coefficients(duration.subs(back), s.u, s.inputs());
-  for (std::size_t k = 0; k < 7; ++k) {
-    c.durations[k] = GiNaC::normal(sub(t[k]).subs(known).subs(known).subs(back));
+  c.known = known;
+  for (int k = 0; k < 7; ++k) {
+    c.shape.push_back(!shape.active[k] ? '.'
+                      : is_ramp(k)     ? 'R'
+                                       : "FLZ"[static_cast<int>(shape.hold[k])]);
   }
-  c.lower_bounds.push_back(0);
-  c.upper_bounds.push_back(s.aMax - s.aMin);
-  add_linear_duration_bounds(c, s.u);
-  return c;
+  out = c;
+  return true;
 }
 
 }  // namespace
 
 std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
-  std::vector<CaseDerivation> cases;
+  // Every admissible square shape, the named ones first: the runtime tries them first
+  // (they are the common ones), and where two shapes have the same jerk sequence (UDDU and
+  // UDUD share their first phases, a hold may sit in phase 4 or 6) the named one stays.
+  std::vector<std::pair<Shape, Levels>> named, others;
   for (bool udud : {false, true}) {
-    for (const Step2Spec& spec : kStep2Cases) cases.push_back(derive_fixed_duration(s, spec, udud));
-    for (const RampSpec& spec : kRampCases) cases.push_back(derive_free_plateau(s, spec, udud));
-    // (UDUD PLATEAU0 ramps down twice in a row after the plateau: two levels fewer than
-    // equations, no square system.)
-    if (!udud) cases.push_back(derive_single_plateau(s, true, udud));
-    cases.push_back(derive_single_plateau(s, false, udud));
+    const auto signs = control_jerk_signs(udud);
+    for (int mask = 1; mask < 128; ++mask) {
+      Shape shape;
+      shape.udud = udud;
+      for (int k = 0; k < 7; ++k) shape.active[k] = (mask >> k) & 1;
+      // Every combination of hold levels (zero only for the cruise of phase 4).
+      const int choices[7] = {1, shape.active[1] ? 2 : 1, 1, shape.active[3] ? 3 : 1,
+                              1, shape.active[5] ? 2 : 1, 1};
+      for (int combo = 0; combo < choices[1] * choices[3] * choices[5]; ++combo) {
+        shape.hold[1] = static_cast<Level>(combo % choices[1]);
+        shape.hold[3] = static_cast<Level>((combo / choices[1]) % choices[3]);
+        shape.hold[5] = static_cast<Level>(combo / (choices[1] * choices[3]));
+        Levels levels;
+        if (!junction_levels(shape, signs, s, levels)) continue;
+        int holds = 0;
+        for (int k = 1; k < 7; k += 2) holds += shape.active[k] ? 1 : 0;
+        if (holds + static_cast<int>(levels.free.size()) != 3) continue;
+        (reached_limit_name(shape.name()) ? named : others).emplace_back(shape, levels);
+      }
+    }
   }
-  cases.push_back(derive_free_peaks(s));
-  cases.push_back(derive_free_peaks_udud(s));
-  for (auto& c : derive_position_step2_shapes(s)) cases.push_back(c);
+  for (auto& entry : others) named.push_back(entry);
+  std::set<std::string> seen;
+  std::vector<CaseDerivation> cases, alternates;
+  for (const auto& [shape, levels] : named) {
+    if (!seen.insert(jerk_sequence(shape)).second) continue;
+    CaseDerivation c;
+    derive_shape(s, shape, levels, false, c);
+    cases.push_back(c);
+    if (derive_shape(s, shape, levels, true, c)) alternates.push_back(c);
+  }
+  for (CaseDerivation& c : alternates) cases.push_back(c);
   return cases;
 }
 

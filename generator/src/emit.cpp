@@ -180,13 +180,16 @@ struct CasePolynomial {
 using Durations = std::array<double, 7>;
 
 // A case of a family's table: its solver, control signs, reached limits, polynomial degree
-// (0: explicit durations) and the jerk of each phase in units of jMax (UP direction).
+// (0: explicit durations), the jerk of each phase in units of jMax (UP direction), and for
+// the enumerated fixed-duration shapes the shape (per phase '.' none, 'R' ramp, or a hold's
+// level: 'F' free, 'L' at the limit its ramp heads for, 'Z' zero; "" otherwise).
 struct CaseInfo {
   const char* solver;
   const char* signs;
   const char* limits;
   int degree;
   std::array<int, 7> jerk_signs;
+  const char* shape;
 };
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -248,7 +251,7 @@ std::string case_table(const std::string& family,
     os << "    {\"" << c->solver_name() << "\", \"" << c->signs << "\", \"" << c->limits << "\", "
        << c->degree() << ", {";
     for (std::size_t k = 0; k < 7; ++k) os << (k ? ", " : "") << c->jerk_signs[k];
-    os << "}},\n";
+    os << "}, \"" << c->shape << "\"},\n";
   }
   os << "}};\n\n"
      << "// Fills the case's polynomial and returns its degree; 0 for explicit cases.\n"

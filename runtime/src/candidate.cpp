@@ -86,7 +86,8 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     if (s.v > v_up || s.v < v_down || s.a > a_hi || s.a < a_lo) return false;
     v_up = std::max(v_hi, s.v);  // a remaining excess may only shrink from here on
     v_down = std::min(v_lo, s.v);
-    path += h * std::max(std::abs(v_start), std::abs(s.v));
+    path += h * (std::max(std::abs(v_start), std::abs(s.v)) +
+                 tolerance::kVelocityRoundingInPath * v_swing);
     v_swing += h * std::max(std::abs(a_start), std::abs(s.a));
     a_swing += h * std::abs(j);
   }

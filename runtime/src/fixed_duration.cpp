@@ -12,6 +12,7 @@
 #include "otgen/roots.hpp"
 #include "profile_builder.hpp"
 #include "quartic.hpp"
+#include "shape_refinement.hpp"
 #include "tolerances.hpp"
 
 namespace otgen {
@@ -57,9 +58,15 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
       for (int r = 0; r < n; ++r) {
         generated::Durations t;
         detail::Candidate c;
-        if (!generated::position_step2_durations(i, in, roots[r], t) ||
-            !detail::validate_candidate(in, info.jerk_signs, t, c) ||
-            !(std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf)) {
+        if (!generated::position_step2_durations(i, in, roots[r], t)) continue;
+        const auto lasts = [&] {
+          return detail::validate_candidate(in, info.jerk_signs, t, c) &&
+                 std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
+        };
+        // A candidate of the right shape that misses the final state by the digits a long
+        // hold multiplies is refined on the shape's own equations.
+        if (!lasts() && !(detail::plausible_shape(t, tf) &&
+                          detail::refine_on_shape(in, info.jerk_signs, info.shape, t) && lasts())) {
           continue;
         }
         detail::fill_profile(c, info, direction, problem, scale, out);

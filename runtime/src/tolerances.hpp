@@ -14,6 +14,11 @@ inline constexpr double kSnapAcceleration = 1e-14;
 inline constexpr double kFinalPosition = 1e-10;
 inline constexpr double kFinalVelocity = 1e-10;
 inline constexpr double kFinalAcceleration = 1e-11;
+// The velocity itself is only known to the rounding of its swing: over a long hold at a
+// velocity near zero that uncertainty, not the distance travelled, dominates the position's
+// error. The path that scales kFinalPosition counts this fraction of the swing per unit of
+// time (so 1e-15 of the swing: a few ulps).
+inline constexpr double kVelocityRoundingInPath = 1e-5;
 // A limit is kept when exceeded by at most this, relative to the limit: rounding of a
 // plateau acceleration (~1e-17) drifts the velocity over a long cruise (half the 1e-12
 // that the verification allows).
@@ -27,6 +32,9 @@ inline constexpr int kPolishSteps = 2;
 inline constexpr double kPolishDifference = 1e-7;
 // A fixed-duration (Step 2) profile must last the requested duration to this, relative.
 inline constexpr double kFixedDuration = 1e-12;
+// A fixed-duration candidate is refined on its shape's equations when no duration lies
+// further below zero than this, relative to the requested duration.
+inline constexpr double kRefinableDuration = 1e-6;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
 

@@ -28,6 +28,10 @@ struct CaseDerivation {
   std::string limits;  // "ACC0_ACC1_VEL" ... "NONE"; for brakes what the brake reaches
   int step = 1;
   std::array<int, 7> jerk_signs{};  // jerk of each phase in units of jMax (UP direction)
+  // Enumerated Step-2 shapes: per phase '.' (no duration), 'R' (ramp), or the level of a
+  // hold: 'F' (free), 'L' (at the limit its ramp heads for), 'Z' (zero). The runtime refines
+  // a candidate on the shape's own equations with it. Empty for other cases.
+  std::string shape;
 
   // Polynomial cases: coefficients[k] multiplies u^k; the roots of interest lie in
   // [max(lower_bounds), min(upper_bounds)].
@@ -82,13 +86,10 @@ std::vector<CaseDerivation> derive_velocity_step1(const Symbols& s);
 // with jerk -jMax (t1) and possibly a hold (t2).
 std::vector<CaseDerivation> derive_position_brake(const Symbols& s);
 
-// Step 2 (fixed duration tf) of the position interface for the cases with a velocity
-// plateau, whose cruise velocity becomes free.
+// Step 2 (fixed duration tf) of the position interface: every square shape of the 7-phase
+// template (active phases x hold levels: free, at a limit, zero for the cruise), the ones
+// with a reached-limit name first.
 std::vector<CaseDerivation> derive_position_step2(const Symbols& s);
-
-// Further Step-2 shapes, enumerated: every set of phases and hold levels (free, at a limit,
-// or zero for the cruise) that makes a square system and is not one of the cases above.
-std::vector<CaseDerivation> derive_position_step2_shapes(const Symbols& s);
 
 // Every family, in the order generated/ lists them.
 std::vector<CaseDerivation> derive_all(const Symbols& s);

@@ -1,0 +1,100 @@
+#include "shape_refinement.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace otgen::detail {
+
+namespace {
+
+constexpr int kSteps = 4;
+
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 7, 7>;
+using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 7, 1>;
+
+// The level a ramp must end on; false when its end is free.
+bool ramp_end_level(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
+                    const char* shape, int ramp, int last_ramp, double& level) noexcept {
+  if (ramp == last_ramp) {
+    level = in.af;  // a hold after the last ramp keeps the target acceleration
+    return true;
+  }
+  int next = ramp + 1;
+  while (next < 7 && shape[next] == '.') ++next;
+  if (next >= 7 || shape[next] == 'R' || shape[next] == 'F') return false;
+  level = shape[next] == 'Z' ? 0.0 : jerk_signs[ramp] > 0 ? in.aMax : in.aMin;
+  return true;
+}
+
+}  // namespace
+
+bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
+                     const char* shape, generated::Durations& t) noexcept {
+  if (shape == nullptr || shape[0] == '\0') return false;
+  int phases[7], n = 0, last_ramp = -1;
+  for (int k = 0; k < 7; ++k) {
+    if (shape[k] == '.') continue;
+    phases[n++] = k;
+    if (shape[k] == 'R') last_ramp = k;
+  }
+  // Equations: every ramp end on a level, then duration, velocity and position.
+  int constrained[7], levels = 0;
+  double target[7];
+  for (int i = 0; i < n; ++i) {
+    const int k = phases[i];
+    if (shape[k] == 'R' && ramp_end_level(in, jerk_signs, shape, k, last_ramp, target[levels])) {
+      constrained[levels++] = i;
+    }
+  }
+  if (levels + 3 != n) return false;
+
+  Matrix jacobian(n, n);
+  Vector residual(n);
+  for (int step = 0; step < kSteps; ++step) {
+    // The state after each phase, and the time that remains after it.
+    double a[7], v[7], remaining[7];
+    double p_end = 0.0, v_end = in.v0, a_end = in.a0, total = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double h = t[phases[i]], j = jerk_signs[phases[i]];
+      p_end += h * (v_end + h * (a_end / 2 + h * j / 6));
+      v_end += h * (a_end + h * j / 2);
+      a_end += j * h;
+      a[i] = a_end;
+      v[i] = v_end;
+      total += h;
+    }
+    double after = 0.0;
+    for (int i = n; i-- > 0;) {
+      remaining[i] = after;
+      after += t[phases[i]];
+    }
+    jacobian.setZero();
+    for (int e = 0; e < levels; ++e) {
+      const int last = constrained[e];
+      for (int i = 0; i <= last; ++i) jacobian(e, i) = jerk_signs[phases[i]];
+      residual(e) = a[last] - target[e];
+    }
+    for (int i = 0; i < n; ++i) {
+      const double j = jerk_signs[phases[i]], r = remaining[i];
+      jacobian(levels, i) = 1.0;
+      jacobian(levels + 1, i) = a[i] + j * r;
+      jacobian(levels + 2, i) = v[i] + r * (a[i] + j * r / 2);
+    }
+    residual(levels) = total - in.tf;
+    residual(levels + 1) = v_end - in.vf;
+    residual(levels + 2) = p_end - in.dp;
+    const Eigen::FullPivLU<Matrix> lu(jacobian);
+    if (!lu.isInvertible()) return false;
+    const Vector delta = lu.solve(residual);
+    double largest = 0.0;
+    for (int i = 0; i < n; ++i) {
+      t[phases[i]] -= delta(i);
+      largest = std::max(largest, std::abs(delta(i)) / std::max(1.0, std::abs(t[phases[i]])));
+    }
+    if (!(largest > 1e-15)) break;
+  }
+  return true;
+}
+
+}  // namespace otgen::detail

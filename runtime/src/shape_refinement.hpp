@@ -1,0 +1,31 @@
+// Newton refinement of a fixed-duration (Step 2) candidate on the equations of its shape.
+//
+// An enumerated shape's polynomial and back-substitution are exact algebra, but with a
+// duration many orders above the ramps (a slow axis stretched to a long synchronization
+// time) the back-substituted levels lose the digits a long hold multiplies: the candidate
+// has the right shape and signs but misses the final position. A few Newton steps on the
+// shape's own equations (ramp ends on their levels, total duration, final velocity and
+// position) in the phase durations recover them.
+#pragma once
+
+#include <array>
+
+#include "generated/case_types.hpp"
+#include "tolerances.hpp"
+
+namespace otgen::detail {
+
+// Worth refining: finite durations, none clearly negative.
+inline bool plausible_shape(const generated::Durations& t, double tf) noexcept {
+  for (double d : t) {
+    if (!(d >= -tolerance::kRefinableDuration * tf) || !(d < 2 * tf)) return false;
+  }
+  return true;
+}
+
+// Refines t in place (shape: generated::CaseInfo::shape). False where the shape gives no
+// square system or the iteration is singular; the caller validates the result either way.
+bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
+                     const char* shape, generated::Durations& t) noexcept;
+
+}  // namespace otgen::detail
