@@ -1,5 +1,6 @@
-// Time synchronization, Step 1: every axis' minimum and inoperative intervals give the
-// synchronization time; against the reference generator's durations on the multi-axis sets.
+// Time synchronization: every axis' minimum and inoperative intervals give the
+// synchronization time, and Step 2 gives every axis a profile of it; against the reference
+// generator's durations on the multi-axis sets, verified independently.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,14 +29,19 @@ TEST(SynchronizationTime, IntervalsAreOpenAndSkipped) {
 }
 
 // Durations agree with the reference when |T - T_ref| <= 1e-9 * max(1, T_ref).
-void check_set(const std::string& name, std::size_t min_coverage_percent) {
+// Every problem the reference solved, and every valid one it failed on (its duration cap,
+// its synchronization failures), must synchronize: all axes verified at the same duration.
+void check_set(const std::string& name) {
   const ReferenceSet& set = reference_set(name);
   FailureLog failures(name + " synchronization time");
   std::size_t compared = 0, beyond_minimum = 0, shorter_axis = 0, synchronized = 0;
+  std::size_t reference_failures = 0;
   for (std::size_t i = 0; i < set.problems.size(); ++i) {
     const ReferenceProblem& problem = set.problems[i];
     const ReferenceResult& ref = set.results[i];
-    if (ref.status != "ok") continue;
+    const bool reference_ok = ref.status == "ok";
+    if (!reference_ok && !is_ruckig_failure(ref.status)) continue;
+    if (!reference_ok) ++reference_failures;
     std::vector<AxisDurations> axes;
     bool solved = true, reference_slower = false;
     for (std::size_t k = 0; k < problem.axes.size(); ++k) {
@@ -47,7 +53,7 @@ void check_set(const std::string& name, std::size_t min_coverage_percent) {
         break;
       }
       axes.push_back(reachable_durations(solution));
-      if (k < ref.per_dof_min_durations.size()) {
+      if (reference_ok && k < ref.per_dof_min_durations.size()) {
         const double want = ref.per_dof_min_durations[k];
         const double got = axes.back().t_min;
         if (std::abs(got - want) <= 1e-9 * std::max(1.0, want)) continue;
@@ -62,21 +68,19 @@ void check_set(const std::string& name, std::size_t min_coverage_percent) {
       }
     }
     if (!solved) continue;
-    if (reference_slower) {
-      ++shorter_axis;
-      continue;
-    }
     const double t_sync = synchronization_time(axes.data(), axes.size());
     double t_min = 0.0;
     for (const AxisDurations& a : axes) t_min = std::max(t_min, a.t_min);
     if (t_sync > t_min * (1 + 1e-12)) ++beyond_minimum;
-    ++compared;
-    if (!(std::abs(t_sync - ref.duration) <= 1e-9 * std::max(1.0, ref.duration))) {
-      failures.add(problem.id,
-                   format("synchronization time %.17g, reference %.17g", t_sync, ref.duration));
+    if (reference_slower) ++shorter_axis;
+    if (reference_ok && !reference_slower) {
+      ++compared;
+      if (!(std::abs(t_sync - ref.duration) <= 1e-9 * std::max(1.0, ref.duration))) {
+        failures.add(problem.id,
+                     format("synchronization time %.17g, reference %.17g", t_sync, ref.duration));
+      }
     }
-    // Step 2: where the fixed-duration cases derived so far give every axis a profile of the
-    // synchronization time, each one must verify independently and end at that time.
+    // Step 2: every axis a profile of the synchronization time, verified independently.
     const std::size_t n = problem.axes.size();
     std::vector<AxisProblem> problems;
     for (const ReferenceAxis& axis : problem.axes) {
@@ -90,7 +94,6 @@ void check_set(const std::string& name, std::size_t min_coverage_percent) {
     double duration = 0.0;
     const Result r = synchronize_time(problems.data(), enabled, n, solutions.data(), nullptr,
                                       profiles.data(), minima.data(), duration);
-    if (r == Result::ErrorSynchronization) continue;
     if (is_error(r)) {
       failures.add(problem.id, std::string("synchronize_time: ") + result_name(r));
       continue;
@@ -111,21 +114,19 @@ void check_set(const std::string& name, std::size_t min_coverage_percent) {
     }
   }
   std::printf(
-      "[ %s ] %zu problems compared, %zu synchronized beyond the slowest axis' "
-      "minimum, %zu with a verified axis faster than the reference's; Step 2 gave all "
-      "axes a profile in %zu (%.1f%%)\n",
-      name.c_str(), compared, beyond_minimum, shorter_axis, synchronized,
-      compared ? 100.0 * static_cast<double>(synchronized) / compared : 0.0);
+      "[ %s ] %zu synchronized and verified (%zu the reference failed on); %zu durations "
+      "compared with the reference, %zu beyond the slowest axis' minimum, %zu with a verified "
+      "axis faster than the reference's\n",
+      name.c_str(), synchronized, reference_failures, compared, beyond_minimum, shorter_axis);
   EXPECT_GT(compared, 0u);
-  // Coverage of the fixed-duration cases derived so far (measured: pos3_time 67.5%,
-  // pos7_time 29.9%, edge3 45.5%): a floor against regressions, to be raised with the cases.
-  EXPECT_GE(synchronized * 100, compared * min_coverage_percent);
   failures.report();
 }
 
-TEST(SynchronizationTime, Pos3TimeMatchesReference) { check_set("pos3_time", 65); }
-TEST(SynchronizationTime, Pos7TimeMatchesReference) { check_set("pos7_time", 28); }
-TEST(SynchronizationTime, Edge3MatchesReferenceWhereItSolved) { check_set("edge3", 42); }
+TEST(SynchronizationTime, Pos3TimeMatchesReference) { check_set("pos3_time"); }
+TEST(SynchronizationTime, Pos7TimeMatchesReference) { check_set("pos7_time"); }
+// Including the problems the reference failed on (durations up to 1e6 s on one axis while
+// another's own minimum is 1e-2 s).
+TEST(SynchronizationTime, Edge3SucceedsEverywhere) { check_set("edge3"); }
 
 }  // namespace
 }  // namespace otgen::testing

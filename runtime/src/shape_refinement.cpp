@@ -84,9 +84,25 @@ bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& j
     residual(levels) = total - in.tf;
     residual(levels + 1) = v_end - in.vf;
     residual(levels + 2) = p_end - in.dp;
-    const Eigen::FullPivLU<Matrix> lu(jacobian);
-    if (!lu.isInvertible()) return false;
-    const Vector delta = lu.solve(residual);
+    // The rows and columns span many decades (a long hold multiplies the position's
+    // entries): equilibrate both, and let every pivot count (the iteration corrects a
+    // rough step; a singular one shows as non-finite).
+    Vector row_scale(n), column_scale(n);
+    for (int r = 0; r < n; ++r) {
+      const double m = jacobian.row(r).cwiseAbs().maxCoeff();
+      row_scale(r) = m > 0.0 ? 1.0 / m : 1.0;
+    }
+    jacobian = row_scale.asDiagonal() * jacobian;
+    for (int c = 0; c < n; ++c) {
+      const double m = jacobian.col(c).cwiseAbs().maxCoeff();
+      column_scale(c) = m > 0.0 ? 1.0 / m : 1.0;
+    }
+    jacobian = jacobian * column_scale.asDiagonal();
+    Eigen::FullPivLU<Matrix> lu(jacobian);
+    lu.setThreshold(0.0);
+    const Vector delta =
+        column_scale.cwiseProduct(lu.solve(Vector(row_scale.cwiseProduct(residual))));
+    if (!delta.allFinite()) return false;
     double largest = 0.0;
     for (int i = 0; i < n; ++i) {
       t[phases[i]] -= delta(i);
