@@ -283,10 +283,11 @@ TEST(VerifierStartExcess, AccelerationAboveAmaxShrinks) {
   EXPECT_FALSE(ok(r));
   EXPECT_TRUE(ok(r, allow())) << failures(r, allow()) << "\n" << describe(r);
   // Holding the acceleration above amax for 0.5 s commits the velocity to 0.25 + 1.125 > vmax:
-  // an excess that the start did not have.
+  // an excess that the start did not have (the start was inside vmax), so the velocity
+  // limit is judged by the ordinary rule, and v does exceed it.
   const VerifyReport hold = run(start, {{0.5, 0.0}, {1.5, -1.0}}, kUnit);
   EXPECT_FALSE(ok(hold, allow())) << describe(hold);
-  EXPECT_NE(failures(hold, allow()).find("vmax excess grows"), std::string::npos)
+  EXPECT_NE(failures(hold, allow()).find("vmax exceeded"), std::string::npos)
       << failures(hold, allow());
 }
 

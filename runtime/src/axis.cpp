@@ -16,6 +16,7 @@
 #include "quartic.hpp"
 #include "root_exclusion.hpp"
 #include "tolerances.hpp"
+#include "touching_roots.hpp"
 
 namespace otgen {
 
@@ -29,6 +30,7 @@ struct Search {
   const detail::Scale& scale;
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
+  bool touching = false;  // roots are the polynomials' touching points (second pass)
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
@@ -110,10 +112,13 @@ struct Search {
       }
       return;
     }
-    if (detail::certainly_no_root(poly.c.data(), degree, poly.lo, poly.hi)) return;
     double roots[kMaxPolynomialDegree];
     int n = 0;
-    if (degree == 4) {
+    if (touching) {
+      n = detail::touching_roots(poly.c.data(), degree, poly.lo, poly.hi, roots);
+    } else if (detail::certainly_no_root(poly.c.data(), degree, poly.lo, poly.hi)) {
+      return;
+    } else if (degree == 4) {
       n = detail::quartic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
     } else if (degree == 2) {
       n = detail::quadratic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
@@ -166,6 +171,12 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // Every slot is evaluated: the fixed order is as good as any and predicts better.
     for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
   }
+  if (solution.valid_count == 0 && problem.interface == Interface::Position) {
+    // On a case boundary rounding may have lifted the root off the axis: try the
+    // polynomials' touching points (a second pass only where the first found nothing).
+    search.touching = true;
+    for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+  }
   if (solution.valid_count == 0) return Result::ErrorNoProfile;
 
   std::sort(solution.valid.begin(), solution.valid.begin() + solution.valid_count,
@@ -195,12 +206,25 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
   if (at_target(problem)) {
+    // Zero duration. A moving start can also come back to itself by a loop (out and back
+    // to the same position, velocity and acceleration): those profiles follow the zero one,
+    // so the durations in between are inoperative for time synchronization.
+    std::size_t loops = 0;
+    const bool moving = problem.start.v != 0.0 || problem.start.a != 0.0;
+    if (moving && problem.interface == Interface::Position &&
+        !detail::start_outside_limits(problem) &&
+        !is_error(solve_inside(problem, solution, nullptr))) {
+      for (std::size_t i = 0; i < solution.valid_count; ++i) {
+        if (solution.valid[i].duration > 0.0) solution.valid[loops++] = solution.valid[i];
+      }
+      loops = std::min(loops, kMaxValidProfiles - 2);  // (and at most as many intervals)
+      for (std::size_t i = loops; i > 0; --i) solution.valid[i] = solution.valid[i - 1];
+    }
     Profile& p = solution.valid[0];
     p = Profile{};
     p.start = problem.start;
     p.boundary.fill(problem.start);
-    solution.valid_count = 1;
-    solution.cases_evaluated = 0;
+    solution.valid_count = 1 + loops;
     solution.optimal = p;
     return Result::Working;
   }

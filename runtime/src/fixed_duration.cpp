@@ -14,6 +14,7 @@
 #include "quartic.hpp"
 #include "shape_refinement.hpp"
 #include "tolerances.hpp"
+#include "touching_roots.hpp"
 
 namespace otgen {
 
@@ -41,38 +42,62 @@ ReachedLimits reported_limits(const char* name) noexcept {
   return acc0 ? ReachedLimits::ACC0 : acc1 ? ReachedLimits::ACC1 : ReachedLimits::NONE;
 }
 
-// The first fixed-duration candidate of the inside problem that is valid and lasts `tf`.
-bool search(const AxisProblem& problem, double duration, Profile& out, Direction first) noexcept {
-  const detail::Scale scale = detail::scale_of(problem);
+// One fixed-duration case in one direction: its first candidate that is valid and lasts tf.
+bool try_case(const AxisProblem& problem, const detail::Scale& scale, double duration,
+              Direction direction, int index, bool touching, Profile& out) noexcept {
   const double tf = duration / scale.time;
+  generated::CaseInput in = detail::normalized_input(problem, scale, direction);
+  in.tf = tf;
+  const auto& info = generated::kPositionStep2Cases[index];
+  generated::CasePolynomial poly;
+  const int degree = generated::position_step2_polynomial(index, in, poly);
+  double roots[kMaxPolynomialDegree];
+  const int n = touching ? detail::touching_roots(poly.c.data(), degree, poly.lo, poly.hi, roots)
+                         : roots_of(poly, degree, roots);
+  for (int r = 0; r < n; ++r) {
+    generated::Durations t;
+    detail::Candidate c;
+    if (!generated::position_step2_durations(index, in, roots[r], t)) continue;
+    const auto lasts = [&] {
+      return detail::validate_candidate(in, info.jerk_signs, t, c) &&
+             std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
+    };
+    // A candidate of the right shape that misses the final state by the digits a long
+    // hold multiplies is refined on the shape's own equations.
+    if (!lasts() && !(detail::plausible_shape(t, tf) &&
+                      detail::refine_on_shape(in, info.jerk_signs, info.shape, t) && lasts())) {
+      continue;
+    }
+    detail::fill_profile(c, info, direction, problem, scale, out);
+    out.duration = duration;
+    out.limits = reported_limits(info.limits);
+    out.slot = static_cast<std::uint8_t>(
+        index + (direction == Direction::Down ? generated::kPositionStep2CaseCount : 0));
+    return true;
+  }
+  return false;
+}
+
+// The first fixed-duration case that gives a valid profile of the duration: the previous
+// cycle's (slot) first, then every case toward `first`, then the other direction; where
+// none does, once more with the polynomials' touching points.
+bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
+            int preferred_slot) noexcept {
+  const detail::Scale scale = detail::scale_of(problem);
+  constexpr int kCases = generated::kPositionStep2CaseCount;
+  const auto direction_of = [](int slot) {
+    return slot < kCases ? Direction::Up : Direction::Down;
+  };
+  if (preferred_slot >= 0 && preferred_slot < 2 * kCases &&
+      try_case(problem, scale, duration, direction_of(preferred_slot), preferred_slot % kCases,
+               false, out)) {
+    return true;
+  }
   const Direction second = first == Direction::Up ? Direction::Down : Direction::Up;
-  for (const Direction direction : {first, second}) {
-    generated::CaseInput in = detail::normalized_input(problem, scale, direction);
-    in.tf = tf;
-    for (int i = 0; i < generated::kPositionStep2CaseCount; ++i) {
-      const auto& info = generated::kPositionStep2Cases[i];
-      generated::CasePolynomial poly;
-      const int degree = generated::position_step2_polynomial(i, in, poly);
-      double roots[kMaxPolynomialDegree];
-      const int n = roots_of(poly, degree, roots);
-      for (int r = 0; r < n; ++r) {
-        generated::Durations t;
-        detail::Candidate c;
-        if (!generated::position_step2_durations(i, in, roots[r], t)) continue;
-        const auto lasts = [&] {
-          return detail::validate_candidate(in, info.jerk_signs, t, c) &&
-                 std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
-        };
-        // A candidate of the right shape that misses the final state by the digits a long
-        // hold multiplies is refined on the shape's own equations.
-        if (!lasts() && !(detail::plausible_shape(t, tf) &&
-                          detail::refine_on_shape(in, info.jerk_signs, info.shape, t) && lasts())) {
-          continue;
-        }
-        detail::fill_profile(c, info, direction, problem, scale, out);
-        out.duration = duration;
-        out.limits = reported_limits(info.limits);
-        return true;
+  for (const bool touching : {false, true}) {
+    for (const Direction direction : {first, second}) {
+      for (int i = 0; i < kCases; ++i) {
+        if (try_case(problem, scale, duration, direction, i, touching, out)) return true;
       }
     }
   }
@@ -82,19 +107,20 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
-                            Direction first) noexcept {
+                            Direction first, int preferred_slot) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
   if (problem.interface != Interface::Position) return Result::ErrorUnsupported;
   if (!detail::start_outside_limits(problem)) {
-    return search(problem, duration, out, first) ? Result::Working : Result::ErrorSynchronization;
+    return search(problem, duration, out, first, preferred_slot) ? Result::Working
+                                                                 : Result::ErrorSynchronization;
   }
   detail::Brake brake;
   detail::compute_brake(problem, brake);
   AxisProblem rest = problem;
   rest.start = brake.end;
   const double remaining = duration - (brake.t[0] + brake.t[1]);
-  if (!(remaining > 0.0) || !search(rest, remaining, out, first))
+  if (!(remaining > 0.0) || !search(rest, remaining, out, first, preferred_slot))
     return Result::ErrorSynchronization;
   out.brake_t = brake.t;
   out.brake_j = brake.j;

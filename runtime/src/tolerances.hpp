@@ -35,6 +35,10 @@ inline constexpr double kFixedDuration = 1e-12;
 // A fixed-duration candidate is refined on its shape's equations when no duration lies
 // further below zero than this, relative to the requested duration.
 inline constexpr double kRefinableDuration = 1e-6;
+// A critical point of a case's polynomial is a root lifted off the axis by the rounding
+// of its coefficients when |p| there is within this of the coefficients' size (a few
+// thousand ulps: the coefficients are sums of O(1) terms).
+inline constexpr double kTouchingRoot = 1e-12;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
 

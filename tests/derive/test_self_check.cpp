@@ -1,6 +1,9 @@
 // The derive-time self-checks pass for every case, and they fail when a derivation is wrong.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "derive/case_derivation.hpp"
 #include "derive/self_check.hpp"
 
@@ -16,8 +19,26 @@ TEST(SelfCheck, EveryStep1CasePasses) {
 TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   const Symbols s;
   const auto all = derive_all(s);
-  ASSERT_EQ(all.size(), 16u + 2u + 7u + 11u);
+  ASSERT_EQ(all.size(), 16u + 2u + 7u + derive_position_step2(s).size());
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
+}
+
+// Step 2 is enumerated; the reached-limit shapes (Beul & Behnke's synchronized cases among
+// them) must be there under their names, the others beside them.
+TEST(SelfCheck, Step2HasEveryReachedLimitShape) {
+  const Symbols s;
+  std::set<std::string> names;
+  for (const auto& c : derive_position_step2(s)) names.insert(c.solver_name());
+  for (const char* signs : {"uddu", "udud"}) {
+    for (const char* limits : {"acc0_acc1_vel", "acc1_vel", "acc0_vel", "vel", "acc0_plateau1",
+                               "plateau1"}) {
+      const std::string name = std::string("position_step2_") + signs + "_" + limits;
+      EXPECT_EQ(names.count(name), 1u) << name;
+    }
+  }
+  EXPECT_EQ(names.count("position_step2_uddu_plateau0"), 1u);
+  EXPECT_EQ(names.count("position_step2_uddu_plateau0_acc1"), 1u);
+  EXPECT_GT(names.size(), 40u);  // the shapes without a reached-limit name
 }
 
 TEST(SelfCheck, DetectsAWrongDuration) {
@@ -30,7 +51,7 @@ TEST(SelfCheck, DetectsAWrongDuration) {
 
 TEST(SelfCheck, DetectsAWrongPolynomial) {
   const Symbols s;
-  for (auto c : derive_position_step1(s)) {
+  for (auto c : derive_all(s)) {
     if (!c.has_polynomial()) continue;
     c.coefficients[0] += GiNaC::numeric(1, 1000);
     EXPECT_NE(self_check(c, s), "") << c.solver_name();

@@ -353,47 +353,41 @@ void limit_failures(const VerifyReport& r, const Tolerances& tol, Add add) {
   const std::size_t first_kind = tol.check_velocity_limits ? 0 : 2;
   if (r.checkpoints.empty()) return;
   const CheckPoint& start = r.checkpoints.front();
-  auto is_outside = [&](const CheckPoint& cp) {
-    for (std::size_t L = first_kind; L < 4; ++L) {
-      if (!(cp.committed[L] <= tol.limits)) return true;
-    }
-    return false;
-  };
-  bool outside = tol.allow_start_excess && is_outside(start);
-  bool grew = false, beyond_start = false, left = false;
-  for (std::size_t k = 0; k < r.checkpoints.size(); ++k) {
-    const CheckPoint& cp = r.checkpoints[k];
-    if (outside && k > 0) {
-      const CheckPoint& prev = r.checkpoints[k - 1];
-      for (std::size_t L = first_kind; L < 4; ++L) {
-        const char* name = limit_kind_name(kCheckPointKinds[L]);
-        if (!grew && !(cp.committed[L] <= prev.committed[L] + tol.excess_increase)) {
-          grew = true;
+  // Each limit on its own: outside it while its committed excess exceeds tol (only a start
+  // beyond it can be); then that excess only shrinks; from inside on, the plain rule.
+  for (std::size_t L = first_kind; L < 4; ++L) {
+    const char* name = limit_kind_name(kCheckPointKinds[L]);
+    bool outside = tol.allow_start_excess && !(start.committed[L] <= tol.limits);
+    const bool started_outside = outside;
+    for (std::size_t k = 0; k < r.checkpoints.size(); ++k) {
+      const CheckPoint& cp = r.checkpoints[k];
+      if (outside && k > 0) {
+        const CheckPoint& prev = r.checkpoints[k - 1];
+        if (!(cp.committed[L] <= prev.committed[L] + tol.excess_increase)) {
           std::snprintf(buf, sizeof buf,
                         "degenerated start: committed %s excess grows from %.3g to %.3g "
                         "(segment %ld, t=%.17g, v=%.17g, a=%.17g)",
                         name, prev.committed[L], cp.committed[L], cp.segment, cp.time, cp.v, cp.a);
           add(buf);
+          break;
         }
-        if (!beyond_start && !(cp.committed[L] <= start.committed[L] + tol.excess_increase)) {
-          beyond_start = true;
+        if (!(cp.committed[L] <= start.committed[L] + tol.excess_increase)) {
           std::snprintf(buf, sizeof buf,
                         "degenerated start: committed %s excess %.3g beyond the start's %.3g "
                         "(segment %ld, t=%.17g)",
                         name, cp.committed[L], start.committed[L], cp.segment, cp.time);
           add(buf);
+          break;
         }
+        outside = !(cp.committed[L] <= tol.limits);
       }
-      outside = is_outside(cp);
-    }
-    if (outside) continue;
-    for (std::size_t L = first_kind; L < 4; ++L) {
-      if (!left && !(cp.excess[L] <= tol.limits)) {
-        left = true;
+      if (outside) continue;
+      if (!(cp.excess[L] <= tol.limits)) {
         std::snprintf(buf, sizeof buf, "%s exceeded by %.3g relative (segment %ld, t=%.17g%s)",
-                      limit_kind_name(kCheckPointKinds[L]), cp.excess[L], cp.segment, cp.time,
-                      tol.allow_start_excess && k > 0 ? ", after the state was inside" : "");
+                      name, cp.excess[L], cp.segment, cp.time,
+                      started_outside ? ", after the state was inside" : "");
         add(buf);
+        break;
       }
     }
   }

@@ -53,17 +53,17 @@
 // for j = -jmax), then falls with the velocity: it is what braking as hard as possible keeps.
 // The rule, with tol = Tolerances::limits and inc = Tolerances::excess_increase:
 //
-//   1. The state is *outside* while the committed excess over some limit exceeds tol; the
-//      start is the first check point.
-//   2. While it is outside, the committed excess over each limit is non-increasing from one
-//      check point to the next (at most inc larger than at the previous one) and never larger
-//      than at the start (+ inc). So the only excess is the start's own, including its
-//      unavoidable overshoot v0 + a0^2 / (2 jmax) - vmax for a0 > 0 (and mirrored), and it
-//      shrinks monotonically.
-//   3. From the first check point where the state is inside on, it stays inside: the plain
-//      excess of v and a at every later check point is within tol (the ordinary rule; the
-//      committed excess is not required there, since a target may lie on or beyond the edge
-//      of the envelope that it is approached from).
+// Each limit is judged on its own:
+//   1. The state is *outside* a limit while its committed excess over it exceeds tol; only
+//      a start beyond it can be.
+//   2. While outside, that committed excess is non-increasing from one check point to the
+//      next (at most inc larger than at the previous one) and never larger than at the start
+//      (+ inc). So the only excess is the start's own, including its unavoidable overshoot
+//      v0 + a0^2 / (2 jmax) - vmax for a0 > 0 (and mirrored), and it shrinks monotonically.
+//   3. From the first check point where it is inside on (and for every limit the start was
+//      not beyond), the plain excess of v or a at every check point is within tol (the
+//      ordinary rule; the committed excess is not required there, since a target may lie on
+//      or beyond the edge of the envelope that it is approached from).
 //   4. Jerk is never allowed to exceed jmax.
 //
 // For a start inside the limits the rule reduces to the ordinary check. The velocity drift

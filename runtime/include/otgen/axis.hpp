@@ -51,11 +51,14 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution,
                   CaseOrder* order = nullptr) noexcept;
 
 // Step 2: a profile of exactly `duration` (at least the axis' minimum, outside its
-// inoperative intervals), through the fixed-duration cases. ErrorSynchronization when none
-// of them has one (the cases without a velocity plateau are not derived yet).
-// `first` is the direction tried first (the answer does not depend on it when only one
-// direction has a profile of that duration; otherwise the first found is taken).
+// inoperative intervals), through the fixed-duration cases; ErrorSynchronization when none
+// of them has one. `first` is the direction tried first (the answer does not depend on it
+// when only one direction has a profile of that duration; otherwise the first found is
+// taken). `preferred_slot` (a previous result's Profile::slot, which for fixed-duration
+// profiles numbers the Step-2 cases) is tried before all others: in a control loop the
+// continuation of the last cycle's profile is then found again, not another shape of the
+// same duration.
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
-                            Direction first = Direction::Up) noexcept;
+                            Direction first = Direction::Up, int preferred_slot = -1) noexcept;
 
 }  // namespace otgen

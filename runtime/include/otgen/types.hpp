@@ -20,7 +20,7 @@ enum class Result : int {
   ErrorUnreachableTarget = -105,  // target state needs a velocity-limit crossing
   ErrorNoProfile = -110,          // no valid profile found (internal failure)
   ErrorSynchronization = -111,    // no profile of the synchronization duration found
-  ErrorUnsupported = -120,        // not available yet (phase synchronization)
+  ErrorUnsupported = -120,        // not available yet (Step 2 of velocity-interface axes)
 };
 
 constexpr bool is_error(Result r) noexcept { return static_cast<int>(r) < 0; }
@@ -86,7 +86,9 @@ struct Profile {
   ControlSigns signs = ControlSigns::UDDU;
   ReachedLimits limits = ReachedLimits::NONE;
   Direction direction = Direction::Up;
-  std::uint8_t slot = 0;  // (case, direction) slot that produced it (see CaseOrder)
+  // (case, direction) slot that produced it: of the Step-1 cases (see CaseOrder), or for a
+  // fixed-duration profile of the Step-2 cases (see solve_fixed_duration).
+  std::uint8_t slot = 0;
   // State at the start of each phase (boundary[0]: after the brake) and at the end
   // (boundary[7]). Ramps that end on a
   // plateau level (zero, a limit, the target acceleration) end on it exactly, so a long
