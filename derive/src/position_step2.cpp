@@ -33,6 +33,7 @@ enum class Level { Free, Limit, Zero };
 
 struct Shape {
   bool udud = false;
+  bool velocity = false;  // the velocity interface: no position equation, two unknowns
   std::array<bool, 7> active{};
   std::array<Level, 7> hold{};  // for active holds (phases 2, 4, 6)
 
@@ -197,8 +198,9 @@ std::optional<CaseDerivation::KnownProfile> known_profile(const Shape& shape,
 bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bool alternate,
                   CaseDerivation& out) {
   const char* named = reached_limit_name(shape.name());
+  if (shape.velocity) named = nullptr;
   CaseDerivation c =
-      position_case("position_step2", 2, shape.udud,
+      position_case(shape.velocity ? "velocity_step2" : "position_step2", 2, shape.udud,
                     std::string(named ? named : shape.name().c_str()) + (alternate ? "_ALT" : ""));
   std::array<ex, 7> t;
   lst ramp_eqs, ramp_syms, holds;
@@ -221,121 +223,152 @@ bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bo
   ex velocity = sub(states[6].v) - s.vf;
   ex position = sub(states[6].p) - s.dp;
 
-  // The duration and the velocity are linear in the holds: with two holds they give both,
-  // with one the duration gives it; a shape without holds spends the duration on a level.
   lst back;
   std::vector<GiNaC::symbol> free = levels.free;
   bool velocity_is_polynomial = false;
   int held_unknown = -1;  // with three holds the unknown is one of their durations
-  if (holds.nops() == 3) {
-    // The duration and the velocity give two holds in the third, preferably the cruise.
-    for (const int keep : {3, 1, 5}) {
-      lst pair;
-      for (int k : {1, 3, 5}) {
-        if (k != keep) pair.append(sym[k]);
-      }
-      const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, pair);
-      if (h.nops() != 2) continue;
-      for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
-      position = GiNaC::normal(position.subs(h));
-      held_unknown = keep;
-      break;
-    }
-    if (held_unknown < 0) throw std::runtime_error(shape.name() + ": holds not determined");
-  } else if (holds.nops() == 2) {
-    const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, holds);
-    if (h.nops() == 2) {
-      for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
-      position = GiNaC::normal(position.subs(h));
-    } else {
-      // Both holds at one level: the duration and the velocity see only their sum, so the
-      // velocity is the level's polynomial and the position splits the sum (linearly).
-      const GiNaC::symbol& first = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
-      const GiNaC::symbol& second = GiNaC::ex_to<GiNaC::symbol>(holds.op(1));
-      const ex second_value = solve_linear(duration, second);
-      velocity = GiNaC::normal(velocity.subs(second == second_value));
-      const ex first_value =
-          solve_linear(GiNaC::normal(position.subs(second == second_value)), first);
-      back.append(second == second_value);
-      back.append(first == first_value);
-      velocity_is_polynomial = true;
-    }
-  } else if (holds.nops() == 1) {
-    const GiNaC::symbol& h = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
-    back.append(h == solve_linear(duration, h));
-    velocity = GiNaC::normal(velocity.subs(back));
-    position = GiNaC::normal(position.subs(back));
-  } else {
-    bool solved = false;
-    for (std::size_t i = free.size(); i-- > 0 && !solved;) {
-      const ex d = GiNaC::expand(GiNaC::numer(duration));
-      if (d.degree(free[i]) != 1) continue;
-      back.append(free[i] == solve_linear(duration, free[i]));
-      free.erase(free.begin() + static_cast<std::ptrdiff_t>(i));
-      solved = true;
-    }
-    if (!solved) throw std::runtime_error("duration does not fix a level");
-    velocity = GiNaC::normal(velocity.subs(back));
-    position = GiNaC::normal(position.subs(back));
-  }
-
-  // One level left (u): the position is its polynomial. Two: eliminate one of them, taking
-  // the choice of unknown with the lower degree.
   GiNaC::symbol u_level;
   ex polynomial, other_value;
-  if (free.size() != 2 && alternate) return false;
-  if (held_unknown >= 0) {
-    u_level = sym[held_unknown];
-    polynomial = position;
-  } else if (free.size() == 1) {
-    u_level = free[0];
-    polynomial = velocity_is_polynomial ? velocity : position;
+  bool explicit_durations = false;
+  if (shape.velocity) {
+    // Velocity interface: the duration and the velocity. Two holds follow from them
+    // (explicit durations); one hold from the duration, leaving the velocity as the free
+    // level's polynomial; without holds the duration fixes one level (the alternate: the
+    // other), the velocity is the polynomial of the other.
+    if (alternate && !(holds.nops() == 0 && free.size() == 2)) return false;
+    if (holds.nops() == 2) {
+      const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, holds);
+      if (h.nops() != 2) throw std::runtime_error(shape.name() + ": holds not determined");
+      for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
+      explicit_durations = true;
+    } else if (holds.nops() == 1) {
+      const GiNaC::symbol& h = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
+      back.append(h == solve_linear(duration, h));
+      u_level = free[0];
+      polynomial = GiNaC::normal(velocity.subs(back));
+    } else {
+      const int from_duration = alternate ? 0 : 1;
+      back.append(free[from_duration] == solve_linear(duration, free[from_duration]));
+      u_level = free[1 - from_duration];
+      polynomial = GiNaC::normal(velocity.subs(back));
+    }
   } else {
-    // Eliminating either level may work: the one that leaves the lower degree comes first,
-    // the other is the alternate.
-    Elimination by[2];
-    int degree[2] = {0, 0};
-    for (int pick = 0; pick < 2; ++pick) {
-      try {
-        by[pick] = eliminate(velocity, position, free[1 - pick]);
-        degree[pick] = GiNaC::expand(by[pick].polynomial).degree(free[pick]);
-      } catch (const std::runtime_error&) {
+    // The duration and the velocity are linear in the holds: with two holds they give both,
+    // with one the duration gives it; a shape without holds spends the duration on a level.
+    if (holds.nops() == 3) {
+      // The duration and the velocity give two holds in the third, preferably the cruise.
+      for (const int keep : {3, 1, 5}) {
+        lst pair;
+        for (int k : {1, 3, 5}) {
+          if (k != keep) pair.append(sym[k]);
+        }
+        const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, pair);
+        if (h.nops() != 2) continue;
+        for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
+        position = GiNaC::normal(position.subs(h));
+        held_unknown = keep;
+        break;
       }
-      if (degree[pick] > 6) degree[pick] = 0;
+      if (held_unknown < 0) throw std::runtime_error(shape.name() + ": holds not determined");
+    } else if (holds.nops() == 2) {
+      const ex h = GiNaC::lsolve(lst{duration == 0, velocity == 0}, holds);
+      if (h.nops() == 2) {
+        for (std::size_t i = 0; i < h.nops(); ++i) back.append(h.op(i));
+        position = GiNaC::normal(position.subs(h));
+      } else {
+        // Both holds at one level: the duration and the velocity see only their sum, so the
+        // velocity is the level's polynomial and the position splits the sum (linearly).
+        const GiNaC::symbol& first = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
+        const GiNaC::symbol& second = GiNaC::ex_to<GiNaC::symbol>(holds.op(1));
+        const ex second_value = solve_linear(duration, second);
+        velocity = GiNaC::normal(velocity.subs(second == second_value));
+        const ex first_value =
+            solve_linear(GiNaC::normal(position.subs(second == second_value)), first);
+        back.append(second == second_value);
+        back.append(first == first_value);
+        velocity_is_polynomial = true;
+      }
+    } else if (holds.nops() == 1) {
+      const GiNaC::symbol& h = GiNaC::ex_to<GiNaC::symbol>(holds.op(0));
+      back.append(h == solve_linear(duration, h));
+      velocity = GiNaC::normal(velocity.subs(back));
+      position = GiNaC::normal(position.subs(back));
+    } else {
+      bool solved = false;
+      for (std::size_t i = free.size(); i-- > 0 && !solved;) {
+        const ex d = GiNaC::expand(GiNaC::numer(duration));
+        if (d.degree(free[i]) != 1) continue;
+        back.append(free[i] == solve_linear(duration, free[i]));
+        free.erase(free.begin() + static_cast<std::ptrdiff_t>(i));
+        solved = true;
+      }
+      if (!solved) throw std::runtime_error("duration does not fix a level");
+      velocity = GiNaC::normal(velocity.subs(back));
+      position = GiNaC::normal(position.subs(back));
     }
-    if (degree[0] == 0 && degree[1] == 0) {
-      throw std::runtime_error(shape.name() + ": no elimination of the levels");
+
+    // One level left (u): the position is its polynomial. Two: eliminate one of them, taking
+    // the choice of unknown with the lower degree.
+    if (free.size() != 2 && alternate) return false;
+    if (held_unknown >= 0) {
+      u_level = sym[held_unknown];
+      polynomial = position;
+    } else if (free.size() == 1) {
+      u_level = free[0];
+      polynomial = velocity_is_polynomial ? velocity : position;
+    } else {
+      // Eliminating either level may work: the one that leaves the lower degree comes first,
+      // the other is the alternate.
+      Elimination by[2];
+      int degree[2] = {0, 0};
+      for (int pick = 0; pick < 2; ++pick) {
+        try {
+          by[pick] = eliminate(velocity, position, free[1 - pick]);
+          degree[pick] = GiNaC::expand(by[pick].polynomial).degree(free[pick]);
+        } catch (const std::runtime_error&) {
+        }
+        if (degree[pick] > 6) degree[pick] = 0;
+      }
+      if (degree[0] == 0 && degree[1] == 0) {
+        throw std::runtime_error(shape.name() + ": no elimination of the levels");
+      }
+      const int first = degree[0] == 0 || (degree[1] > 0 && degree[1] < degree[0]) ? 1 : 0;
+      const int pick = alternate ? 1 - first : first;
+      if (degree[pick] == 0) return false;
+      u_level = free[pick];
+      polynomial = by[pick].polynomial;
+      back.append(free[1 - pick] == by[pick].value);
     }
-    const int first = degree[0] == 0 || (degree[1] > 0 && degree[1] < degree[0]) ? 1 : 0;
-    const int pick = alternate ? 1 - first : first;
-    if (degree[pick] == 0) return false;
-    u_level = free[pick];
-    polynomial = by[pick].polynomial;
-    back.append(free[1 - pick] == by[pick].value);
   }
   c.unknown = held_unknown >= 0 ? "the duration of phase " + std::to_string(held_unknown + 1)
                                 : "the acceleration after phase " + u_level.get_name().substr(1);
   c.root_phase = held_unknown;
-  c.coefficients = polynomial_coefficients(polynomial.subs(u_level == s.u), s.u, s.inputs());
+  if (!explicit_durations) {
+    c.coefficients = polynomial_coefficients(polynomial.subs(u_level == s.u), s.u, s.inputs());
+  }
   for (std::size_t k = 0; k < 7; ++k) {
     ex d = sub(t[k]);
     for (int pass = 0; pass < 3; ++pass) d = d.subs(back);
     c.durations[k] = GiNaC::normal(d.subs(u_level == s.u));
   }
-  if (held_unknown >= 0) {
+  if (explicit_durations) {
+    c.unknown.clear();
+  } else if (held_unknown >= 0) {
     c.lower_bounds.push_back(0);
     c.upper_bounds.push_back(s.tf);
   } else {
     c.lower_bounds.push_back(s.aMin);
     c.upper_bounds.push_back(s.aMax);
   }
-  add_linear_duration_bounds(c, s.u);
+  if (!explicit_durations) add_linear_duration_bounds(c, s.u);
 
   auto known = known_profile(shape, c.jerk_signs);
   if (!known) throw std::runtime_error(shape.name() + ": no exact profile for the self-check");
   // The true root: the hold's duration, or the level the known profile has where u sits
   // (the end of its ramp).
-  if (held_unknown >= 0) {
+  if (explicit_durations) {
+    known->u = 0;
+  } else if (held_unknown >= 0) {
     known->u = known->t[held_unknown];
   } else {
     const int ramp = std::stoi(u_level.get_name().substr(1)) - 1;
@@ -352,18 +385,19 @@ bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bo
   return true;
 }
 
-}  // namespace
-
-std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
-  // Every admissible square shape, the named ones first: the runtime tries them first
-  // (they are the common ones), and where two shapes have the same jerk sequence (UDDU and
-  // UDUD share their first phases, a hold may sit in phase 4 or 6) the named one stays.
+// Every admissible square shape of one interface, the named ones first: the runtime tries
+// them first (they are the common ones), and where two shapes have the same jerk sequence
+// (UDDU and UDUD share their first phases, a hold may sit in phase 4 or 6) the named one
+// stays. The position interface has three equations, the velocity interface two.
+std::vector<CaseDerivation> derive_step2(const Symbols& s, bool velocity) {
+  const int unknowns = velocity ? 2 : 3;
   std::vector<std::pair<Shape, Levels>> named, others;
   for (bool udud : {false, true}) {
     const auto signs = control_jerk_signs(udud);
     for (int mask = 1; mask < 128; ++mask) {
       Shape shape;
       shape.udud = udud;
+      shape.velocity = velocity;
       for (int k = 0; k < 7; ++k) shape.active[k] = (mask >> k) & 1;
       // Every combination of hold levels (zero only for the cruise of phase 4).
       const int choices[7] = {1, shape.active[1] ? 2 : 1, 1, shape.active[3] ? 3 : 1,
@@ -376,8 +410,9 @@ std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
         if (!junction_levels(shape, signs, s, levels)) continue;
         int holds = 0;
         for (int k = 1; k < 7; k += 2) holds += shape.active[k] ? 1 : 0;
-        if (holds + static_cast<int>(levels.free.size()) != 3) continue;
-        (reached_limit_name(shape.name()) ? named : others).emplace_back(shape, levels);
+        if (holds + static_cast<int>(levels.free.size()) != unknowns) continue;
+        const bool is_named = !velocity && reached_limit_name(shape.name());
+        (is_named ? named : others).emplace_back(shape, levels);
       }
     }
   }
@@ -393,6 +428,16 @@ std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
   }
   for (CaseDerivation& c : alternates) cases.push_back(c);
   return cases;
+}
+
+}  // namespace
+
+std::vector<CaseDerivation> derive_position_step2(const Symbols& s) {
+  return derive_step2(s, false);
+}
+
+std::vector<CaseDerivation> derive_velocity_step2(const Symbols& s) {
+  return derive_step2(s, true);
 }
 
 }  // namespace otgen::derive

@@ -45,6 +45,8 @@ void lower_inputs(Lowered& l, const derive::Symbols& s) {
 
 std::string describe_family(const derive::CaseDerivation& c) {
   if (c.family == "velocity_step1") return "Velocity interface, step 1 (time-optimal)";
+  if (c.family == "velocity_step2") return "Velocity interface, step 2 (fixed duration)";
+  if (c.step == 2) return "Position interface, step 2 (fixed duration)";
   if (c.family == "position_brake") return "Brake pre-trajectory of the position interface";
   return "Position interface, step " + std::to_string(c.step) + " (time-optimal)";
 }

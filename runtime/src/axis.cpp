@@ -210,9 +210,10 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
     // to the same position, velocity and acceleration): those profiles follow the zero one,
     // so the durations in between are inoperative for time synchronization.
     std::size_t loops = 0;
-    const bool moving = problem.start.v != 0.0 || problem.start.a != 0.0;
-    if (moving && problem.interface == Interface::Position &&
-        !detail::start_outside_limits(problem) &&
+    // (With the velocity interface only an acceleration moves the state.)
+    const bool moving = problem.start.a != 0.0 ||
+                        (problem.interface == Interface::Position && problem.start.v != 0.0);
+    if (moving && !detail::start_outside_limits(problem) &&
         !is_error(solve_inside(problem, solution, nullptr))) {
       for (std::size_t i = 0; i < solution.valid_count; ++i) {
         if (solution.valid[i].duration > 0.0) solution.valid[loops++] = solution.valid[i];

@@ -6,12 +6,14 @@
 #include "brake.hpp"
 #include "candidate.hpp"
 #include "generated/position_step2.hpp"
+#include "generated/velocity_step2.hpp"
 #include "input_check.hpp"
 #include "normalization.hpp"
 #include "otgen/axis.hpp"
 #include "otgen/roots.hpp"
 #include "profile_builder.hpp"
 #include "quartic.hpp"
+#include "root_exclusion.hpp"
 #include "shape_refinement.hpp"
 #include "tolerances.hpp"
 #include "touching_roots.hpp"
@@ -20,7 +22,29 @@ namespace otgen {
 
 namespace {
 
+// The fixed-duration cases of one interface: their table and solvers.
+struct Family {
+  int count;
+  const generated::CaseInfo* cases;
+  int (*polynomial)(int, const generated::CaseInput&, generated::CasePolynomial&) noexcept;
+  bool (*durations)(int, const generated::CaseInput&, double, generated::Durations&) noexcept;
+  Interface interface;
+};
+
+constexpr Family kPositionFamily{generated::kPositionStep2CaseCount,
+                                 generated::kPositionStep2Cases.data(),
+                                 &generated::position_step2_polynomial,
+                                 &generated::position_step2_durations, Interface::Position};
+constexpr Family kVelocityFamily{generated::kVelocityStep2CaseCount,
+                                 generated::kVelocityStep2Cases.data(),
+                                 &generated::velocity_step2_polynomial,
+                                 &generated::velocity_step2_durations, Interface::Velocity};
+
 int roots_of(const generated::CasePolynomial& poly, int degree, double* roots) noexcept {
+  if (degree == 0) {
+    roots[0] = 0.0;  // explicit durations: one candidate
+    return 1;
+  }
   if (degree == 4) return detail::quartic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
   if (degree == 2) {
     return detail::quadratic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
@@ -43,29 +67,37 @@ ReachedLimits reported_limits(const char* name) noexcept {
 }
 
 // One fixed-duration case in one direction: its first candidate that is valid and lasts tf.
-bool try_case(const AxisProblem& problem, const detail::Scale& scale, double duration,
-              Direction direction, int index, bool touching, Profile& out) noexcept {
+bool try_case(const Family& family, const AxisProblem& problem, const detail::Scale& scale,
+              double duration, Direction direction, int index, bool touching,
+              Profile& out) noexcept {
   const double tf = duration / scale.time;
   generated::CaseInput in = detail::normalized_input(problem, scale, direction);
   in.tf = tf;
-  const auto& info = generated::kPositionStep2Cases[index];
+  const auto& info = family.cases[index];
   generated::CasePolynomial poly;
-  const int degree = generated::position_step2_polynomial(index, in, poly);
+  const int degree = family.polynomial(index, in, poly);
+  if (touching && degree == 0) return false;  // (explicit cases were tried in the first pass)
   double roots[kMaxPolynomialDegree];
+  if (!touching && degree > 0 &&
+      detail::certainly_no_root(poly.c.data(), degree, poly.lo, poly.hi)) {
+    return false;
+  }
   const int n = touching ? detail::touching_roots(poly.c.data(), degree, poly.lo, poly.hi, roots)
                          : roots_of(poly, degree, roots);
   for (int r = 0; r < n; ++r) {
     generated::Durations t;
     detail::Candidate c;
-    if (!generated::position_step2_durations(index, in, roots[r], t)) continue;
+    if (!family.durations(index, in, roots[r], t)) continue;
     const auto lasts = [&] {
-      return detail::validate_candidate(in, info.jerk_signs, t, c) &&
+      return detail::validate_candidate(in, info.jerk_signs, t, c, family.interface) &&
              std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
     };
     // A candidate of the right shape that misses the final state by the digits a long
     // hold multiplies is refined on the shape's own equations.
-    if (!lasts() && !(detail::plausible_shape(t, tf) &&
-                      detail::refine_on_shape(in, info.jerk_signs, info.shape, t) && lasts())) {
+    if (!lasts() &&
+        !(detail::plausible_shape(t, tf) &&
+          detail::refine_on_shape(in, info.jerk_signs, info.shape, t, family.interface) &&
+          lasts())) {
       continue;
     }
     detail::fill_profile(c, info, direction, problem, scale, out);
@@ -84,20 +116,20 @@ bool try_case(const AxisProblem& problem, const detail::Scale& scale, double dur
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
             int preferred_slot) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
-  constexpr int kCases = generated::kPositionStep2CaseCount;
-  const auto direction_of = [](int slot) {
-    return slot < kCases ? Direction::Up : Direction::Down;
-  };
-  if (preferred_slot >= 0 && preferred_slot < 2 * kCases &&
-      try_case(problem, scale, duration, direction_of(preferred_slot), preferred_slot % kCases,
+  const Family& family =
+      problem.interface == Interface::Velocity ? kVelocityFamily : kPositionFamily;
+  const int cases = family.count;
+  if (preferred_slot >= 0 && preferred_slot < 2 * cases &&
+      try_case(family, problem, scale, duration,
+               preferred_slot < cases ? Direction::Up : Direction::Down, preferred_slot % cases,
                false, out)) {
     return true;
   }
   const Direction second = first == Direction::Up ? Direction::Down : Direction::Up;
   for (const bool touching : {false, true}) {
     for (const Direction direction : {first, second}) {
-      for (int i = 0; i < kCases; ++i) {
-        if (try_case(problem, scale, duration, direction, i, touching, out)) return true;
+      for (int i = 0; i < cases; ++i) {
+        if (try_case(family, problem, scale, duration, direction, i, touching, out)) return true;
       }
     }
   }
@@ -110,7 +142,6 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
                             Direction first, int preferred_slot) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
-  if (problem.interface != Interface::Position) return Result::ErrorUnsupported;
   if (!detail::start_outside_limits(problem)) {
     return search(problem, duration, out, first, preferred_slot) ? Result::Working
                                                                  : Result::ErrorSynchronization;

@@ -30,7 +30,8 @@ bool ramp_end_level(const generated::CaseInput& in, const std::array<int, 7>& je
 }  // namespace
 
 bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                     const char* shape, generated::Durations& t) noexcept {
+                     const char* shape, generated::Durations& t, Interface interface) noexcept {
+  const int equations = interface == Interface::Position ? 3 : 2;
   if (shape == nullptr || shape[0] == '\0') return false;
   int phases[7], n = 0, last_ramp = -1;
   for (int k = 0; k < 7; ++k) {
@@ -38,7 +39,8 @@ bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& j
     phases[n++] = k;
     if (shape[k] == 'R') last_ramp = k;
   }
-  // Equations: every ramp end on a level, then duration, velocity and position.
+  // Equations: every ramp end on a level, then duration, velocity and (position interface)
+  // position.
   int constrained[7], levels = 0;
   double target[7];
   for (int i = 0; i < n; ++i) {
@@ -47,7 +49,7 @@ bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& j
       constrained[levels++] = i;
     }
   }
-  if (levels + 3 != n) return false;
+  if (levels + equations != n) return false;
 
   Matrix jacobian(n, n);
   Vector residual(n);
@@ -79,11 +81,11 @@ bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& j
       const double j = jerk_signs[phases[i]], r = remaining[i];
       jacobian(levels, i) = 1.0;
       jacobian(levels + 1, i) = a[i] + j * r;
-      jacobian(levels + 2, i) = v[i] + r * (a[i] + j * r / 2);
+      if (equations == 3) jacobian(levels + 2, i) = v[i] + r * (a[i] + j * r / 2);
     }
     residual(levels) = total - in.tf;
     residual(levels + 1) = v_end - in.vf;
-    residual(levels + 2) = p_end - in.dp;
+    if (equations == 3) residual(levels + 2) = p_end - in.dp;
     // The rows and columns span many decades (a long hold multiplies the position's
     // entries): equilibrate both, and let every pivot count (the iteration corrects a
     // rough step; a singular one shows as non-finite).

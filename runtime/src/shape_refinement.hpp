@@ -11,6 +11,7 @@
 #include <array>
 
 #include "generated/case_types.hpp"
+#include "otgen/types.hpp"
 #include "tolerances.hpp"
 
 namespace otgen::detail {
@@ -25,7 +26,9 @@ inline bool plausible_shape(const generated::Durations& t, double tf) noexcept {
 
 // Refines t in place (shape: generated::CaseInfo::shape). False where the shape gives no
 // square system or the iteration is singular; the caller validates the result either way.
+// With the velocity interface the final position is free: no position equation.
 bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                     const char* shape, generated::Durations& t) noexcept;
+                     const char* shape, generated::Durations& t,
+                     Interface interface = Interface::Position) noexcept;
 
 }  // namespace otgen::detail

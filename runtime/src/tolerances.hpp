@@ -33,8 +33,9 @@ inline constexpr double kPolishDifference = 1e-7;
 // A fixed-duration (Step 2) profile must last the requested duration to this, relative.
 inline constexpr double kFixedDuration = 1e-12;
 // A fixed-duration candidate is refined on its shape's equations when no duration lies
-// further below zero than this, relative to the requested duration.
-inline constexpr double kRefinableDuration = 1e-6;
+// further below zero than this, relative to the requested duration (the candidate has its
+// shape and only misses the final state).
+inline constexpr double kRefinableDuration = 1e-9;
 // A critical point of a case's polynomial is a root lifted off the axis by the rounding
 // of its coefficients when |p| there is within this of the coefficients' size (a few
 // thousand ulps: the coefficients are sums of O(1) terms).

@@ -19,7 +19,8 @@ TEST(SelfCheck, EveryStep1CasePasses) {
 TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   const Symbols s;
   const auto all = derive_all(s);
-  ASSERT_EQ(all.size(), 16u + 2u + 7u + derive_position_step2(s).size());
+  ASSERT_EQ(all.size(),
+            16u + 2u + 7u + derive_position_step2(s).size() + derive_velocity_step2(s).size());
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 

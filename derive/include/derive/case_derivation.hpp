@@ -91,6 +91,10 @@ std::vector<CaseDerivation> derive_position_brake(const Symbols& s);
 // with a reached-limit name first.
 std::vector<CaseDerivation> derive_position_step2(const Symbols& s);
 
+// Step 2 of the velocity interface (target v and a only): every square shape of the same
+// template with the duration and the final velocity as equations.
+std::vector<CaseDerivation> derive_velocity_step2(const Symbols& s);
+
 // Every family, in the order generated/ lists them.
 std::vector<CaseDerivation> derive_all(const Symbols& s);
 
