@@ -54,8 +54,16 @@ TEST(Api, TimeSynchronizedAxesEndTogether) {
   trajectory.at_time(7.5, s);
   EXPECT_NEAR(s[1].p, 1.0, 1e-9);
   EXPECT_NEAR(s[1].v, 0.0, 1e-9);
+  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Time);
+  // Both axes at rest on one line: phase synchronization, the same duration, a straight line
+  // (test_synchronization_phase.cpp has the rest).
   input.synchronization = Synchronization::Phase;
-  EXPECT_EQ(generator.calculate(input, trajectory), Result::ErrorUnsupported);
+  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
+  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Phase);
+  EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::None);
+  EXPECT_NEAR(trajectory.duration(), 7.5, 1e-12);
+  trajectory.at_time(2.0, s);
+  EXPECT_NEAR(s[1].p, s[0].p / 5, 1e-12);
   input.enabled[1] = false;  // one active axis: synchronization is trivial
   EXPECT_EQ(generator.calculate(input, trajectory), Result::Working);
 }

@@ -267,28 +267,59 @@ TEST_F(CliTest, HeaderOnlyFileGivesHeaderOnlyResults) {
   EXPECT_EQ(read_text(dir_ / "results.csv"), "id,status,duration,calc_us\n");
 }
 
-TEST_F(CliTest, UnsupportedProblemsAreReportedAndTheRunContinues) {
+// Phase synchronization (and the straight-line mode) through the runtime: the result says
+// which synchronization was applied and, on a fallback to time synchronization, why.
+TEST_F(CliTest, PhaseSynchronizationReportsTheSynchronizationApplied) {
   write("problems.csv", std::string(kHeader) +
                             "\n"
                             "mv,phase,velocity,0,0,0,0,0,1,0,1,-1,0.5,-0.5,1\n"
                             "mv,phase,velocity,1,0,0,0,0,-1,0,1,-1,0.5,-0.5,1\n"
                             "m,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
-                            "m,phase,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,1\n" +
+                            "m,phase,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,1\n"
+                            "c2,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "c2,phase,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,0.2\n"
+                            "line,straight_line,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "line,straight_line,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,0.2\n"
+                            "c1,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "c1,phase,position,1,0,0.3,0,2,0,0,1,-1,0.5,-0.5,1\n"
+                            "t,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "t,time,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,1\n"
+                            "bad,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "bad,phase,position,1,0,0,0,2,0,0,-1,-1,0.5,-0.5,1\n" +
                             kFig2Row + "\n");
   const RunResult r = run({"batch", "problems.csv", "-o", "results.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::vector<std::string> lines = lines_of(read_text(dir_ / "results.csv"));
-  ASSERT_EQ(lines.size(), 4u);
-  // A multi-axis problem adds the per-axis minimum durations.
-  EXPECT_EQ(lines[0], "id,status,duration,calc_us,per_dof_min_durations");
+  ASSERT_EQ(lines.size(), 9u);
+  // A multi-axis problem adds the per-axis minimum durations and the synchronization.
+  EXPECT_EQ(lines[0], "id,status,duration,calc_us,per_dof_min_durations,sync_applied");
   const auto rows = result_rows("results.csv");
-  // Phase synchronization is not implemented yet, for either interface.
-  EXPECT_EQ(rows[0][0], "mv");
-  EXPECT_EQ(rows[0][1], "unsupported");
-  EXPECT_EQ(rows[0][2], "nan");
-  EXPECT_EQ(rows[1][0], "m");
-  EXPECT_EQ(rows[1][1], "unsupported");
-  EXPECT_EQ(rows[2][0], "fig2");
+  const std::vector<std::vector<std::string>> expected = {
+      // Velocity-interface axes: no phase synchronization; time synchronization (both axes
+      // need 2 s anyway).
+      {"mv", "ok", "", "time (unsupported: velocity interface or start outside the limits)"},
+      // On one line from rest: phase-synchronized in the slower axis' 7.5 s.
+      {"m", "ok", "7.5", "phase"},
+      // Axis 1's jerk limit is below 2/5 of axis 0's: condition 2 fails...
+      {"c2", "ok", "7.5", "time (condition 2: scaled limits)"},
+      // ... but the straight line at limits both axes keep exists (slower).
+      {"line", "ok", "", "straight_line"},
+      {"c1", "ok", "", "time (condition 1: collinearity)"},
+      {"t", "ok", "7.5", "time"},
+      {"bad", "ErrorVelocityLimit", "nan", ""},
+  };
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 6u) << lines[i + 1];
+    EXPECT_EQ(rows[i][0], expected[i][0]);
+    EXPECT_EQ(rows[i][1], expected[i][1]) << lines[i + 1];
+    if (!expected[i][2].empty()) {
+      EXPECT_EQ(rows[i][2], expected[i][2]) << lines[i + 1];
+    }
+    EXPECT_EQ(rows[i][5], expected[i][3]) << lines[i + 1];
+  }
+  EXPECT_GT(std::stod(rows[3][2]), 7.5);  // the straight line is slower
+  EXPECT_EQ(rows[7][0], "fig2");
+  EXPECT_EQ(rows[7][5], "time");  // one axis: trivially synchronized
 }
 
 // A velocity-interface problem goes to the runtime (the CLI no longer answers it
@@ -312,8 +343,9 @@ TEST_F(CliTest, VelocityInterfaceIsSolvedByTheRuntime) {
   EXPECT_EQ(rows[1][0], "velnone");
   EXPECT_EQ(rows[1][1], "ok");
   EXPECT_NEAR(std::stod(rows[1][2]), 2.0, 1e-12);
-  ASSERT_EQ(rows[1].size(), 5u);
+  ASSERT_EQ(rows[1].size(), 6u);
   EXPECT_EQ(split(rows[1][4], ';').size(), 2u);
+  EXPECT_EQ(rows[1][5], "none");
 
   // The target position (123) is ignored: the segments reach v = 1, a = 0 wherever.
   std::vector<std::string> lines = lines_of(read_text(dir_ / "segments.csv"));
@@ -431,8 +463,9 @@ TEST_F(CliTest, SyncNoneSolvesEveryAxisOnItsOwn) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = result_rows("results.csv");
   ASSERT_EQ(rows.size(), 1u);
-  ASSERT_EQ(rows[0].size(), 5u);
+  ASSERT_EQ(rows[0].size(), 6u);
   EXPECT_EQ(rows[0][1], "ok");
+  EXPECT_EQ(rows[0][5], "none");
   const std::vector<std::string> per_dof = split(rows[0][4], ';');
   ASSERT_EQ(per_dof.size(), 2u);
   EXPECT_NEAR(std::stod(per_dof[0]), 7.5, 1e-12);
@@ -697,8 +730,8 @@ TEST_F(ReportTest, WritesBothTables) {
   EXPECT_NE(op_counts.find("Synchronized Case 5"), std::string::npos);    // unmatched row
   const std::string accuracy = read_text(dir_ / "out/accuracy.md");
   EXPECT_NE(accuracy.find("| tiny | 2 |"), std::string::npos) << accuracy;
-  // The phase-synchronized set is all unsupported for now: listed with its count only.
-  EXPECT_NE(accuracy.find("| multi | 1 | 1 |"), std::string::npos) << accuracy;
+  // The phase-synchronized set is solved (both axes on one line: phase-synchronized in 7.5 s).
+  EXPECT_NE(accuracy.find("| multi | 1 | 0 | 0 | 1 | 1 | 1 |"), std::string::npos) << accuracy;
   EXPECT_NE(r.out.find("accuracy.md"), std::string::npos) << r.out;
 }
 

@@ -67,9 +67,13 @@ ReachedLimits reported_limits(const char* name) noexcept {
 }
 
 // One fixed-duration case in one direction: its first candidate that is valid and lasts tf.
+// How hard a pass of the search tries: the candidates as they come; refined on the shape's
+// equations; the polynomials' touching points (refined too).
+enum class Pass { Plain, Refined, Touching };
+
 bool try_case(const Family& family, const AxisProblem& problem, const detail::Scale& scale,
-              double duration, Direction direction, int index, bool touching,
-              Profile& out) noexcept {
+              double duration, Direction direction, int index, Pass pass, Profile& out) noexcept {
+  const bool touching = pass == Pass::Touching;
   const double tf = duration / scale.time;
   generated::CaseInput in = detail::normalized_input(problem, scale, direction);
   in.tf = tf;
@@ -112,7 +116,7 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
 
 // The first fixed-duration case that gives a valid profile of the duration: the previous
 // cycle's (slot) first, then every case toward `first`, then the other direction; where
-// none does, once more with the polynomials' touching points.
+// none does, again with refinement, then with the polynomials' touching points.
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
             int preferred_slot) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
@@ -122,14 +126,16 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   if (preferred_slot >= 0 && preferred_slot < 2 * cases &&
       try_case(family, problem, scale, duration,
                preferred_slot < cases ? Direction::Up : Direction::Down, preferred_slot % cases,
-               false, out)) {
+               Pass::Plain, out)) {
     return true;
   }
   const Direction second = first == Direction::Up ? Direction::Down : Direction::Up;
-  for (const bool touching : {false, true}) {
+  // A refined candidate is second choice: its long holds keep less of the final state's
+  // accuracy than a candidate that validates as it is, so every case is tried plain first.
+  for (const Pass pass : {Pass::Plain, Pass::Refined, Pass::Touching}) {
     for (const Direction direction : {first, second}) {
       for (int i = 0; i < cases; ++i) {
-        if (try_case(family, problem, scale, duration, direction, i, touching, out)) return true;
+        if (try_case(family, problem, scale, duration, direction, i, pass, out)) return true;
       }
     }
   }

@@ -9,7 +9,12 @@ AxisDurations reachable_durations(const AxisSolution& solution) noexcept {
   AxisDurations d;
   if (solution.valid_count == 0) return d;
   d.t_min = solution.valid[0].duration;
-  for (std::size_t i = 1; i + 1 < solution.valid_count; i += 2) {
+  // The reachable durations are [T1, T2], [T3, T4], ..., [Tn, inf): an odd count. An even
+  // count means one of these shrank to a point, the first one: a start that is its own
+  // target (zero duration, then only loops), or start and target on a velocity limit
+  // (only the cruise itself, then the long way round). Then (T1, T2) is blocked.
+  const std::size_t first = solution.valid_count % 2 == 0 ? 0 : 1;
+  for (std::size_t i = first; i + 1 < solution.valid_count; i += 2) {
     d.inoperative[d.interval_count++] = {solution.valid[i].duration,
                                          solution.valid[i + 1].duration};
   }
@@ -50,15 +55,24 @@ Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::s
                         AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
                         double* min_durations, double& duration) noexcept {
   if (count > kMaxSynchronizedAxes) return Result::ErrorInvalidInput;
-  std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
-  std::size_t active = 0;
   for (std::size_t k = 0; k < count; ++k) {
     min_durations[k] = 0.0;
     if (!enabled[k]) continue;
     const Result r = solve_axis(problems[k], solutions[k], orders ? &orders[k] : nullptr);
     if (is_error(r)) return r;
-    reachable[active++] = reachable_durations(solutions[k]);
     min_durations[k] = solutions[k].optimal.duration;
+  }
+  return synchronize_time_solved(problems, enabled, count, solutions, profiles, duration);
+}
+
+Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled, std::size_t count,
+                               const AxisSolution* solutions, Profile* profiles,
+                               double& duration) noexcept {
+  if (count > kMaxSynchronizedAxes) return Result::ErrorInvalidInput;
+  std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
+  std::size_t active = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (enabled[k]) reachable[active++] = reachable_durations(solutions[k]);
   }
   duration = synchronization_time(reachable.data(), active);
   for (std::size_t k = 0; k < count; ++k) {

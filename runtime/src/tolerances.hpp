@@ -42,5 +42,12 @@ inline constexpr double kRefinableDuration = 1e-9;
 inline constexpr double kTouchingRoot = 1e-12;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
+// Phase synchronization, Condition 1: a component of the vectors pf - p0, v0, vf, a0, af is on
+// the line when its distance from it, weighed by its contribution to the path (1, T, T^2/2),
+// is at most this times the largest contribution; pf - p0 may in addition be off by
+// kCollinearPositionUlps ulps of the positions subtracted. Tight enough that the scaled
+// profiles end on every axis' target within the final-state tolerances.
+inline constexpr double kCollinear = 1e-12;
+inline constexpr double kCollinearPositionUlps = 4.0;
 
 }  // namespace otgen::tolerance

@@ -3,6 +3,11 @@
 //   BM_Solve/<set>/<order>   every successful problem of a set solved back to back
 //   BM_Replan/<set>/<order>  a 1 kHz replanning loop: plan, step 1 ms along the trajectory,
 //                            replan to the same target, ... (first 200 problems of a set)
+//   BM_SynchronizeTime/<set> time synchronization (Step 1 and 2) of the multi-axis sets
+//   BM_SynchronizePhase/pos3_phase, BM_SynchronizeStraightLine/pos3_phase
+//                            phase synchronization (homothetic, with its time-synchronized
+//                            fallback) and the straight-line mode; counter `straight`: the
+//                            problems that got a straight line
 //
 // <order> is `cold` (solve_axis(..., nullptr)) or `persistent` (one CaseOrder carried from
 // solve to solve, the previous-cycle order). Counters:
@@ -28,9 +33,11 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "otgen/axis.hpp"
+#include "otgen/phase_synchronization.hpp"
 #include "otgen/synchronization.hpp"
 #include "otgen/types.hpp"
 
@@ -287,33 +294,54 @@ std::vector<std::vector<otgen::AxisProblem>> load_grouped(const std::string& set
   return problems;
 }
 
+// Time synchronization, or phase synchronization in one of its modes (with its fallback to
+// time synchronization where a condition fails).
+enum class SyncMode { Time, Phase, StraightLine };
+
 struct SyncSet {
-  std::vector<std::vector<otgen::AxisProblem>> problems;  // those synchronize_time solves
+  std::vector<std::vector<otgen::AxisProblem>> problems;  // those the synchronization solves
   std::size_t skipped = 0;
+  std::size_t lines = 0;  // phase synchronization: the problems that got a straight line
+  SyncMode mode = SyncMode::Time;
 };
 
 otgen::Result synchronize(const std::vector<otgen::AxisProblem>& axes,
                           std::vector<otgen::AxisSolution>& solutions,
-                          std::vector<otgen::Profile>& profiles, std::vector<double>& minima) {
+                          std::vector<otgen::Profile>& profiles, std::vector<double>& minima,
+                          SyncMode mode, otgen::SyncApplied* applied = nullptr) {
   bool enabled[otgen::kMaxSynchronizedAxes];
   std::fill(enabled, enabled + axes.size(), true);
   double duration = 0.0;
-  return otgen::synchronize_time(axes.data(), enabled, axes.size(), solutions.data(), nullptr,
-                                 profiles.data(), minima.data(), duration);
+  if (mode == SyncMode::Time) {
+    return otgen::synchronize_time(axes.data(), enabled, axes.size(), solutions.data(), nullptr,
+                                   profiles.data(), minima.data(), duration);
+  }
+  otgen::PhaseOutcome outcome;
+  const otgen::Result r = otgen::synchronize_phase(
+      axes.data(), enabled, axes.size(),
+      mode == SyncMode::Phase ? otgen::PhaseMode::Homothetic : otgen::PhaseMode::StraightLine,
+      solutions.data(), nullptr, profiles.data(), minima.data(), duration, outcome);
+  if (applied) *applied = outcome.applied;
+  return r;
 }
 
-SyncSet synchronizable(const std::string& name) {
+SyncSet synchronizable(const std::string& name, SyncMode mode = SyncMode::Time) {
   SyncSet set;
   std::vector<otgen::AxisSolution> solutions(otgen::kMaxSynchronizedAxes);
   std::vector<otgen::Profile> profiles(otgen::kMaxSynchronizedAxes);
   std::vector<double> minima(otgen::kMaxSynchronizedAxes);
   for (auto& axes : load_grouped(name)) {
-    if (otgen::is_error(synchronize(axes, solutions, profiles, minima))) {
+    otgen::SyncApplied applied = otgen::SyncApplied::Time;
+    if (otgen::is_error(synchronize(axes, solutions, profiles, minima, mode, &applied))) {
       ++set.skipped;
     } else {
+      set.lines +=
+          applied == otgen::SyncApplied::Phase || applied == otgen::SyncApplied::StraightLine ? 1
+                                                                                              : 0;
       set.problems.push_back(std::move(axes));
     }
   }
+  set.mode = mode;
   return set;
 }
 
@@ -326,7 +354,7 @@ void bm_synchronize(benchmark::State& state, const SyncSet* set) {
   for (auto _ : state) {
     const Clock::time_point begin = Clock::now();
     for (const auto& axes : set->problems) {
-      benchmark::DoNotOptimize(synchronize(axes, solutions, profiles, minima));
+      benchmark::DoNotOptimize(synchronize(axes, solutions, profiles, minima, set->mode));
     }
     seconds += std::chrono::duration<double>(Clock::now() - begin).count();
   }
@@ -334,6 +362,9 @@ void bm_synchronize(benchmark::State& state, const SyncSet* set) {
   state.counters["us_per_problem"] = 1e6 * seconds / n;
   state.counters["problems"] = static_cast<double>(set->problems.size());
   state.counters["skipped"] = static_cast<double>(set->skipped);  // no Step-2 profile yet
+  if (set->mode != SyncMode::Time) {
+    state.counters["straight"] = static_cast<double>(set->lines);  // phase or straight line
+  }
 }
 
 // ---- Registration --------------------------------------------------------------------------
@@ -354,12 +385,23 @@ void register_all() {
   }
   static const char* const kSyncSets[] = {"pos3_time", "pos7_time"};
   static std::vector<SyncSet> syncs;
-  syncs.reserve(std::size(kSyncSets));
+  syncs.reserve(std::size(kSyncSets) + 3);
   for (const char* name : kSyncSets) {
     syncs.push_back(synchronizable(name));
     const std::string bm = std::string("BM_SynchronizeTime/") + name;
     benchmark::RegisterBenchmark(bm.c_str(), bm_synchronize, &syncs.back())
         ->Unit(benchmark::kMillisecond);
+  }
+  // pos3_phase (Ruckig: 3.2 us per problem with phase synchronization): time
+  // synchronization for comparison, phase synchronization (straight where Kröger's conditions
+  // hold, time synchronization otherwise) and the straight-line mode.
+  const std::pair<const char*, SyncMode> phase_benchmarks[] = {
+      {"BM_SynchronizeTime/pos3_phase", SyncMode::Time},
+      {"BM_SynchronizePhase/pos3_phase", SyncMode::Phase},
+      {"BM_SynchronizeStraightLine/pos3_phase", SyncMode::StraightLine}};
+  for (const auto& [bm, mode] : phase_benchmarks) {
+    syncs.push_back(synchronizable("pos3_phase", mode));
+    benchmark::RegisterBenchmark(bm, bm_synchronize, &syncs.back())->Unit(benchmark::kMillisecond);
   }
   static std::vector<ReplanSet> replans;
   replans.reserve(std::size(kReplanSets));

@@ -27,7 +27,12 @@ constexpr std::string_view kUsage =
     "\n"
     "Solves every problem of PROBLEMS.csv (the reference-set format: header\n"
     "id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax) and writes\n"
-    "  RESULTS.csv   id,status,duration,calc_us[,per_dof_min_durations]\n"
+    "  RESULTS.csv   id,status,duration,calc_us[,per_dof_min_durations,sync_applied]\n"
+    "                (the last two for files with multi-axis problems: each axis' own\n"
+    "                minimum joined with ';', and the synchronization the trajectory got:\n"
+    "                time, phase, straight_line or none; a phase or straight-line problem\n"
+    "                that fell back to time synchronization says why, e.g.\n"
+    "                'time (condition 2: scaled limits)'; empty on errors)\n"
     "  SEGMENTS.csv  id,dof,seg,t,j: each axis' non-zero constant-jerk segments in order:\n"
     "                the brake pre-trajectory's (degenerated starts only), then the 7-phase\n"
     "                profile's; seg numbers them 1, 2, ... per axis (brake included), and\n"
@@ -39,11 +44,19 @@ constexpr std::array<OptionSpec, 2> kOptions = {{
     {"segments", "--segments", "", true},
 }};
 
+// "time", "phase", ...; a fallback from phase synchronization with its reason.
+std::string sync_applied_text(const ProblemResult& r) {
+  if (r.phase_fallback == PhaseFallback::None) return sync_applied_name(r.sync_applied);
+  return fmt::format("{} ({})", sync_applied_name(r.sync_applied),
+                     phase_fallback_name(r.phase_fallback));
+}
+
 void write_results(std::ostream& os, const std::vector<Problem>& problems,
                    const std::vector<ProblemResult>& results) {
   const bool multi_axis = std::any_of(problems.begin(), problems.end(),
                                       [](const Problem& p) { return p.axes.size() > 1; });
-  fmt::print(os, "id,status,duration,calc_us{}\n", multi_axis ? ",per_dof_min_durations" : "");
+  fmt::print(os, "id,status,duration,calc_us{}\n",
+             multi_axis ? ",per_dof_min_durations,sync_applied" : "");
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const ProblemResult& r = results[i];
     const bool ok = !is_error(r.status);
@@ -51,7 +64,8 @@ void write_results(std::ostream& os, const std::vector<Problem>& problems,
     fmt::print(os, "{},{},{},{:.3f}", problems[i].id, result_name(r.status),
                ok ? format_double(r.duration) : std::string("nan"), r.calc_us);
     if (multi_axis) {
-      fmt::print(os, ",{}", ok ? join_doubles(r.axis_durations, ";") : "");
+      fmt::print(os, ",{},{}", ok ? join_doubles(r.axis_durations, ";") : "",
+                 ok ? sync_applied_text(r) : "");
     }
     os << '\n';
   }

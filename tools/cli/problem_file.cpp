@@ -17,8 +17,10 @@ constexpr std::array<std::string_view, 15> kColumns = {"id",   "sync", "interfac
 Sync parse_sync(const CsvReader& reader, std::string_view word) {
   if (word == "time") return Sync::Time;
   if (word == "phase") return Sync::Phase;
+  if (word == "straight_line") return Sync::StraightLine;
   if (word == "none") return Sync::None;
-  reader.fail_field("sync", fmt::format("unknown word '{}' (expected time, phase or none)", word));
+  reader.fail_field(
+      "sync", fmt::format("unknown word '{}' (expected time, phase, straight_line or none)", word));
 }
 
 Interface parse_interface(const CsvReader& reader, std::string_view word) {
@@ -47,6 +49,8 @@ std::string_view sync_name(Sync sync) {
       return "time";
     case Sync::Phase:
       return "phase";
+    case Sync::StraightLine:
+      return "straight_line";
     case Sync::None:
       return "none";
   }

@@ -13,7 +13,9 @@
 
 namespace otgen::cli {
 
-enum class Sync { Time, Phase, None };
+// `straight_line` (otgen's own, not in the reference sets): Kröger's Sec. VI straight line,
+// see otgen/phase_synchronization.hpp.
+enum class Sync { Time, Phase, StraightLine, None };
 // The interface is the runtime's otgen::Interface (every axis' AxisProblem carries it too).
 
 struct Problem {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "otgen/axis.hpp"
+#include "otgen/phase_synchronization.hpp"
 #include "otgen/synchronization.hpp"
 #include "problem_file.hpp"
 
@@ -17,7 +18,9 @@ struct ProblemResult {
   double duration = 0.0;               // valid when status is not an error
   std::vector<double> axis_durations;  // each axis' own minimum duration
   std::vector<Profile> profiles;       // each axis' profile (synchronized when time-synced)
-  double calc_us = 0.0;                // wall time of solve(), when timed
+  SyncApplied sync_applied = SyncApplied::None;        // what the profiles are
+  PhaseFallback phase_fallback = PhaseFallback::None;  // why phase sync fell back to time
+  double calc_us = 0.0;                                // wall time of solve(), when timed
 };
 
 class ProblemSolver {
@@ -30,7 +33,9 @@ class ProblemSolver {
   // One axis; several axes without synchronization (each axis on its own, duration = the
   // longest) or time-synchronized (synchronize_time: ErrorSynchronization where the derived
   // fixed-duration cases give no profile), for either interface (the status is the
-  // runtime's). Phase synchronization is ErrorUnsupported, after checking the axes' inputs.
+  // runtime's); phase-synchronized or straight-line (synchronize_phase, with its fallback to
+  // time synchronization). sync_applied says what the profiles are; a single axis is
+  // trivially synchronized as asked.
   void solve(const Problem& problem, ProblemResult& result);
 
  private:

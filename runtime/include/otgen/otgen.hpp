@@ -5,7 +5,11 @@
 // Independent axes (Synchronization::None, or one active axis) with the position or the
 // velocity interface chosen per axis; time synchronization of position axes through the
 // fixed-duration cases derived so far (ErrorSynchronization where none fits); phase
-// synchronization answers Result::ErrorUnsupported.
+// synchronization (homothetic, Kröger 2011: a straight line, time-optimal, or time
+// synchronization as fallback) and the straight line at limits every axis keeps (Kröger's
+// Sec. VI), see phase_synchronization.hpp. Trajectory::synchronization_applied() says which
+// synchronization the trajectory got, phase_fallback() which condition made a requested
+// phase synchronization fall back to time synchronization.
 #pragma once
 
 #include <algorithm>
@@ -13,12 +17,18 @@
 #include <cstddef>
 
 #include "otgen/axis.hpp"
+#include "otgen/phase_synchronization.hpp"
 #include "otgen/synchronization.hpp"
 #include "otgen/types.hpp"
 
 namespace otgen {
 
-enum class Synchronization { Time, Phase, None };
+// Time: all axes end together (Step 1-2). Phase: homothetic (a straight line in the space of
+// the axes) when Kröger's Conditions 1-3 hold, else time synchronization. StraightLine: the
+// straight line whenever the states are collinear (Condition 1), at the limits every axis
+// keeps, possibly slower than time synchronization; else time synchronization. None: each
+// axis on its own.
+enum class Synchronization { Time, Phase, StraightLine, None };
 
 template <std::size_t DOFs>
 struct InputParameter {
@@ -48,6 +58,14 @@ class Trajectory {
   const std::array<double, DOFs>& independent_min_durations() const noexcept {
     return min_durations_;
   }
+  // The synchronization applied: None (Synchronization::None), Time, Phase or StraightLine;
+  // Time also when a requested phase synchronization fell back (see phase_fallback()).
+  // With at most one enabled axis the requested synchronization holds trivially.
+  SyncApplied synchronization_applied() const noexcept { return sync_applied_; }
+  // With Synchronization::Phase or StraightLine: None when applied, otherwise the condition
+  // that failed (Collinearity, ScaledLimits, Duration) or Unsupported (a velocity-interface
+  // axis or a start outside the limits); the trajectory is then time-synchronized.
+  PhaseFallback phase_fallback() const noexcept { return phase_fallback_; }
   // States of all axes at `time` (an axis that has arrived holds its final motion).
   void at_time(double time, std::array<State, DOFs>& states) const noexcept {
     for (std::size_t k = 0; k < DOFs; ++k) states[k] = profiles_[k].at_time(time);
@@ -59,6 +77,8 @@ class Trajectory {
   std::array<Profile, DOFs> profiles_{};
   std::array<double, DOFs> min_durations_{};
   double duration_ = 0.0;
+  SyncApplied sync_applied_ = SyncApplied::None;
+  PhaseFallback phase_fallback_ = PhaseFallback::None;
 };
 
 template <std::size_t DOFs>
@@ -77,18 +97,31 @@ class Generator {
   Result calculate(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
     std::size_t active = 0;
     for (bool e : input.enabled) active += e ? 1 : 0;
-    if (active > 1 && input.synchronization == Synchronization::Phase) {
-      return Result::ErrorUnsupported;
-    }
-    if (active > 1 && input.synchronization == Synchronization::Time) {
+    const Synchronization sync = input.synchronization;
+    trajectory.phase_fallback_ = PhaseFallback::None;
+    trajectory.sync_applied_ =
+        sync == Synchronization::None ? SyncApplied::None : SyncApplied::Time;
+    if (sync == Synchronization::Phase || sync == Synchronization::StraightLine ||
+        (active > 1 && sync == Synchronization::Time)) {
       static_assert(DOFs <= kMaxSynchronizedAxes);
       std::array<AxisProblem, DOFs> problems;
       for (std::size_t k = 0; k < DOFs; ++k) {
         problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
       }
-      return synchronize_time(problems.data(), input.enabled.data(), DOFs, solutions_.data(),
-                              orders_.data(), trajectory.profiles_.data(),
-                              trajectory.min_durations_.data(), trajectory.duration_);
+      if (sync == Synchronization::Time) {
+        return synchronize_time(problems.data(), input.enabled.data(), DOFs, solutions_.data(),
+                                orders_.data(), trajectory.profiles_.data(),
+                                trajectory.min_durations_.data(), trajectory.duration_);
+      }
+      PhaseOutcome outcome;
+      const Result r = synchronize_phase(
+          problems.data(), input.enabled.data(), DOFs,
+          sync == Synchronization::Phase ? PhaseMode::Homothetic : PhaseMode::StraightLine,
+          solutions_.data(), orders_.data(), trajectory.profiles_.data(),
+          trajectory.min_durations_.data(), trajectory.duration_, outcome);
+      trajectory.sync_applied_ = outcome.applied;
+      trajectory.phase_fallback_ = outcome.fallback;
+      return r;
     }
     trajectory.duration_ = 0.0;
     for (std::size_t k = 0; k < DOFs; ++k) {

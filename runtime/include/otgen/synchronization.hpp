@@ -13,7 +13,10 @@ namespace otgen {
 
 // Valid Step-1 profiles come as t_min, then pairs bounding the inoperative intervals in
 // which the axis cannot reach its target (only with a non-zero target velocity or
-// acceleration): durations T1 < T2 < T3 block the open interval (T2, T3).
+// acceleration): durations T1 < T2 < T3 block the open interval (T2, T3). An even count
+// means the first reachable range is the point T1 (a moving start that is its own target:
+// zero, then its loops; start and target cruising on a velocity limit): (T1, T2) is
+// blocked, then (T3, T4) and so on.
 constexpr std::size_t kMaxInoperativeIntervals = (kMaxValidProfiles - 1) / 2;
 
 struct Interval {
@@ -40,5 +43,11 @@ constexpr std::size_t kMaxSynchronizedAxes = 32;
 Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::size_t count,
                         AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
                         double* min_durations, double& duration) noexcept;
+
+// The same after Step 1: solutions[k] of every enabled axis is solve_axis' answer for
+// problems[k]. (Phase synchronization falls back to this without solving Step 1 again.)
+Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled, std::size_t count,
+                               const AxisSolution* solutions, Profile* profiles,
+                               double& duration) noexcept;
 
 }  // namespace otgen

@@ -20,7 +20,7 @@ enum class Result : int {
   ErrorUnreachableTarget = -105,  // target state needs a velocity-limit crossing
   ErrorNoProfile = -110,          // no valid profile found (internal failure)
   ErrorSynchronization = -111,    // no profile of the synchronization duration found
-  ErrorUnsupported = -120,        // not available yet (Step 2 of velocity-interface axes)
+  ErrorUnsupported = -120,        // not returned any more (every synchronization exists)
 };
 
 constexpr bool is_error(Result r) noexcept { return static_cast<int>(r) < 0; }
