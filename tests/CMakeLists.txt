@@ -10,6 +10,17 @@ target_compile_definitions(otgen_tests PRIVATE
   OTGEN_BINARY_DIR="${CMAKE_BINARY_DIR}"
   OTGEN_CLI_PATH="$<TARGET_FILE:otgen>")
 add_dependencies(otgen_tests otgen)
+# The sanitizer build runs the long random property tests with fewer problems.
+if(OTGEN_SANITIZE)
+  target_compile_definitions(otgen_tests PRIVATE OTGEN_SANITIZED_BUILD=1)
+endif()
+
+# Diagnostic program, not a test: census of the time-synchronization failures over random
+# problems (tools/sync_failure_census.cpp).
+add_executable(otgen_sync_census tools/sync_failure_census.cpp support/sync_property.cpp
+               support/verifier.cpp)
+target_include_directories(otgen_sync_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(otgen_sync_census PRIVATE otgen_runtime)
 if(OTGEN_REGENERATE)
   target_compile_definitions(otgen_tests PRIVATE
     OTGEN_FRESH_GENERATED_DIR="${CMAKE_BINARY_DIR}/generated_root/generated")
