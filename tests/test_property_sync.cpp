@@ -14,9 +14,8 @@
 // plus solve_fixed_duration calls for single failing axes. tests/tools/sync_failure_census
 // prints the same census for any number of problems without failing.
 //
-// Mixed interfaces: some axes with Interface::Velocity, Synchronization::None only (time
-// synchronization of velocity-interface axes is not implemented: solve_fixed_duration answers
-// ErrorUnsupported for them).
+// Mixed interfaces: about half the axes with Interface::Velocity (their Step 2 is the
+// velocity interface's fixed-duration family), time and no synchronization.
 //
 // Problem counts. Default: 10^5 problems in total (each with both synchronizations), spread
 // evenly over the axis counts (one test per axis count, so ctest -j runs them in parallel), and
@@ -94,16 +93,18 @@ INSTANTIATE_TEST_SUITE_P(Random, PropertySync, ::testing::Range<std::size_t>(1, 
                            return std::to_string(info.param) + "Axes";
                          });
 
-TEST(PropertySyncMixedInterfaces, NoneSynchronizationSolvesAndVerifies) {
+TEST(PropertySyncMixedInterfaces, TimeAndNoneSynchronizationSolveAndVerify) {
   const std::size_t total = scaled_count(kDefaultMixedProblems);
-  Census none(kExamplesPerKind);
+  Census time(kExamplesPerKind), none(kExamplesPerKind);
   for (std::size_t axes = 1; axes <= kMaxAxes; ++axes) {
     for (std::size_t i = 0; i < share(total, axes); ++i) {
       const sync_property::SyncProblem problem =
           sync_property::random_problem(kMixedSeed, axes, i, 0.5);
+      time.add(problem, sync_property::check_problem(problem, Synchronization::Time));
       none.add(problem, sync_property::check_problem(problem, Synchronization::None));
     }
   }
+  report(time, "mixed interfaces, Synchronization::Time");
   report(none, "mixed interfaces, Synchronization::None");
 }
 

@@ -96,19 +96,31 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
       return detail::validate_candidate(in, info.jerk_signs, t, c, family.interface) &&
              std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
     };
-    // A candidate of the right shape that misses the final state by the digits a long
-    // hold multiplies is refined on the shape's own equations.
-    if (!lasts() &&
-        !(detail::plausible_shape(t, tf) &&
-          detail::refine_on_shape(in, info.jerk_signs, info.shape, t, family.interface) &&
-          lasts())) {
+    const auto refine = [&] {
+      return detail::refine_on_shape(in, info.jerk_signs, info.shape, t, family.interface);
+    };
+    if (lasts()) {
+      // Valid, but with a final position short of rounding level (a long hold multiplies
+      // the digits the back-substitution lost): polished on the shape's own equations,
+      // kept where that validates with a smaller error.
+      if (std::abs(c.position_error) >
+          tolerance::kPolishPosition * std::max(1.0, std::abs(in.dp))) {
+        const generated::Durations kept_t = t;
+        const detail::Candidate kept = c;
+        if (!(refine() && lasts() && std::abs(c.position_error) < std::abs(kept.position_error))) {
+          t = kept_t;
+          c = kept;
+        }
+      }
+    } else if (!(pass != Pass::Plain && detail::plausible_shape(t, tf) && refine() && lasts())) {
+      // A candidate of the right shape that misses the final state by the digits a long
+      // hold multiplies is refined on the shape's own equations (second pass).
       continue;
     }
     detail::fill_profile(c, info, direction, problem, scale, out);
     out.duration = duration;
     out.limits = reported_limits(info.limits);
-    out.slot = static_cast<std::uint8_t>(
-        index + (direction == Direction::Down ? generated::kPositionStep2CaseCount : 0));
+    out.slot = static_cast<std::uint8_t>(index + (direction == Direction::Down ? family.count : 0));
     return true;
   }
   return false;

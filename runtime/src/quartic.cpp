@@ -148,6 +148,14 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
     if (distinct > 0 && x_close(roots[distinct - 1], roots[i])) continue;
     roots[distinct++] = roots[i];
   }
+  // A sign change over [lo, hi] means an odd number of roots there: where the closed form
+  // disagrees, cancellation (coefficients over many decades) cost it a root.
+  const auto value = [&](double x) {
+    return (((k[4] * x + k[3]) * x + k[2]) * x + k[1]) * x + k[0];
+  };
+  if (distinct % 2 == 0 && value(lo) * value(hi) < 0.0) {
+    return real_roots_in_interval(k, 4, lo, hi, roots);
+  }
   return distinct;
 }
 

@@ -40,6 +40,9 @@ inline constexpr double kRefinableDuration = 1e-9;
 // of its coefficients when |p| there is within this of the coefficients' size (a few
 // thousand ulps: the coefficients are sums of O(1) terms).
 inline constexpr double kTouchingRoot = 1e-12;
+// A valid fixed-duration candidate whose final position misses by more than this (relative
+// to the normalized displacement, at least 1) is polished on its shape's equations.
+inline constexpr double kPolishPosition = 1e-13;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
 // Phase synchronization, Condition 1: a component of the vectors pf - p0, v0, vf, a0, af is on
