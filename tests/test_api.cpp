@@ -1,9 +1,14 @@
-// The multi-axis API: independent axes, the selection vector, the control-loop update.
+// The multi-axis API: independent axes, the selection vector, the control-loop update, the
+// axis count at compile time and at run time.
 #include <gtest/gtest.h>
 
 #include "otgen/otgen.hpp"
+#include "support/reference_sets.hpp"
 
 using namespace otgen;
+using otgen::testing::reference_set;
+using otgen::testing::ReferenceProblem;
+using otgen::testing::ReferenceSet;
 
 TEST(Api, SingleAxisBeulBehnkeFigure2) {
   Generator<1> generator(0.001);
@@ -110,4 +115,52 @@ TEST(Api, InterfaceChosenPerAxis) {
   EXPECT_NEAR(s[0].p, 5.0, 1e-12);
   EXPECT_NEAR(s[1].v, 1.0, 1e-12);
   EXPECT_NEAR(s[1].a, 0.0, 1e-12);
+}
+
+// The axis count at run time (kDynamicDOFs) gives what the compile-time count gives, in
+// every synchronization, on the multi-axis reference sets.
+template <std::size_t N>
+void expect_same_as_static(const ReferenceProblem& problem, Synchronization sync) {
+  Generator<N> fixed(0.001);
+  Generator<kDynamicDOFs> dynamic(0.001);
+  InputParameter<N> a;
+  InputParameter<kDynamicDOFs> b(N);
+  a.synchronization = b.synchronization = sync;
+  for (std::size_t k = 0; k < N; ++k) {
+    a.current[k] = b.current[k] = problem.axes[k].start;
+    a.target[k] = b.target[k] = problem.axes[k].target;
+    a.limits[k] = b.limits[k] = problem.axes[k].limits;
+  }
+  Trajectory<N> ta;
+  Trajectory<kDynamicDOFs> tb;
+  ASSERT_EQ(fixed.calculate(a, ta), dynamic.calculate(b, tb)) << problem.id;
+  EXPECT_EQ(tb.size(), N);
+  EXPECT_EQ(ta.duration(), tb.duration()) << problem.id;
+  EXPECT_EQ(ta.synchronization_applied(), tb.synchronization_applied()) << problem.id;
+  for (std::size_t k = 0; k < N; ++k) {
+    EXPECT_EQ(ta.profile(k).t, tb.profile(k).t) << problem.id << " axis " << k;
+    EXPECT_EQ(ta.profile(k).j, tb.profile(k).j) << problem.id << " axis " << k;
+  }
+}
+
+TEST(Api, RunTimeAxisCountMatchesCompileTime) {
+  const ReferenceSet& three = reference_set("pos3_phase");
+  const ReferenceSet& seven = reference_set("pos7_time");
+  for (std::size_t i = 0; i < 300; ++i) {
+    for (Synchronization sync : {Synchronization::Time, Synchronization::Phase,
+                                 Synchronization::StraightLine, Synchronization::None}) {
+      expect_same_as_static<3>(three.problems[i * 10], sync);
+      expect_same_as_static<7>(seven.problems[i * 5], sync);
+    }
+  }
+}
+
+TEST(Api, RunTimeAxisCountBeyondCapacityIsInvalid) {
+  Generator<kDynamicDOFs> generator(0.001);
+  InputParameter<kDynamicDOFs> input(kMaxSynchronizedAxes + 1);
+  Trajectory<kDynamicDOFs> trajectory;
+  EXPECT_EQ(generator.calculate(input, trajectory), Result::ErrorInvalidInput);
+  InputParameter<kDynamicDOFs> none(0);  // no axis: nothing to do
+  EXPECT_EQ(generator.calculate(none, trajectory), Result::Working);
+  EXPECT_EQ(trajectory.duration(), 0.0);
 }

@@ -3,8 +3,8 @@
 // the control loop, and result codes (no exceptions). Nothing here allocates.
 //
 // Independent axes (Synchronization::None, or one active axis) with the position or the
-// velocity interface chosen per axis; time synchronization of position axes through the
-// fixed-duration cases derived so far (ErrorSynchronization where none fits); phase
+// velocity interface chosen per axis; time synchronization through the fixed-duration
+// (Step 2) cases of both interfaces; phase
 // synchronization (homothetic, Kröger 2011: a straight line, time-optimal, or time
 // synchronization as fallback) and the straight line at limits every axis keeps (Kröger's
 // Sec. VI), see phase_synchronization.hpp. Trajectory::synchronization_applied() says which
@@ -30,20 +30,47 @@ namespace otgen {
 // axis on its own.
 enum class Synchronization { Time, Phase, StraightLine, None };
 
+// The number of axes is a template argument (compile time), or kDynamicDOFs: then it is
+// chosen at run time (InputParameter's constructor), up to kMaxSynchronizedAxes, with the
+// storage of that many axes (still no heap).
+inline constexpr std::size_t kDynamicDOFs = 0;
+
 template <std::size_t DOFs>
-struct InputParameter {
-  std::array<State, DOFs> current{};
-  std::array<State, DOFs> target{};
-  std::array<Limits, DOFs> limits{};
-  std::array<bool, DOFs> enabled = filled(true);  // Kröger's selection vector
+struct AxisCount {
+  static constexpr std::size_t capacity = DOFs;
+  constexpr std::size_t size() const noexcept { return DOFs; }
+};
+
+template <>
+struct AxisCount<kDynamicDOFs> {
+  static constexpr std::size_t capacity = kMaxSynchronizedAxes;
+  std::size_t count = 0;
+  constexpr std::size_t size() const noexcept { return count; }
+};
+
+template <std::size_t DOFs>
+struct InputParameter : AxisCount<DOFs> {
+  static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
+  InputParameter() = default;
+  // Run-time axis count (DOFs == kDynamicDOFs); more than kMaxSynchronizedAxes makes
+  // calculate() answer ErrorInvalidInput.
+  explicit InputParameter(std::size_t dofs) noexcept {
+    static_assert(DOFs == kDynamicDOFs, "the axis count is fixed at compile time");
+    this->count = dofs;
+  }
+
+  std::array<State, kCapacity> current{};
+  std::array<State, kCapacity> target{};
+  std::array<Limits, kCapacity> limits{};
+  std::array<bool, kCapacity> enabled = filled(true);  // Kröger's selection vector
   Synchronization synchronization = Synchronization::Time;
-  std::array<Interface, DOFs> interface = filled_with(Interface::Position);  // per axis
+  std::array<Interface, kCapacity> interface = filled_with(Interface::Position);  // per axis
 
  private:
-  static constexpr std::array<bool, DOFs> filled(bool value) { return filled_with(value); }
+  static constexpr std::array<bool, kCapacity> filled(bool value) { return filled_with(value); }
   template <typename T>
-  static constexpr std::array<T, DOFs> filled_with(T value) {
-    std::array<T, DOFs> a{};
+  static constexpr std::array<T, kCapacity> filled_with(T value) {
+    std::array<T, kCapacity> a{};
     a.fill(value);
     return a;
   }
@@ -52,10 +79,12 @@ struct InputParameter {
 template <std::size_t DOFs>
 class Trajectory {
  public:
+  static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
+  std::size_t size() const noexcept { return size_; }  // the axes of the last calculation
   double duration() const noexcept { return duration_; }
   const Profile& profile(std::size_t dof) const noexcept { return profiles_[dof]; }
   // Each axis' own minimum duration (Step 1).
-  const std::array<double, DOFs>& independent_min_durations() const noexcept {
+  const std::array<double, kCapacity>& independent_min_durations() const noexcept {
     return min_durations_;
   }
   // The synchronization applied: None (Synchronization::None), Time, Phase or StraightLine;
@@ -67,15 +96,16 @@ class Trajectory {
   // axis or a start outside the limits); the trajectory is then time-synchronized.
   PhaseFallback phase_fallback() const noexcept { return phase_fallback_; }
   // States of all axes at `time` (an axis that has arrived holds its final motion).
-  void at_time(double time, std::array<State, DOFs>& states) const noexcept {
-    for (std::size_t k = 0; k < DOFs; ++k) states[k] = profiles_[k].at_time(time);
+  void at_time(double time, std::array<State, kCapacity>& states) const noexcept {
+    for (std::size_t k = 0; k < size_; ++k) states[k] = profiles_[k].at_time(time);
   }
 
  private:
   template <std::size_t>
   friend class Generator;
-  std::array<Profile, DOFs> profiles_{};
-  std::array<double, DOFs> min_durations_{};
+  std::array<Profile, kCapacity> profiles_{};
+  std::array<double, kCapacity> min_durations_{};
+  std::size_t size_ = AxisCount<DOFs>::capacity == DOFs ? DOFs : 0;
   double duration_ = 0.0;
   SyncApplied sync_applied_ = SyncApplied::None;
   PhaseFallback phase_fallback_ = PhaseFallback::None;
@@ -83,7 +113,7 @@ class Trajectory {
 
 template <std::size_t DOFs>
 struct OutputParameter {
-  std::array<State, DOFs> new_state{};  // the state one cycle ahead: the command
+  std::array<State, AxisCount<DOFs>::capacity> new_state{};  // one cycle ahead: the command
   Trajectory<DOFs> trajectory;
   double calculation_duration_cycles = 0.0;  // unused here; kept for the API's shape
 };
@@ -95,27 +125,30 @@ class Generator {
 
   // Plans from input.current to input.target.
   Result calculate(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
+    static_assert(kCapacity <= kMaxSynchronizedAxes);
+    const std::size_t n = input.size();
+    if (n > kCapacity) return Result::ErrorInvalidInput;
+    trajectory.size_ = n;
     std::size_t active = 0;
-    for (bool e : input.enabled) active += e ? 1 : 0;
+    for (std::size_t k = 0; k < n; ++k) active += input.enabled[k] ? 1 : 0;
     const Synchronization sync = input.synchronization;
     trajectory.phase_fallback_ = PhaseFallback::None;
     trajectory.sync_applied_ =
         sync == Synchronization::None ? SyncApplied::None : SyncApplied::Time;
     if (sync == Synchronization::Phase || sync == Synchronization::StraightLine ||
         (active > 1 && sync == Synchronization::Time)) {
-      static_assert(DOFs <= kMaxSynchronizedAxes);
-      std::array<AxisProblem, DOFs> problems;
-      for (std::size_t k = 0; k < DOFs; ++k) {
+      std::array<AxisProblem, kCapacity> problems;
+      for (std::size_t k = 0; k < n; ++k) {
         problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
       }
       if (sync == Synchronization::Time) {
-        return synchronize_time(problems.data(), input.enabled.data(), DOFs, solutions_.data(),
+        return synchronize_time(problems.data(), input.enabled.data(), n, solutions_.data(),
                                 orders_.data(), trajectory.profiles_.data(),
                                 trajectory.min_durations_.data(), trajectory.duration_);
       }
       PhaseOutcome outcome;
       const Result r = synchronize_phase(
-          problems.data(), input.enabled.data(), DOFs,
+          problems.data(), input.enabled.data(), n,
           sync == Synchronization::Phase ? PhaseMode::Homothetic : PhaseMode::StraightLine,
           solutions_.data(), orders_.data(), trajectory.profiles_.data(),
           trajectory.min_durations_.data(), trajectory.duration_, outcome);
@@ -124,7 +157,7 @@ class Generator {
       return r;
     }
     trajectory.duration_ = 0.0;
-    for (std::size_t k = 0; k < DOFs; ++k) {
+    for (std::size_t k = 0; k < n; ++k) {
       Profile& p = trajectory.profiles_[k];
       if (!input.enabled[k]) {
         p = hold(input.current[k]);
@@ -159,9 +192,10 @@ class Generator {
     return p;
   }
 
+  static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
   double cycle_time_;
-  std::array<CaseOrder, DOFs> orders_{};
-  std::array<AxisSolution, DOFs> solutions_{};
+  std::array<CaseOrder, kCapacity> orders_{};
+  std::array<AxisSolution, kCapacity> solutions_{};
 };
 
 }  // namespace otgen
