@@ -93,7 +93,21 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
     detail::Candidate c;
     if (!family.durations(index, in, roots[r], t)) continue;
     const auto lasts = [&] {
-      return detail::validate_candidate(in, info.jerk_signs, t, c, family.interface) &&
+      if (!detail::validate_candidate(in, info.jerk_signs, t, c, family.interface)) return false;
+      const double missing = tf - c.duration;
+      if (std::abs(missing) <= tolerance::kFixedDuration * tf) return true;
+      // Validation clamps rounding-negative phases to zero, which costs the total that
+      // much: near an axis' own minimum duration (the Step-1 optimum with a phase of zero
+      // duration) this is 1e-11 of it. The longest hold takes it back.
+      if (!(std::abs(missing) <= tolerance::kAbsorbableDuration * tf)) return false;
+      int hold = -1;
+      for (int k = 0; k < 7; ++k) {
+        if (info.jerk_signs[k] == 0 && c.t[k] > 0.0 && (hold < 0 || c.t[k] > c.t[hold])) hold = k;
+      }
+      if (hold < 0) return false;
+      generated::Durations repaired = c.t;
+      repaired[hold] += missing;
+      return detail::validate_candidate(in, info.jerk_signs, repaired, c, family.interface) &&
              std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
     };
     const auto refine = [&] {

@@ -318,7 +318,7 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
   outcome.applied = SyncApplied::Time;
   outcome.fallback = reason;
   outcome.ratios.fill(0.0);
-  return synchronize_time_solved(problems, enabled, count, solutions, profiles, duration);
+  return synchronize_time_solved(problems, enabled, count, solutions, orders, profiles, duration);
 }
 
 }  // namespace otgen

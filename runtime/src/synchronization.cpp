@@ -62,11 +62,11 @@ Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::s
     if (is_error(r)) return r;
     min_durations[k] = solutions[k].optimal.duration;
   }
-  return synchronize_time_solved(problems, enabled, count, solutions, profiles, duration);
+  return synchronize_time_solved(problems, enabled, count, solutions, orders, profiles, duration);
 }
 
 Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                               const AxisSolution* solutions, Profile* profiles,
+                               const AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
                                double& duration) noexcept {
   if (count > kMaxSynchronizedAxes) return Result::ErrorInvalidInput;
   std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
@@ -75,6 +75,7 @@ Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled,
     if (enabled[k]) reachable[active++] = reachable_durations(solutions[k]);
   }
   duration = synchronization_time(reachable.data(), active);
+  int unused_slot = -1;
   for (std::size_t k = 0; k < count; ++k) {
     Profile& p = profiles[k];
     if (!enabled[k]) {
@@ -94,9 +95,13 @@ Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled,
       }
     }
     if (found) continue;
-    // The axis' own optimum usually moves the way its slower profile has to.
-    const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction);
+    // The axis' own optimum usually moves the way its slower profile has to; the case that
+    // gave it its profile in the last cycle goes first (in a control loop the continuation
+    // of that profile is found again: no switching between shapes of the same duration).
+    int& last = orders ? orders[k].fixed_duration_slot : unused_slot;
+    const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction, last);
     if (is_error(r)) return r;
+    last = p.slot;
   }
   return Result::Working;
 }

@@ -32,6 +32,9 @@ inline constexpr int kPolishSteps = 2;
 inline constexpr double kPolishDifference = 1e-7;
 // A fixed-duration (Step 2) profile must last the requested duration to this, relative.
 inline constexpr double kFixedDuration = 1e-12;
+// A fixed-duration candidate short of (or over) the duration by at most this, relative,
+// gets the difference added to its longest hold (the rounding-negative phases it lost).
+inline constexpr double kAbsorbableDuration = 1e-9;
 // A fixed-duration candidate is refined on its shape's equations when no duration lies
 // further below zero than this, relative to the requested duration (the candidate has its
 // shape and only misses the final state).

@@ -20,9 +20,13 @@ constexpr std::size_t kCaseSlots = 2 * kStep1Cases;
 // only the work.
 struct CaseOrder {
   std::array<std::uint8_t, kCaseSlots> order{};
+  // The fixed-duration (Step 2) slot that last gave the axis its synchronized profile (see
+  // solve_fixed_duration's preferred_slot); -1 before the first.
+  int fixed_duration_slot = -1;
   CaseOrder() noexcept { reset(); }
   void reset() noexcept {
     for (std::size_t i = 0; i < kCaseSlots; ++i) order[i] = static_cast<std::uint8_t>(i);
+    fixed_duration_slot = -1;
   }
   void move_to_front(std::uint8_t slot) noexcept;
 };

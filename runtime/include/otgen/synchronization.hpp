@@ -46,8 +46,9 @@ Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::s
 
 // The same after Step 1: solutions[k] of every enabled axis is solve_axis' answer for
 // problems[k]. (Phase synchronization falls back to this without solving Step 1 again.)
+// orders (may be null) keep each axis' last Step-2 case.
 Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                               const AxisSolution* solutions, Profile* profiles,
+                               const AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
                                double& duration) noexcept;
 
 }  // namespace otgen
