@@ -31,8 +31,8 @@ TEST(SelfCheck, Step2HasEveryReachedLimitShape) {
   std::set<std::string> names;
   for (const auto& c : derive_position_step2(s)) names.insert(c.solver_name());
   for (const char* signs : {"uddu", "udud"}) {
-    for (const char* limits : {"acc0_acc1_vel", "acc1_vel", "acc0_vel", "vel", "acc0_plateau1",
-                               "plateau1"}) {
+    for (const char* limits :
+         {"acc0_acc1_vel", "acc1_vel", "acc0_vel", "vel", "acc0_plateau1", "plateau1"}) {
       const std::string name = std::string("position_step2_") + signs + "_" + limits;
       EXPECT_EQ(names.count(name), 1u) << name;
     }
