@@ -72,11 +72,10 @@ ReachedLimits reported_limits(const char* name) noexcept {
 enum class Pass { Plain, Refined, Touching };
 
 bool try_case(const Family& family, const AxisProblem& problem, const detail::Scale& scale,
-              double duration, Direction direction, int index, Pass pass, Profile& out) noexcept {
+              const generated::CaseInput& in, Direction direction, int index, Pass pass,
+              Profile& out) noexcept {
   const bool touching = pass == Pass::Touching;
-  const double tf = duration / scale.time;
-  generated::CaseInput in = detail::normalized_input(problem, scale, direction);
-  in.tf = tf;
+  const double tf = in.tf;
   const auto& info = family.cases[index];
   generated::CasePolynomial poly;
   const int degree = family.polynomial(index, in, poly);
@@ -132,7 +131,6 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
       continue;
     }
     detail::fill_profile(c, info, direction, problem, scale, out);
-    out.duration = duration;
     out.limits = reported_limits(info.limits);
     out.slot = static_cast<std::uint8_t>(index + (direction == Direction::Down ? family.count : 0));
     return true;
@@ -149,11 +147,23 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   const Family& family =
       problem.interface == Interface::Velocity ? kVelocityFamily : kPositionFamily;
   const int cases = family.count;
-  if (preferred_slot >= 0 && preferred_slot < 2 * cases &&
-      try_case(family, problem, scale, duration,
-               preferred_slot < cases ? Direction::Up : Direction::Down, preferred_slot % cases,
-               Pass::Plain, out)) {
-    return true;
+  // The normalized problem in each direction, with the duration (once, not per case).
+  generated::CaseInput inputs[2];
+  for (const Direction d : {Direction::Up, Direction::Down}) {
+    generated::CaseInput& in = inputs[d == Direction::Up ? 0 : 1];
+    in = detail::normalized_input(problem, scale, d);
+    in.tf = duration / scale.time;
+  }
+  const auto input_of = [&](Direction d) -> const generated::CaseInput& {
+    return inputs[d == Direction::Up ? 0 : 1];
+  };
+  if (preferred_slot >= 0 && preferred_slot < 2 * cases) {
+    const Direction d = preferred_slot < cases ? Direction::Up : Direction::Down;
+    if (try_case(family, problem, scale, input_of(d), d, preferred_slot % cases, Pass::Plain,
+                 out)) {
+      out.duration = duration;
+      return true;
+    }
   }
   const Direction second = first == Direction::Up ? Direction::Down : Direction::Up;
   // A refined candidate is second choice: its long holds keep less of the final state's
@@ -161,7 +171,10 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   for (const Pass pass : {Pass::Plain, Pass::Refined, Pass::Touching}) {
     for (const Direction direction : {first, second}) {
       for (int i = 0; i < cases; ++i) {
-        if (try_case(family, problem, scale, duration, direction, i, pass, out)) return true;
+        if (try_case(family, problem, scale, input_of(direction), direction, i, pass, out)) {
+          out.duration = duration;
+          return true;
+        }
       }
     }
   }
