@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "gnuplot.hpp"  // tools/cli: finding gnuplot in PATH
+
 extern char** environ;
 
 namespace kroeger {
@@ -113,19 +115,7 @@ void write_csv(const Run& run, const fs::path& path) {
   write_text(path, text);
 }
 
-std::optional<fs::path> find_gnuplot() {
-  const char* path = std::getenv("PATH");
-  std::string_view dirs = path != nullptr ? path : "";
-  while (!dirs.empty()) {
-    const std::size_t colon = dirs.find(':');
-    const std::string_view dir = dirs.substr(0, colon);
-    dirs = colon == std::string_view::npos ? std::string_view() : dirs.substr(colon + 1);
-    if (dir.empty()) continue;
-    const fs::path candidate = fs::path(dir) / "gnuplot";
-    if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
-  }
-  return std::nullopt;
-}
+std::optional<fs::path> find_gnuplot() { return otgen::cli::find_gnuplot(); }
 
 std::string pvaj_script(const Run& run, const std::string& csv, const std::string& svg) {
   std::string gp = header(svg, 1000, 1100);
