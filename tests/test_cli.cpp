@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -680,6 +681,196 @@ TEST_F(CliTest, PlanRequiresLimits) {
   const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0"});
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("--limits"), std::string::npos) << r.err;
+}
+
+// The rest of the line of `out` that starts with `key` and a space (e.g. "[1] T"), without
+// the padding; nullopt without such a line.
+std::optional<std::string> plan_text(const std::string& out, const std::string& key) {
+  for (const std::string& line : lines_of(out)) {
+    if (line.size() <= key.size() || line.compare(0, key.size(), key) != 0 ||
+        line[key.size()] != ' ') {
+      continue;
+    }
+    const std::size_t begin = line.find_first_not_of(' ', key.size());
+    return begin == std::string::npos ? std::string() : line.substr(begin);
+  }
+  return std::nullopt;
+}
+
+// The number on the line `key` of `out` (NaN without one).
+double plan_number(const std::string& out, const std::string& key) {
+  const std::optional<std::string> text = plan_text(out, key);
+  return text ? std::stod(*text) : std::nan("");
+}
+
+constexpr const char* kFig2Limits = "1,-1,0.5,-0.5,1";
+
+// Three rest-to-rest axes, one --limits for all: time-synchronized (the default) in the
+// slowest axis' own minimum (Fig. 2's 5 m: 7.5 s); every axis ends at T, at its target.
+TEST_F(CliTest, PlanTimeSynchronizesThreeAxes) {
+  const std::vector<double> targets = {5.0, 2.0, -1.0};
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--start", "0,0,0",
+                           "--target", "2,0,0", "--start", "1,0,0", "--target", "-1,0,0",
+                           "--limits", kFig2Limits, "--samples", "samples.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(plan_text(r.out, "axes"), "3") << r.out;
+  EXPECT_EQ(plan_text(r.out, "sync"), "time") << r.out;
+  const double T = plan_number(r.out, "T");
+  EXPECT_NEAR(T, 7.5, 1e-12) << r.out;
+  double slowest = 0.0;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const std::string axis = "[" + std::to_string(k) + "] ";
+    const double min_T = plan_number(r.out, axis + "min_T");
+    EXPECT_LE(min_T, T + 1e-12) << r.out;
+    slowest = std::max(slowest, min_T);
+    EXPECT_EQ(plan_number(r.out, axis + "T"), T) << "axis " << k << " ends at T\n" << r.out;
+    EXPECT_TRUE(plan_text(r.out, axis + "signs")) << r.out;
+    EXPECT_TRUE(plan_text(r.out, axis + "t1..t7")) << r.out;
+    EXPECT_TRUE(plan_text(r.out, axis + "valid")) << r.out;
+    std::istringstream final_state(plan_text(r.out, axis + "final").value_or(""));
+    std::string p_word;
+    double p = std::nan("");
+    final_state >> p_word >> p;
+    EXPECT_NEAR(p, targets[k], 1e-9) << r.out;
+  }
+  EXPECT_EQ(slowest, T) << "T is the slowest axis' minimum";
+  EXPECT_LT(plan_number(r.out, "[1] min_T"), T) << "the 2 m axis alone is faster";
+
+  const std::vector<std::string> lines = lines_of(read_text(dir_ / "samples.csv"));
+  ASSERT_EQ(lines.size(), 1001u);
+  EXPECT_EQ(lines[0], "t,p_0,v_0,a_0,j_0,p_1,v_1,a_1,j_1,p_2,v_2,a_2,j_2");
+  const std::vector<std::string> first = split(lines[1], ',');
+  const std::vector<std::string> last = split(lines.back(), ',');
+  ASSERT_EQ(first.size(), 13u);
+  ASSERT_EQ(last.size(), 13u);
+  EXPECT_EQ(std::stod(first[0]), 0.0);
+  EXPECT_NEAR(std::stod(first[9]), 1.0, 1e-12) << "axis 2 starts at 1";
+  EXPECT_EQ(std::stod(last[0]), T);
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    EXPECT_NEAR(std::stod(last[1 + 4 * k]), targets[k], 1e-9) << "p_" << k;
+    EXPECT_NEAR(std::stod(last[2 + 4 * k]), 0.0, 1e-9) << "v_" << k;
+    EXPECT_NEAR(std::stod(last[3 + 4 * k]), 0.0, 1e-9) << "a_" << k;
+  }
+  EXPECT_EQ(files(), std::set<std::string>{"samples.csv"});
+}
+
+// Collinear rest-to-rest axes (per-axis --limits, one --interface for all): phase.
+TEST_F(CliTest, PlanPhaseSynchronizesCollinearAxes) {
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--limits", kFig2Limits,
+                           "--start", "0,0,0", "--target", "2,0,0", "--limits", kFig2Limits,
+                           "--interface", "position", "--sync", "phase"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(plan_text(r.out, "axes"), "2") << r.out;
+  EXPECT_EQ(plan_text(r.out, "sync"), "phase") << r.out;
+  EXPECT_NEAR(plan_number(r.out, "T"), 7.5, 1e-12) << r.out;
+  EXPECT_NEAR(plan_number(r.out, "[1] T"), 7.5, 1e-12) << r.out;
+  // Homothetic: the same phase durations on both axes.
+  EXPECT_EQ(plan_text(r.out, "[0] t1..t7"), plan_text(r.out, "[1] t1..t7")) << r.out;
+}
+
+// A start velocity off the line: condition 1 fails, time synchronization instead (worded
+// as otgen batch's sync_applied column).
+TEST_F(CliTest, PlanReportsThePhaseFallback) {
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--start", "0,0.3,0",
+                           "--target", "2,0,0", "--limits", kFig2Limits, "--sync", "phase"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(plan_text(r.out, "sync"), "time (condition 1: collinearity)") << r.out;
+  EXPECT_NEAR(plan_number(r.out, "[1] T"), plan_number(r.out, "T"), 1e-12) << r.out;
+}
+
+// Without synchronization each axis keeps its own duration; T is the longest.
+TEST_F(CliTest, PlanWithoutSynchronization) {
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--start", "0,0,0",
+                           "--target", "2,0,0", "--limits", kFig2Limits, "--sync", "none"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(plan_text(r.out, "sync"), "none") << r.out;
+  EXPECT_NEAR(plan_number(r.out, "T"), 7.5, 1e-12) << r.out;
+  EXPECT_EQ(plan_number(r.out, "[1] T"), plan_number(r.out, "[1] min_T")) << r.out;
+  EXPECT_LT(plan_number(r.out, "[1] T"), 7.5) << r.out;
+}
+
+// Needs gnuplot: one curve per axis, no temporary files left.
+TEST_F(CliTest, PlanPlotsSeveralAxes) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--start", "0,0,0",
+                           "--target", "2,0,0", "--limits", kFig2Limits, "--plot", "plan.svg"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string svg = read_text(dir_ / "plan.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("axis 1"), std::string::npos) << "a curve per axis";
+  EXPECT_EQ(files(), std::set<std::string>{"plan.svg"}) << "temporary files must be removed";
+}
+
+struct PlanUsageCase {
+  std::string name;
+  std::vector<std::string> args;  // after "plan"; --samples and --plot are appended
+  std::vector<std::string> messages;
+};
+
+void PrintTo(const PlanUsageCase& c, std::ostream* os) { *os << c.name; }
+
+class PlanUsageErrorTest : public CliTest, public ::testing::WithParamInterface<PlanUsageCase> {};
+
+std::vector<PlanUsageCase> plan_usage_cases() {
+  const std::vector<std::string> two_axes = {"--start", "0,0,0", "--target", "5,0,0",
+                                             "--start", "0,0,0", "--target", "2,0,0"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = two_axes;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  std::vector<std::string> too_many;
+  for (int k = 0; k < 33; ++k) too_many.insert(too_many.end(), {"--start", "0,0,0"});
+  return {
+      {"TargetMissingForAnAxis",
+       {"--start", "0,0,0", "--target", "5,0,0", "--start", "0,0,0", "--limits", kFig2Limits},
+       {"'--target' given 1 time for 2 axes", "once per axis"}},
+      {"ThreeLimitsForTwoAxes",
+       with({"--limits", kFig2Limits, "--limits", kFig2Limits, "--limits", kFig2Limits}),
+       {"'--limits' given 3 times for 2 axes", "once for all axes or once per axis"}},
+      {"TwoInterfacesForThreeAxes",
+       {"--start", "0,0,0", "--target", "5,0,0", "--start", "0,0,0", "--target", "2,0,0", "--start",
+        "0,0,0", "--target", "1,0,0", "--limits", kFig2Limits, "--interface", "position",
+        "--interface", "velocity"},
+       {"'--interface' given 2 times for 3 axes"}},
+      {"UnknownSync",
+       with({"--limits", kFig2Limits, "--sync", "diagonal"}),
+       {"'--sync'", "'diagonal'", "time, phase, straight_line or none"}},
+      {"BadNumberNamesTheAxis",
+       with({"--limits", kFig2Limits, "--limits", "1,-1,0.5,x,1"}),
+       {"'--limits' (axis 1)", "'amin'"}},
+      {"BadSharedNumberNamesNoAxis",
+       with({"--limits", "1,-1,0.5,x,1"}),
+       {"option '--limits': field 'amin'"}},
+      {"TooManyAxes", too_many, {"33 axes", "at most 32"}},
+  };
+}
+
+TEST_P(PlanUsageErrorTest, FailsWithMessageAndNoOutput) {
+  std::vector<std::string> args = {"plan"};
+  args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+  args.insert(args.end(), {"--samples", "samples.csv"});
+  const RunResult r = run(args);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  for (const std::string& message : GetParam().messages) {
+    EXPECT_NE(r.err.find(message), std::string::npos) << "want '" << message << "' in " << r.err;
+  }
+  EXPECT_TRUE(files().empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Plan, PlanUsageErrorTest, ::testing::ValuesIn(plan_usage_cases()),
+                         [](const auto& info) { return info.param.name; });
+
+// An axis' invalid limits name the axis; nothing is planned or written.
+TEST_F(CliTest, PlanNamesTheAxisOfAnInvalidProblem) {
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--limits", kFig2Limits,
+                           "--start", "0,0,0", "--target", "2,0,0", "--limits", "-1,-1,0.5,-0.5,1",
+                           "--samples", "samples.csv"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("axis 1: ErrorVelocityLimit"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_TRUE(files().empty());
 }
 
 // ---------------------------------------------------------------------------------------

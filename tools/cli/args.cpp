@@ -8,8 +8,13 @@ namespace otgen::cli {
 
 std::optional<std::string> ParsedArgs::value(std::string_view key) const {
   const auto it = values_.find(std::string(key));
-  if (it == values_.end()) return std::nullopt;
-  return it->second;
+  if (it == values_.end() || it->second.empty()) return std::nullopt;
+  return it->second.front();
+}
+
+std::vector<std::string> ParsedArgs::values(std::string_view key) const {
+  const auto it = values_.find(std::string(key));
+  return it == values_.end() ? std::vector<std::string>() : it->second;
 }
 
 namespace {
@@ -52,17 +57,18 @@ ParsedArgs parse_args(std::string_view command, std::span<const std::string> arg
     }
     const OptionSpec* spec = find_option(specs, name);
     if (spec == nullptr) fail_usage(command, fmt::format("unknown option '{}'", name));
-    if (parsed.has(spec->key)) fail_usage(command, fmt::format("option '{}' given twice", name));
+    if (parsed.has(spec->key) && !spec->repeatable)
+      fail_usage(command, fmt::format("option '{}' given twice", name));
     if (!spec->takes_value) {
       if (inline_value) fail_usage(command, fmt::format("option '{}' takes no argument", name));
       parsed.set(spec->key, "");
       continue;
     }
     if (inline_value) {
-      parsed.set(spec->key, *inline_value);
+      parsed.add(spec->key, *inline_value);
     } else if (i + 1 < args.size()) {
       // The next word is the value even if it starts with '-' (e.g. "--start -1,0,0").
-      parsed.set(spec->key, args[++i]);
+      parsed.add(spec->key, args[++i]);
     } else {
       fail_usage(command, fmt::format("option '{}' needs an argument", name));
     }

@@ -17,6 +17,7 @@
 #include "number_format.hpp"
 #include "problem_file.hpp"
 #include "problem_solver.hpp"
+#include "sync_text.hpp"
 
 namespace otgen::cli {
 
@@ -44,13 +45,6 @@ constexpr std::array<OptionSpec, 2> kOptions = {{
     {"segments", "--segments", "", true},
 }};
 
-// "time", "phase", ...; a fallback from phase synchronization with its reason.
-std::string sync_applied_text(const ProblemResult& r) {
-  if (r.phase_fallback == PhaseFallback::None) return sync_applied_name(r.sync_applied);
-  return fmt::format("{} ({})", sync_applied_name(r.sync_applied),
-                     phase_fallback_name(r.phase_fallback));
-}
-
 void write_results(std::ostream& os, const std::vector<Problem>& problems,
                    const std::vector<ProblemResult>& results) {
   const bool multi_axis = std::any_of(problems.begin(), problems.end(),
@@ -65,7 +59,7 @@ void write_results(std::ostream& os, const std::vector<Problem>& problems,
                ok ? format_double(r.duration) : std::string("nan"), r.calc_us);
     if (multi_axis) {
       fmt::print(os, ",{},{}", ok ? join_doubles(r.axis_durations, ";") : "",
-                 ok ? sync_applied_text(r) : "");
+                 ok ? sync_applied_text(r.sync_applied, r.phase_fallback) : "");
     }
     os << '\n';
   }

@@ -69,7 +69,7 @@ std::optional<std::filesystem::path> find_gnuplot() {
 }
 
 void plot_samples_svg(const std::filesystem::path& samples, const std::filesystem::path& svg,
-                      std::string_view title) {
+                      std::string_view title, std::size_t axes) {
   const std::optional<std::filesystem::path> gnuplot = find_gnuplot();
   if (!gnuplot) {
     throw CliError(fmt::format("{}: cannot plot: gnuplot not found in PATH (install gnuplot-nox)",
@@ -85,13 +85,24 @@ void plot_samples_svg(const std::filesystem::path& samples, const std::filesyste
   fmt::print(gp, "set output {}\n", gnuplot_string(output.temp_path().string()));
   fmt::print(gp, "set datafile separator ','\nset grid\nset lmargin 12\nset autoscale xfix\n");
   fmt::print(gp, "set multiplot layout 4,1 title {}\n", gnuplot_string(title));
-  const std::array<std::pair<int, std::string_view>, 4> rows = {
-      {{2, "p"}, {3, "v"}, {4, "a"}, {5, "j"}}};
-  for (const auto& [column, name] : rows) {
-    if (column == 5) fmt::print(gp, "set xlabel 't [s]'\n");
+  const std::array<std::string_view, 4> rows = {"p", "v", "a", "j"};
+  for (std::size_t row = 0; row < rows.size(); ++row) {
+    const bool jerk = row + 1 == rows.size();
+    if (jerk) fmt::print(gp, "set xlabel 't [s]'\n");
     // Jerk is piecewise constant: draw it as steps.
-    fmt::print(gp, "set ylabel '{}'\nplot {} skip 1 using 1:{} with {} lw 2 notitle\n", name,
-               gnuplot_string(samples.string()), column, column == 5 ? "steps" : "lines");
+    const std::string_view style = jerk ? "steps" : "lines";
+    if (axes <= 1) {
+      fmt::print(gp, "set ylabel '{}'\nplot {} skip 1 using 1:{} with {} lw 2 notitle\n", rows[row],
+                 gnuplot_string(samples.string()), row + 2, style);
+      continue;
+    }
+    // Axis k's columns are 2 + 4k (p) .. 5 + 4k (j): one curve per axis.
+    std::vector<std::string> curves;
+    for (std::size_t k = 0; k < axes; ++k) {
+      curves.push_back(fmt::format("{} skip 1 using 1:{} with {} lw 2 title 'axis {}'",
+                                   gnuplot_string(samples.string()), row + 2 + 4 * k, style, k));
+    }
+    fmt::print(gp, "set ylabel '{}'\nplot {}\n", rows[row], fmt::join(curves, ", "));
   }
   fmt::print(gp, "unset multiplot\nset output\n");
   script.close_stream();

@@ -16,38 +16,55 @@
 #include "gnuplot.hpp"
 #include "number_format.hpp"
 #include "otgen/axis.hpp"
+#include "otgen/otgen.hpp"
 #include "profile_samples.hpp"
+#include "sync_text.hpp"
 
 namespace otgen::cli {
 
 namespace {
 
-constexpr std::string_view kUsage =
-    "usage: otgen plan --start P,V,A --target P,V,A --limits VMAX,VMIN,AMAX,AMIN,JMAX\n"
-    "                  [--interface position|velocity] [--samples FILE.csv] [--plot FILE.svg]\n"
-    "\n"
-    "Plans the time-optimal single-axis profile and prints its case (control signs,\n"
-    "reached limits, direction), the 7 phase durations and jerks, and the duration T.\n"
-    "A degenerated start (outside the limits, or with an acceleration that carries the\n"
-    "velocity over a limit) is first brought back inside by a brake pre-trajectory: then\n"
-    "the lines 'brake' (its two durations) and 'brake_j' (their jerks) come first; T\n"
-    "includes the brake.\n"
-    "  --interface I       position (default): reach the target P,V,A; velocity: reach\n"
-    "                      the target V,A only (the target P is ignored, the position free)\n"
-    "  --samples FILE.csv  write t,p,v,a,j at 1000 evenly spaced times\n"
-    "  --plot FILE.svg     plot p, v, a, j with gnuplot (gnuplot-nox)\n";
+std::string usage() {
+  return fmt::format(
+      "usage: otgen plan --start P,V,A --target P,V,A --limits VMAX,VMIN,AMAX,AMIN,JMAX\n"
+      "                  [--interface position|velocity] [--samples FILE.csv] [--plot FILE.svg]\n"
+      "       otgen plan (--start P,V,A --target P,V,A [--limits ...] [--interface I])...\n"
+      "                  [--sync time|phase|straight_line|none] [--samples ...] [--plot ...]\n"
+      "\n"
+      "Plans the time-optimal single-axis profile and prints its case (control signs,\n"
+      "reached limits, direction), the 7 phase durations and jerks, and the duration T.\n"
+      "A degenerated start (outside the limits, or with an acceleration that carries the\n"
+      "velocity over a limit) is first brought back inside by a brake pre-trajectory: then\n"
+      "the lines 'brake' (its two durations) and 'brake_j' (their jerks) come first; T\n"
+      "includes the brake.\n"
+      "Several axes (at most {}): --start and --target once per axis, axis k (from 0) being\n"
+      "the k-th occurrence; --limits and --interface once per axis or once for all axes.\n"
+      "Prints 'axes' (their number), 'sync' (the synchronization applied, with the reason of\n"
+      "a fallback to time synchronization, as in otgen batch's sync_applied column) and the\n"
+      "common duration 'T', then each axis' lines prefixed with '[k] ', the first 'min_T'\n"
+      "(the axis' own minimum duration).\n"
+      "  --interface I       position (default): reach the target P,V,A; velocity: reach\n"
+      "                      the target V,A only (the target P is ignored, the position free)\n"
+      "  --sync S            several axes: time (default: all axes end together), phase\n"
+      "                      (a straight line when Kroeger's conditions hold), straight_line\n"
+      "                      or none (each axis on its own)\n"
+      "  --samples FILE.csv  write t,p,v,a,j at 1000 evenly spaced times (several axes:\n"
+      "                      t,p_0,v_0,a_0,j_0,p_1,...)\n"
+      "  --plot FILE.svg     plot p, v, a, j with gnuplot (gnuplot-nox), one curve per axis\n",
+      kMaxSynchronizedAxes);
+}
 
-constexpr std::array<OptionSpec, 6> kOptions = {{
-    {"start", "--start", "", true},
-    {"target", "--target", "", true},
-    {"limits", "--limits", "", true},
-    {"interface", "--interface", "", true},
+constexpr std::array<OptionSpec, 7> kOptions = {{
+    {"start", "--start", "", true, true},
+    {"target", "--target", "", true, true},
+    {"limits", "--limits", "", true, true},
+    {"interface", "--interface", "", true, true},
+    {"sync", "--sync", "", true},
     {"samples", "--samples", "", true},
     {"plot", "--plot", "", true},
 }};
 
-Interface parse_interface(const ParsedArgs& parsed) {
-  const std::optional<std::string> word = parsed.value("interface");
+Interface parse_interface(const std::optional<std::string>& word) {
   if (!word || *word == "position") return Interface::Position;
   if (*word == "velocity") return Interface::Velocity;
   throw CliError(fmt::format("otgen plan: option '--interface': unknown word '{}' (expected "
@@ -56,14 +73,45 @@ Interface parse_interface(const ParsedArgs& parsed) {
                  kExitUsage);
 }
 
+Synchronization parse_sync(const std::optional<std::string>& word) {
+  if (!word || *word == "time") return Synchronization::Time;
+  if (*word == "phase") return Synchronization::Phase;
+  if (*word == "straight_line") return Synchronization::StraightLine;
+  if (*word == "none") return Synchronization::None;
+  throw CliError(fmt::format("otgen plan: option '--sync': unknown word '{}' (expected time, "
+                             "phase, straight_line or none)",
+                             *word),
+                 kExitUsage);
+}
+
+// The values of a per-axis option: one per axis, or (`shared`) one for all axes or none
+// (then `axes` empty values; a required option reports itself missing when parsed).
+// Throws CliError on any other count.
+std::vector<std::optional<std::string>> per_axis_values(const ParsedArgs& parsed,
+                                                        std::string_view key, std::size_t axes,
+                                                        bool shared) {
+  const std::vector<std::string> given = parsed.values(key);
+  if (given.size() == axes) return {given.begin(), given.end()};
+  // Missing altogether (shared, or with one axis): reported by parse_numbers if required.
+  if ((shared || axes == 1) && given.size() <= 1) {
+    return std::vector<std::optional<std::string>>(
+        axes, given.empty() ? std::nullopt : std::optional<std::string>(given[0]));
+  }
+  throw CliError(
+      fmt::format("otgen plan: option '--{}' given {} time{} for {} ax{} (one per "
+                  "--start): give it {}",
+                  key, given.size(), given.size() == 1 ? "" : "s", axes, axes == 1 ? "is" : "es",
+                  shared ? "once for all axes or once per axis" : "once per axis"),
+      kExitUsage);
+}
+
 // Parses "x,y,z" into exactly names.size() numbers ("nan"/"inf" included: the solver's
-// input check reports them).
+// input check reports them). `option` names the option in messages ("'--start'").
 template <std::size_t N>
-std::array<double, N> parse_numbers(const ParsedArgs& parsed, std::string_view key,
-                                    const std::array<std::string_view, N>& names) {
-  const std::optional<std::string> text = parsed.value(key);
-  const std::string option = fmt::format("--{}", key);
-  if (!text) fail_missing_option("plan", fmt::format("{} {}", option, fmt::join(names, ",")));
+std::array<double, N> parse_numbers(const std::optional<std::string>& text, std::string_view key,
+                                    const std::array<std::string_view, N>& names,
+                                    const std::string& option) {
+  if (!text) fail_missing_option("plan", fmt::format("--{} {}", key, fmt::join(names, ",")));
   std::array<double, N> values{};
   std::string_view rest = *text;
   for (std::size_t i = 0; i < N; ++i) {
@@ -71,13 +119,13 @@ std::array<double, N> parse_numbers(const ParsedArgs& parsed, std::string_view k
     const std::string_view word = rest.substr(0, comma);
     const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), values[i]);
     if (word.empty() || end != word.data() + word.size() || error != std::errc()) {
-      throw CliError(fmt::format("otgen plan: option '{}': field '{}': not a number: '{}'", option,
+      throw CliError(fmt::format("otgen plan: option {}: field '{}': not a number: '{}'", option,
                                  names[i], word),
                      kExitUsage);
     }
     const bool last = i + 1 == N;
     if (last != (comma == std::string_view::npos)) {
-      throw CliError(fmt::format("otgen plan: option '{}': expected {} comma-separated numbers "
+      throw CliError(fmt::format("otgen plan: option {}: expected {} comma-separated numbers "
                                  "{}, got '{}'",
                                  option, N, fmt::join(names, ","), *text),
                      kExitUsage);
@@ -87,23 +135,145 @@ std::array<double, N> parse_numbers(const ParsedArgs& parsed, std::string_view k
   return values;
 }
 
-void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_count,
-                   Interface interface) {
-  if (interface == Interface::Velocity) fmt::print(out, "interface  velocity\n");
-  if (profile.brake_duration() > 0.0) {
-    fmt::print(out, "brake      {}\n", join_doubles(profile.brake_t, " "));
-    fmt::print(out, "brake_j    {}\n", join_doubles(profile.brake_j, " "));
+// The axes of the command line, in order. Throws CliError for a bad or missing option.
+std::vector<AxisProblem> parse_axes(const ParsedArgs& parsed) {
+  const std::size_t axes = std::max<std::size_t>(parsed.values("start").size(), 1);
+  if (axes > kMaxSynchronizedAxes) {
+    throw CliError(fmt::format("otgen plan: {} axes (--start given {} times): at most {}", axes,
+                               axes, kMaxSynchronizedAxes),
+                   kExitUsage);
   }
-  fmt::print(out, "signs      {}\n", control_signs_name(profile.signs));
-  fmt::print(out, "limits     {}\n", reached_limits_name(profile.limits));
-  fmt::print(out, "direction  {}\n", direction_name(profile.direction));
-  fmt::print(out, "t1..t7     {}\n", join_doubles(profile.t, " "));
-  fmt::print(out, "j1..j7     {}\n", join_doubles(profile.j, " "));
-  fmt::print(out, "T          {}\n", format_double(profile.duration));
+  const auto starts = per_axis_values(parsed, "start", axes, false);
+  const auto targets = per_axis_values(parsed, "target", axes, false);
+  const auto limits = per_axis_values(parsed, "limits", axes, true);
+  const auto interfaces = per_axis_values(parsed, "interface", axes, true);
+  // A single axis' messages stay as they were; an option given per axis names the axis.
+  const auto option = [&](std::string_view key, std::size_t k) {
+    return axes > 1 && parsed.values(key).size() == axes ? fmt::format("'--{}' (axis {})", key, k)
+                                                         : fmt::format("'--{}'", key);
+  };
+  std::vector<AxisProblem> problems(axes);
+  for (std::size_t k = 0; k < axes; ++k) {
+    const auto s = parse_numbers<3>(starts[k], "start", {"p", "v", "a"}, option("start", k));
+    const auto t = parse_numbers<3>(targets[k], "target", {"p", "v", "a"}, option("target", k));
+    const auto l = parse_numbers<5>(limits[k], "limits", {"vmax", "vmin", "amax", "amin", "jmax"},
+                                    option("limits", k));
+    problems[k].start = {s[0], s[1], s[2]};
+    problems[k].target = {t[0], t[1], t[2]};
+    problems[k].limits = {l[0], l[1], l[2], l[3], l[4]};
+    problems[k].interface = parse_interface(interfaces[k]);
+  }
+  return problems;
+}
+
+// The single-axis lines; with several axes each line starts with `prefix` ("[k] ").
+void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_count,
+                   Interface interface, std::string_view prefix = "") {
+  if (interface == Interface::Velocity) fmt::print(out, "{}interface  velocity\n", prefix);
+  if (profile.brake_duration() > 0.0) {
+    fmt::print(out, "{}brake      {}\n", prefix, join_doubles(profile.brake_t, " "));
+    fmt::print(out, "{}brake_j    {}\n", prefix, join_doubles(profile.brake_j, " "));
+  }
+  fmt::print(out, "{}signs      {}\n", prefix, control_signs_name(profile.signs));
+  fmt::print(out, "{}limits     {}\n", prefix, reached_limits_name(profile.limits));
+  fmt::print(out, "{}direction  {}\n", prefix, direction_name(profile.direction));
+  fmt::print(out, "{}t1..t7     {}\n", prefix, join_doubles(profile.t, " "));
+  fmt::print(out, "{}j1..j7     {}\n", prefix, join_doubles(profile.j, " "));
+  fmt::print(out, "{}T          {}\n", prefix, format_double(profile.duration));
   const State end = profile.final_state();
-  fmt::print(out, "final      p {} v {} a {}\n", format_double(end.p), format_double(end.v),
-             format_double(end.a));
-  fmt::print(out, "valid      {} profile{}\n", valid_count, valid_count == 1 ? "" : "s");
+  fmt::print(out, "{}final      p {} v {} a {}\n", prefix, format_double(end.p),
+             format_double(end.v), format_double(end.a));
+  fmt::print(out, "{}valid      {} profile{}\n", prefix, valid_count, valid_count == 1 ? "" : "s");
+}
+
+// What a plan yields: one profile per axis and the data of the printout and plot.
+struct Plan {
+  std::vector<Profile> profiles;
+  double duration = 0.0;
+  std::string title;
+};
+
+// One axis: the solver on its own, output as it always was. Returns nullopt (after the
+// message on `err`) when the problem has no profile.
+std::optional<Plan> plan_one_axis(const AxisProblem& problem, std::ostream& out,
+                                  std::ostream& err) {
+  const char* message = nullptr;
+  if (const Result check = validate_axis_problem(problem, &message); is_error(check)) {
+    fmt::print(err, "otgen plan: {}: {}\n", result_name(check), message ? message : "");
+    return std::nullopt;
+  }
+  auto solution = std::make_unique<AxisSolution>();
+  if (const Result r = solve_axis(problem, *solution); is_error(r)) {
+    fmt::print(err, "otgen plan: no profile: {}\n", result_name(r));
+    return std::nullopt;
+  }
+  const Profile& profile = solution->optimal;
+  print_profile(out, profile, solution->valid_count, problem.interface);
+  Plan plan;
+  plan.profiles = {profile};
+  plan.duration = profile.duration;
+  plan.title =
+      fmt::format("{}{} {} {}{}, T = {:.6g} s",
+                  problem.interface == Interface::Velocity ? "velocity interface: " : "",
+                  control_signs_name(profile.signs), reached_limits_name(profile.limits),
+                  direction_name(profile.direction),
+                  profile.brake_duration() > 0.0 ? " after a brake" : "", profile.duration);
+  return plan;
+}
+
+// Several axes through Generator<kDynamicDOFs>. Each axis is first checked and solved on
+// its own (its message names the axis; its 'valid' line counts its own time-optimal
+// profiles). Returns nullopt (after the message on `err`) when there is no trajectory.
+std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems, Synchronization sync,
+                              std::ostream& out, std::ostream& err) {
+  const std::size_t axes = problems.size();
+  std::vector<std::size_t> valid_counts(axes, 0);
+  auto solution = std::make_unique<AxisSolution>();
+  for (std::size_t k = 0; k < axes; ++k) {
+    const char* message = nullptr;
+    if (const Result check = validate_axis_problem(problems[k], &message); is_error(check)) {
+      fmt::print(err, "otgen plan: axis {}: {}: {}\n", k, result_name(check),
+                 message ? message : "");
+      return std::nullopt;
+    }
+    if (const Result r = solve_axis(problems[k], *solution); is_error(r)) {
+      fmt::print(err, "otgen plan: axis {}: no profile: {}\n", k, result_name(r));
+      return std::nullopt;
+    }
+    valid_counts[k] = solution->valid_count;
+  }
+
+  InputParameter<kDynamicDOFs> input(axes);
+  for (std::size_t k = 0; k < axes; ++k) {
+    input.current[k] = problems[k].start;
+    input.target[k] = problems[k].target;
+    input.limits[k] = problems[k].limits;
+    input.interface[k] = problems[k].interface;
+  }
+  input.synchronization = sync;
+  // Large (a solution per possible axis): on the heap. The cycle time is not used here.
+  auto generator = std::make_unique<Generator<kDynamicDOFs>>(0.001);
+  auto trajectory = std::make_unique<Trajectory<kDynamicDOFs>>();
+  if (const Result r = generator->calculate(input, *trajectory); is_error(r)) {
+    fmt::print(err, "otgen plan: no trajectory: {}\n", result_name(r));
+    return std::nullopt;
+  }
+  const std::string sync_text =
+      sync_applied_text(trajectory->synchronization_applied(), trajectory->phase_fallback());
+  fmt::print(out, "axes       {}\n", axes);
+  fmt::print(out, "sync       {}\n", sync_text);
+  fmt::print(out, "T          {}\n", format_double(trajectory->duration()));
+  Plan plan;
+  for (std::size_t k = 0; k < axes; ++k) {
+    const std::string prefix = fmt::format("[{}] ", k);
+    fmt::print(out, "{}min_T      {}\n", prefix,
+               format_double(trajectory->independent_min_durations()[k]));
+    print_profile(out, trajectory->profile(k), valid_counts[k], problems[k].interface, prefix);
+    plan.profiles.push_back(trajectory->profile(k));
+  }
+  plan.duration = trajectory->duration();
+  plan.title = fmt::format("{} axes, sync {}, T = {:.6g} s", axes, sync_text, plan.duration);
+  return plan;
 }
 
 }  // namespace
@@ -111,7 +281,7 @@ void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_
 int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   const ParsedArgs parsed = parse_args("plan", args, kOptions);
   if (parsed.has("help")) {
-    out << kUsage;
+    out << usage();
     return kExitOk;
   }
   if (!parsed.positional.empty()) {
@@ -119,10 +289,9 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
                                parsed.positional[0]),
                    kExitUsage);
   }
-  const auto start = parse_numbers<3>(parsed, "start", {"p", "v", "a"});
-  const auto target = parse_numbers<3>(parsed, "target", {"p", "v", "a"});
-  const auto limits = parse_numbers<5>(parsed, "limits", {"vmax", "vmin", "amax", "amin", "jmax"});
-  const Interface interface = parse_interface(parsed);
+  const std::vector<AxisProblem> problems = parse_axes(parsed);
+  // Checked with one axis too (where every synchronization holds trivially).
+  const Synchronization sync = parse_sync(parsed.value("sync"));
   const std::optional<std::string> samples_path = parsed.value("samples");
   const std::optional<std::string> plot_path = parsed.value("plot");
   if (samples_path && plot_path &&
@@ -135,41 +304,24 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
                                *plot_path));
   }
 
-  AxisProblem problem;
-  problem.start = {start[0], start[1], start[2]};
-  problem.target = {target[0], target[1], target[2]};
-  problem.limits = {limits[0], limits[1], limits[2], limits[3], limits[4]};
-  problem.interface = interface;
-  const char* message = nullptr;
-  if (const Result check = validate_axis_problem(problem, &message); is_error(check)) {
-    fmt::print(err, "otgen plan: {}: {}\n", result_name(check), message ? message : "");
-    return kExitFailure;
-  }
-  auto solution = std::make_unique<AxisSolution>();
-  if (const Result r = solve_axis(problem, *solution); is_error(r)) {
-    fmt::print(err, "otgen plan: no profile: {}\n", result_name(r));
-    return kExitFailure;
-  }
-  const Profile& profile = solution->optimal;
-  print_profile(out, profile, solution->valid_count, interface);
+  const bool several = problems.size() > 1;
+  const std::optional<Plan> plan =
+      several ? plan_axes(problems, sync, out, err) : plan_one_axis(problems[0], out, err);
+  if (!plan) return kExitFailure;
 
   std::optional<AtomicFile> samples;
   if (samples_path || plot_path) {
     // Without --samples the plot still needs the data: a temporary file next to the plot.
     samples.emplace(samples_path ? std::filesystem::path(*samples_path)
                                  : std::filesystem::path(*plot_path).concat(".samples.csv"));
-    write_samples(samples->stream(), profile);
+    if (several) {
+      write_samples(samples->stream(), plan->profiles, plan->duration);
+    } else {
+      write_samples(samples->stream(), plan->profiles[0]);
+    }
     samples->close_stream();
   }
-  if (plot_path) {
-    const std::string title =
-        fmt::format("{}{} {} {}{}, T = {:.6g} s",
-                    interface == Interface::Velocity ? "velocity interface: " : "",
-                    control_signs_name(profile.signs), reached_limits_name(profile.limits),
-                    direction_name(profile.direction),
-                    profile.brake_duration() > 0.0 ? " after a brake" : "", profile.duration);
-    plot_samples_svg(samples->temp_path(), *plot_path, title);
-  }
+  if (plot_path) plot_samples_svg(samples->temp_path(), *plot_path, plan->title, problems.size());
   if (samples_path) samples->commit();
   return kExitOk;
 }

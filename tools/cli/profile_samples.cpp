@@ -4,22 +4,50 @@
 #include <fmt/ostream.h>
 
 #include <array>
+#include <string>
+#include <vector>
 
 #include "number_format.hpp"
 
 namespace otgen::cli {
 
+namespace {
+
+// Sample i of `count` from 0 to duration inclusive; the last one is exactly the duration
+// (not a rounded i * dt).
+double sample_time(std::size_t i, std::size_t count, double duration) {
+  const std::size_t intervals = count > 1 ? count - 1 : 1;
+  return i == intervals ? duration
+                        : duration * static_cast<double>(i) / static_cast<double>(intervals);
+}
+
+}  // namespace
+
 void write_samples(std::ostream& os, const Profile& profile, std::size_t count) {
   os << "t,p,v,a,j\n";
-  const std::size_t intervals = count > 1 ? count - 1 : 1;
   for (std::size_t i = 0; i < count; ++i) {
-    // The last sample is exactly the duration (not a rounded i * dt).
-    const double time =
-        i == intervals ? profile.duration
-                       : profile.duration * static_cast<double>(i) / static_cast<double>(intervals);
+    const double time = sample_time(i, count, profile.duration);
     double jerk = 0.0;
     const State s = profile.at_time(time, &jerk);
     const std::array<double, 5> row = {time, s.p, s.v, s.a, jerk};
+    os << join_doubles(row, ",") << '\n';
+  }
+}
+
+void write_samples(std::ostream& os, std::span<const Profile> profiles, double duration,
+                   std::size_t count) {
+  os << 't';
+  for (std::size_t k = 0; k < profiles.size(); ++k) fmt::print(os, ",p_{0},v_{0},a_{0},j_{0}", k);
+  os << '\n';
+  std::vector<double> row;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double time = sample_time(i, count, duration);
+    row.assign(1, time);
+    for (const Profile& profile : profiles) {
+      double jerk = 0.0;
+      const State s = profile.at_time(time, &jerk);
+      row.insert(row.end(), {s.p, s.v, s.a, jerk});
+    }
     os << join_doubles(row, ",") << '\n';
   }
 }
