@@ -275,6 +275,7 @@ TEST_F(CliTest, PhaseSynchronizationReportsTheSynchronizationApplied) {
                             "\n"
                             "mv,phase,velocity,0,0,0,0,0,1,0,1,-1,0.5,-0.5,1\n"
                             "mv,phase,velocity,1,0,0,0,0,-1,0,1,-1,0.5,-0.5,1\n"
+
                             "m,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
                             "m,phase,position,1,0,0,0,2,0,0,1,-1,0.5,-0.5,1\n"
                             "c2,phase,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
@@ -296,9 +297,8 @@ TEST_F(CliTest, PhaseSynchronizationReportsTheSynchronizationApplied) {
   EXPECT_EQ(lines[0], "id,status,duration,calc_us,per_dof_min_durations,sync_applied");
   const auto rows = result_rows("results.csv");
   const std::vector<std::vector<std::string>> expected = {
-      // Velocity-interface axes: no phase synchronization; time synchronization (both axes
-      // need 2 s anyway).
-      {"mv", "ok", "", "time (unsupported: velocity interface or start outside the limits)"},
+      // Velocity-interface axes on one line in velocity space (ratio -1): phase-synchronized.
+      {"mv", "ok", "2.5", "phase"},
       // On one line from rest: phase-synchronized in the slower axis' 7.5 s.
       {"m", "ok", "7.5", "phase"},
       // Axis 1's jerk limit is below 2/5 of axis 0's: condition 2 fails...

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -782,6 +784,274 @@ TEST(PhaseSynchronization, Pos3PhaseStraightLine) {
       "[ pos3_phase ] straight-line mode: worst relative line deviation %.3g\n",
       kept, col, kept_slower, slowest, infeasible, edge, ncol_fallback, ncol_solved, worst_line);
   EXPECT_GT(kept, 0u);
+  failures.report();
+}
+
+// ---------------------------------------------------------------------------------------
+// Velocity interface: the line in the space of velocities and accelerations
+
+// Axes with the velocity interface along d: v0 = d_k v0, vf = d_k vf, a0 = d_k a0,
+// af = d_k af; target positions arbitrary (ignored).
+std::vector<AxisProblem> velocity_line(const std::vector<double>& d, double v0, double vf,
+                                       double a0, double af, const Limits& limits) {
+  std::vector<AxisProblem> axes;
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    axes.push_back({State{0.5 * static_cast<double>(k), d[k] * v0, d[k] * a0},
+                    State{-7.0, d[k] * vf, d[k] * af}, limits, Interface::Velocity});
+  }
+  return axes;
+}
+
+Tolerances velocity_tolerances() {
+  Tolerances tol;
+  tol.compare_position = false;
+  tol.check_velocity_limits = false;
+  return tol;
+}
+
+// Every axis verified with the velocity interface's tolerances (final v and a, acceleration
+// and jerk limits) at the synchronized duration; "" when all hold.
+std::string verify_all_velocity(const std::vector<AxisProblem>& axes,
+                                const std::vector<Profile>& profiles, double duration) {
+  const Tolerances tol = velocity_tolerances();
+  std::string message;
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    const VerifyReport report = verify_segments(profiles[k], axes[k].target, axes[k].limits);
+    const double got = static_cast<double>(report.duration);
+    if (!ok(report, tol) || !(std::abs(got - duration) <= 1e-9 * std::max(1.0, duration))) {
+      message += "axis " + std::to_string(k) + ": " + failures(report, tol) +
+                 format(" (duration %.17g of %.17g) ", got, duration);
+    }
+  }
+  return message;
+}
+
+// Largest |a_k(t) - lambda_k a_ref(t)| and |v_k(t) - lambda_k v_ref(t)| over sampled times
+// (and the phase boundaries), relative to the largest |a| and |v| of the reference: 0 for a
+// straight line in velocity/acceleration space up to rounding.
+double proportionality_error(const std::vector<Profile>& profiles, const PhaseOutcome& o,
+                             double duration) {
+  std::vector<double> times;
+  for (int i = 0; i <= 200; ++i) times.push_back(duration * i / 200);
+  double t = 0.0;
+  for (double h : profiles[o.reference].t) times.push_back(t += h);
+  double scale_v = 0.0, scale_a = 0.0;
+  for (double time : times) {
+    const State r = profiles[o.reference].at_time(time);
+    scale_v = std::max(scale_v, std::abs(r.v));
+    scale_a = std::max(scale_a, std::abs(r.a));
+  }
+  double worst = 0.0;
+  for (double time : times) {
+    const State r = profiles[o.reference].at_time(time);
+    for (std::size_t k = 0; k < profiles.size(); ++k) {
+      const State s = profiles[k].at_time(time);
+      const double lambda = o.ratios[k];
+      if (scale_a > 0.0) worst = std::max(worst, std::abs(s.a - lambda * r.a) / scale_a);
+      if (scale_v > 0.0) worst = std::max(worst, std::abs(s.v - lambda * r.v) / scale_v);
+    }
+  }
+  return worst;
+}
+
+TEST(PhaseSynchronization, VelocityInterfaceCollinearIsPhaseSynchronized) {
+  // vf = 1.5 beyond vmax = 1: the velocity limits do not constrain the velocity interface.
+  const std::vector<AxisProblem> axes =
+      velocity_line({1.0, -0.5, 0.8}, 0.2, 1.5, 0.1, -0.2, Limits{1, -1, 1, -1, 1});
+  const PhaseRun run = run_phase(axes, PhaseMode::Homothetic);
+  ASSERT_EQ(run.result, Result::Working);
+  EXPECT_EQ(run.outcome.applied, SyncApplied::Phase);
+  EXPECT_EQ(run.outcome.fallback, PhaseFallback::None);
+  EXPECT_EQ(run.outcome.reference, 0u);
+  EXPECT_DOUBLE_EQ(run.outcome.ratios[1], -0.5);
+  EXPECT_DOUBLE_EQ(run.outcome.ratios[2], 0.8);
+  EXPECT_EQ(run.duration, *std::max_element(run.minima.begin(), run.minima.end()));
+  EXPECT_GT(run.duration, 0.0);
+  EXPECT_EQ(verify_all_velocity(axes, run.profiles, run.duration), "");
+  EXPECT_LE(proportionality_error(run.profiles, run.outcome, run.duration), 1e-12);
+  // The positions follow from the starts, on the line through them.
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    EXPECT_EQ(run.profiles[k].boundary[0].p, axes[k].start.p);
+  }
+
+  // Through the Generator API too.
+  Generator<3> generator(0.001);
+  InputParameter<3> input;
+  input.synchronization = Synchronization::Phase;
+  for (std::size_t k = 0; k < 3; ++k) {
+    input.current[k] = axes[k].start;
+    input.target[k] = axes[k].target;
+    input.limits[k] = axes[k].limits;
+    input.interface[k] = Interface::Velocity;
+  }
+  Trajectory<3> trajectory;
+  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
+  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Phase);
+  EXPECT_EQ(trajectory.duration(), run.duration);
+}
+
+TEST(PhaseSynchronization, VelocityInterfaceCollinearityIsScaleAware) {
+  // v0, vf, a0, af only (the positions, all different, do not count); a near miss of
+  // relative size `miss` in axis 1's vf; lengths and times scaled: the same decision.
+  const auto problem = [](double length, double time, double miss) {
+    const double v = length / time, a = length / (time * time);
+    std::vector<AxisProblem> axes =
+        velocity_line({1.0, -0.375, 0.625}, 0.75 * v, 0.25 * v, -0.5 * a, 0.125 * a,
+                      Limits{3 * v, -2 * v, 4 * a, -3 * a, 5 * a / time});
+    axes[1].target.v *= 1 + miss;
+    return axes;
+  };
+  for (const double miss : {0.0, 1e-15, 1e-9, 1e-3}) {
+    double ratios[3];
+    const Collinearity unit = decide(problem(1, 1, miss), 1.0, ratios);
+    EXPECT_EQ(unit, miss <= 1e-15 ? Collinearity::Collinear : Collinearity::NotCollinear)
+        << "miss " << miss;
+    for (const double length : {1e-6, 1e6, 1e-12, 1e9}) {
+      for (const double time : {1.0, 1e-3, 1e3}) {
+        EXPECT_EQ(decide(problem(length, time, miss), time, ratios), unit)
+            << "miss " << miss << " length " << length << " time " << time;
+      }
+    }
+  }
+  // Everything zero (positions different): at rest.
+  std::vector<AxisProblem> rest = problem(1, 1, 0);
+  for (AxisProblem& p : rest) p.start.v = p.start.a = p.target.v = p.target.a = 0.0;
+  double ratios[3];
+  EXPECT_EQ(decide(rest, 1.0, ratios), Collinearity::AtRest);
+}
+
+TEST(PhaseSynchronization, VelocityInterfaceFallbacks) {
+  // (b) Not collinear: vf of axis 1 off the line. Time synchronization.
+  std::vector<AxisProblem> axes =
+      velocity_line({1.0, -0.5, 0.8}, 0.2, 1.5, 0.1, -0.2, Limits{1, -1, 1, -1, 1});
+  axes[1].target.v += 0.3;
+  PhaseRun run = run_phase(axes, PhaseMode::Homothetic);
+  ASSERT_EQ(run.result, Result::Working);
+  EXPECT_EQ(run.outcome.applied, SyncApplied::Time);
+  EXPECT_EQ(run.outcome.fallback, PhaseFallback::Collinearity);
+  EXPECT_EQ(verify_all_velocity(axes, run.profiles, run.duration), "");
+  run = run_phase(axes, PhaseMode::StraightLine);
+  ASSERT_EQ(run.result, Result::Working);
+  EXPECT_EQ(run.outcome.fallback, PhaseFallback::Collinearity);
+  EXPECT_EQ(verify_all_velocity(axes, run.profiles, run.duration), "");
+  // Collinear velocities, an acceleration off the line.
+  axes = velocity_line({1.0, -0.5, 0.8}, 0.2, 1.5, 0.1, -0.2, Limits{1, -1, 1, -1, 1});
+  axes[2].start.a = 0.0;
+  EXPECT_EQ(run_phase(axes, PhaseMode::Homothetic).outcome.fallback, PhaseFallback::Collinearity);
+
+  // (c) Position and velocity axes mixed, on one line otherwise: Unsupported.
+  axes = velocity_line({1.0, -0.5}, 0.0, 0.5, 0.0, 0.0, Limits{1, -1, 1, -1, 1});
+  axes[1].interface = Interface::Position;
+  axes[1].target = State{2.0, -0.25, 0.0};
+  for (const PhaseMode mode : {PhaseMode::Homothetic, PhaseMode::StraightLine}) {
+    run = run_phase(axes, mode);
+    ASSERT_EQ(run.result, Result::Working);
+    EXPECT_EQ(run.outcome.applied, SyncApplied::Time);
+    EXPECT_EQ(run.outcome.fallback, PhaseFallback::Unsupported);
+  }
+  // A velocity axis starting beyond an acceleration limit (a brake): Unsupported.
+  axes = velocity_line({1.0, -0.5}, 0.0, 0.5, 1.2, 0.0, Limits{1, -1, 1, -1, 1});
+  EXPECT_EQ(run_phase(axes, PhaseMode::Homothetic).outcome.fallback, PhaseFallback::Unsupported);
+}
+
+TEST(PhaseSynchronization, VelocityInterfaceStraightLine) {
+  // (d) Axis 0 (the slowest: 3 s to v = 2 at a = 1, j = 1) is the reference. Axis 1 (ratio
+  // -0.5) has |amin| = 0.4 (alone it needs 2.9 s): the reference's optimum scaled needs
+  // a = -0.5 there, Condition 2 fails; the line at the tightened limits exists.
+  std::vector<AxisProblem> axes =
+      velocity_line({1.0, -0.5, 0.8}, 0.0, 2.0, 0.0, 0.0, Limits{1, -1, 1, -1, 1});
+  axes[1].limits.amax = 0.4;
+  axes[1].limits.amin = -0.4;
+  const PhaseRun homothetic = run_phase(axes, PhaseMode::Homothetic);
+  ASSERT_EQ(homothetic.result, Result::Working);
+  EXPECT_EQ(homothetic.outcome.fallback, PhaseFallback::ScaledLimits);
+  EXPECT_EQ(verify_all_velocity(axes, homothetic.profiles, homothetic.duration), "");
+  const PhaseRun line = run_phase(axes, PhaseMode::StraightLine);
+  ASSERT_EQ(line.result, Result::Working);
+  EXPECT_EQ(line.outcome.applied, SyncApplied::StraightLine);
+  EXPECT_EQ(line.outcome.fallback, PhaseFallback::None);
+  EXPECT_GT(line.duration, homothetic.duration);
+  EXPECT_EQ(verify_all_velocity(axes, line.profiles, line.duration), "");
+  EXPECT_LE(proportionality_error(line.profiles, line.outcome, line.duration), 1e-12);
+  EXPECT_EQ(line.outcome.reference, 0u);
+  // The line's acceleration limit is 0.4 / 0.5 = 0.8 for the reference (jerk 1): from rest
+  // to v = 2 takes 0.8 s + 0.8 s of ramps and 1.7 s at a = 0.8 (the 1-D optimum, 3.3 s).
+  EXPECT_NEAR(homothetic.duration, 3.0, 1e-12);
+  EXPECT_NEAR(line.duration, 3.3, 1e-12);
+  // Where Condition 2 holds, the straight line is the homothetic motion.
+  axes[1].limits.amax = 1;
+  axes[1].limits.amin = -1;
+  const PhaseRun same = run_phase(axes, PhaseMode::StraightLine);
+  EXPECT_EQ(same.outcome.applied, SyncApplied::StraightLine);
+  EXPECT_EQ(same.duration, run_phase(axes, PhaseMode::Homothetic).duration);
+}
+
+TEST(PhaseSynchronization, VelocityInterfaceRandomCollinear) {
+  // (e) Random collinear velocity-axis problems (fixed seed): ratios random, some negative
+  // and some zero, limits per axis random. Every one succeeds and verifies; Phase (or
+  // StraightLine), or a fallback for Condition 2 or 3, never Collinearity or Unsupported.
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+  constexpr int kProblems = 3000;
+  std::map<std::string, int> counts;
+  FailureLog failures("velocity-interface random collinear");
+  for (int i = 0; i < kProblems; ++i) {
+    const std::size_t n = 2 + static_cast<std::size_t>(i % 3);
+    std::vector<double> d(n);
+    for (double& x : d) {
+      x = unit(rng) < 0.05 ? 0.0 : uniform(0.05, 2.0) * (unit(rng) < 0.4 ? -1 : 1);
+    }
+    d[0] = uniform(0.5, 2.0);  // at least one axis moves
+    std::vector<Limits> limits(n);
+    double a_room = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n; ++k) {
+      limits[k] = {uniform(0.5, 3), -uniform(0.5, 3), uniform(0.5, 3), -uniform(0.5, 3),
+                   uniform(0.5, 5)};
+      if (d[k] != 0.0) {
+        a_room = std::min(a_room, std::min(limits[k].amax, -limits[k].amin) / std::abs(d[k]));
+      }
+    }
+    const auto pick_a = [&]() { return unit(rng) < 0.3 ? 0.0 : uniform(-0.95, 0.95) * a_room; };
+    const double v0 = unit(rng) < 0.3 ? 0.0 : uniform(-3, 3);
+    const double vf = uniform(-3, 3);
+    const double a0 = pick_a(), af = pick_a();
+    std::vector<AxisProblem> axes = velocity_line(d, v0, vf, a0, af, limits[0]);
+    for (std::size_t k = 0; k < n; ++k) axes[k].limits = limits[k];
+    for (const PhaseMode mode : {PhaseMode::Homothetic, PhaseMode::StraightLine}) {
+      const std::string where =
+          "problem " + std::to_string(i) + (mode == PhaseMode::Homothetic ? " phase" : " line");
+      const PhaseRun run = run_phase(axes, mode);
+      if (run.result != Result::Working) {
+        failures.add(where, std::string("result ") + result_name(run.result));
+        continue;
+      }
+      const PhaseOutcome& o = run.outcome;
+      ++counts[std::string(mode == PhaseMode::Homothetic ? "phase: " : "line: ") +
+               sync_applied_name(o.applied) + " / " + phase_fallback_name(o.fallback)];
+      const std::string bad = verify_all_velocity(axes, run.profiles, run.duration);
+      if (!bad.empty()) failures.add(where, bad);
+      if (o.applied == SyncApplied::Time) {
+        if (o.fallback == PhaseFallback::Collinearity || o.fallback == PhaseFallback::Unsupported ||
+            o.fallback == PhaseFallback::None ||
+            (mode == PhaseMode::StraightLine && o.fallback != PhaseFallback::ScaledLimits)) {
+          failures.add(where, std::string("fallback ") + phase_fallback_name(o.fallback));
+        }
+        continue;
+      }
+      const double err = proportionality_error(run.profiles, o, run.duration);
+      if (!(err <= 1e-10)) failures.add(where, format("not proportional: %.3g", err, 0.0, 0.0));
+      const double slowest = *std::max_element(run.minima.begin(), run.minima.end());
+      if (mode == PhaseMode::Homothetic ? run.duration != slowest : run.duration < slowest) {
+        failures.add(where, format("duration %.17g, slowest axis %.17g", run.duration, slowest));
+      }
+    }
+  }
+  std::string summary;
+  for (const auto& [name, count] : counts)
+    summary += "  " + name + ": " + std::to_string(count) + "\n";
+  std::printf("velocity-interface phase synchronization, %d problems:\n%s", kProblems,
+              summary.c_str());
   failures.report();
 }
 

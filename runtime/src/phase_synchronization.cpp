@@ -34,7 +34,7 @@ const char* phase_fallback_name(PhaseFallback f) noexcept {
     case PhaseFallback::Duration:
       return "condition 3: duration";
     case PhaseFallback::Unsupported:
-      return "unsupported: velocity interface or start outside the limits";
+      return "unsupported: mixed interfaces or a start outside the limits";
   }
   return "unknown";
 }
@@ -72,10 +72,24 @@ bool above(double x, double limit) noexcept { return x > limit * (1 + tolerance:
 
 Collinearity test_collinearity(const AxisProblem* problems, const bool* enabled, std::size_t count,
                                std::size_t reference, double time_scale, double* ratios) noexcept {
+  // Velocity interface (every enabled axis): the positions are free, so only v0, vf, a0 and
+  // af count, each weighed by what it contributes to the velocity over the duration T: |v|,
+  // |a| T (velocity units). That is the position case's weighing divided by T (up to the
+  // factor 1/2 of a T^2 / 2, which only scales the acceleration's share by two), so the
+  // decision is again invariant under scaling of length and time.
+  bool velocity = false;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!enabled[k]) continue;
+    velocity = problems[k].interface == Interface::Velocity;
+    if (!velocity) break;
+  }
   // Each vector's largest component, weighed by what it contributes to the path over the
   // duration T: |pf - p0|, |v| T, |a| T^2 / 2 (length units, whatever the units of the axes).
   const double t = time_scale > 0.0 ? time_scale : 1.0;
-  const std::array<double, kVectors> weight = {1.0, t, t, t * t / 2, t * t / 2};
+  const int first = velocity ? 1 : 0;  // the velocity interface has no displacement vector
+  const std::array<double, kVectors> weight =
+      velocity ? std::array<double, kVectors>{0.0, 1.0, 1.0, t, t}
+               : std::array<double, kVectors>{1.0, t, t, t * t / 2, t * t / 2};
   std::array<double, kVectors> path{};
   const auto position = [&](std::size_t k) {
     return std::max(std::abs(problems[k].start.p), std::abs(problems[k].target.p));
@@ -83,10 +97,10 @@ Collinearity test_collinearity(const AxisProblem* problems, const bool* enabled,
   double largest_position = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     if (!enabled[k]) continue;
-    for (int q = 0; q < kVectors; ++q) {
+    for (int q = first; q < kVectors; ++q) {
       path[q] = std::max(path[q], weight[q] * std::abs(component(problems[k], q)));
     }
-    largest_position = std::max(largest_position, position(k));
+    if (!velocity) largest_position = std::max(largest_position, position(k));
   }
   constexpr double eps = std::numeric_limits<double>::epsilon();
   const double ulps = tolerance::kCollinearPositionUlps * eps;
@@ -94,10 +108,11 @@ Collinearity test_collinearity(const AxisProblem* problems, const bool* enabled,
   // The direction: the vector that contributes most to the path. A displacement that is
   // mostly rounding (near the end of an online motion, pf - p0 is the difference of two close
   // positions) is not used when another vector is there.
-  const bool rough_displacement = 16 * ulps * largest_position > tolerance::kCollinear * path[0];
+  const bool rough_displacement =
+      velocity || 16 * ulps * largest_position > tolerance::kCollinear * path[0];
   int direction = -1;
   double best = 0.0;
-  for (int q = 0; q < kVectors; ++q) {
+  for (int q = first; q < kVectors; ++q) {
     if (q == 0 && rough_displacement) continue;
     if (path[q] > best) {
       best = path[q];
@@ -106,8 +121,9 @@ Collinearity test_collinearity(const AxisProblem* problems, const bool* enabled,
   }
   if (direction < 0 && path[0] > 0.0) direction = 0;  // only the displacement moves
   // Nothing moves, or the whole motion is below the resolution of the positions (an online
-  // loop's last cycle: at the target, velocities of 1e-23 in no particular direction).
-  if (direction < 0 || std::max(best, path[0]) <= ulps * largest_position) {
+  // loop's last cycle: at the target, velocities of 1e-23 in no particular direction). For
+  // the velocity interface (path[0] = 0, no positions): only when every vector is zero.
+  if (direction < 0 || (!velocity && std::max(best, path[0]) <= ulps * largest_position)) {
     return Collinearity::AtRest;
   }
 
@@ -123,7 +139,7 @@ Collinearity test_collinearity(const AxisProblem* problems, const bool* enabled,
   // rounding, like an acceleration passing zero, cannot break the line; pf - p0 may also
   // differ by the rounding of the subtractions of both axes.
   const double allowed_path = tolerance::kCollinear * best;
-  for (int q = 0; q < kVectors; ++q) {
+  for (int q = first; q < kVectors; ++q) {
     const double x_ref = component(problems[reference], q);
     for (std::size_t k = 0; k < count; ++k) {
       if (!enabled[k] || k == reference) continue;
@@ -188,22 +204,33 @@ bool scale_all(const Profile& reference, std::size_t ref, const AxisProblem* pro
       profiles[k] = hold(problems[k].start);
       continue;
     }
+    // Velocity interface: no target position, so the positions follow from the starts
+    // (p_k = p_k0 + lambda_k (p_ref - p_ref0)), and the velocity limits do not apply.
+    const bool velocity = problems[k].interface == Interface::Velocity;
+    Limits limits = problems[k].limits;
+    if (velocity) {
+      limits.vmax = std::numeric_limits<double>::infinity();
+      limits.vmin = -limits.vmax;
+    }
     if (k == ref) {
       profiles[k] = reference;
     } else {
-      scale_profile(reference, problems[ref].target.p, ratios[k], problems[k].start,
-                    problems[k].target.p, profiles[k]);
+      scale_profile(reference, velocity ? problems[ref].start.p : problems[ref].target.p, ratios[k],
+                    problems[k].start, velocity ? problems[k].start.p : problems[k].target.p,
+                    profiles[k]);
     }
-    fits = fits && profile_within_limits(profiles[k], problems[k].limits);
+    fits = fits && profile_within_limits(profiles[k], limits);
   }
   return fits;
 }
 
 // The limits along the line in the reference axis' coordinate: the tightest of every axis'
 // limits divided by its ratio (the lower and upper limit swapped for a negative ratio), so
-// that every axis keeps its own limits when the reference keeps these.
+// that every axis keeps its own limits when the reference keeps these. With the velocity
+// interface the velocity limits do not constrain the motion: the line keeps the reference
+// axis' own (finite, valid, ignored by the solve).
 Limits line_limits(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                   const double* ratios) noexcept {
+                   std::size_t ref, const double* ratios) noexcept {
   constexpr double inf = std::numeric_limits<double>::infinity();
   Limits line{inf, -inf, inf, -inf, inf};
   for (std::size_t k = 0; k < count; ++k) {
@@ -216,6 +243,10 @@ Limits line_limits(const AxisProblem* problems, const bool* enabled, std::size_t
     const double a_lo = r > 0.0 ? l.amin / r : l.amax / r;
     line = {std::min(line.vmax, v_hi), std::max(line.vmin, v_lo), std::min(line.amax, a_hi),
             std::max(line.amin, a_lo), std::min(line.jmax, l.jmax / std::abs(r))};
+  }
+  if (problems[ref].interface == Interface::Velocity) {
+    line.vmax = problems[ref].limits.vmax;
+    line.vmin = problems[ref].limits.vmin;
   }
   return line;
 }
@@ -232,7 +263,9 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
 
   // Step 1 of every axis (also what the time-synchronized fallback starts from).
   std::size_t active = 0, ref = count;
-  bool applicable = true;
+  // Applicable: every enabled axis' start inside its limits, and all of them position axes
+  // or all velocity axes (a mix has no common straight line: positions are free on some).
+  bool applicable = true, any_position = false, any_velocity = false;
   for (std::size_t k = 0; k < count; ++k) {
     min_durations[k] = 0.0;
     if (!enabled[k]) continue;
@@ -241,9 +274,10 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
     min_durations[k] = solutions[k].optimal.duration;
     ++active;
     if (ref == count || min_durations[k] > min_durations[ref]) ref = k;
-    applicable = applicable && problems[k].interface == Interface::Position &&
-                 !detail::start_outside_limits(problems[k]);
+    (problems[k].interface == Interface::Velocity ? any_velocity : any_position) = true;
+    applicable = applicable && !detail::start_outside_limits(problems[k]);
   }
+  applicable = applicable && !(any_position && any_velocity);
   const SyncApplied kept =
       mode == PhaseMode::Homothetic ? SyncApplied::Phase : SyncApplied::StraightLine;
   outcome.reference = ref == count ? 0 : ref;
@@ -295,7 +329,8 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
       // The straight line at the limits every axis keeps (Kröger's B''): one 1-D problem,
       // solved into the reference axis' solution (no second AxisSolution on the stack).
       const AxisProblem line{problems[ref].start, problems[ref].target,
-                             line_limits(problems, enabled, count, ratios), Interface::Position};
+                             line_limits(problems, enabled, count, ref, ratios),
+                             problems[ref].interface};
       if (is_error(validate_axis_problem(line, nullptr)) || detail::start_outside_limits(line)) {
         reason = PhaseFallback::ScaledLimits;  // no straight line keeps every axis' limits
       } else if (is_error(solve_axis(line, solutions[ref], nullptr)) ||

@@ -92,8 +92,9 @@ class Trajectory {
   // With at most one enabled axis the requested synchronization holds trivially.
   SyncApplied synchronization_applied() const noexcept { return sync_applied_; }
   // With Synchronization::Phase or StraightLine: None when applied, otherwise the condition
-  // that failed (Collinearity, ScaledLimits, Duration) or Unsupported (a velocity-interface
-  // axis or a start outside the limits); the trajectory is then time-synchronized.
+  // that failed (Collinearity, ScaledLimits, Duration) or Unsupported (position and
+  // velocity axes together, or a start outside the limits); the trajectory is then
+  // time-synchronized.
   PhaseFallback phase_fallback() const noexcept { return phase_fallback_; }
   // States of all axes at `time` (an axis that has arrived holds its final motion).
   void at_time(double time, std::array<State, kCapacity>& states) const noexcept {

@@ -34,16 +34,25 @@
 //
 // When a condition fails, the axes are time-synchronized instead (synchronize_time_solved,
 // from the same Step-1 solutions) and the outcome says which condition failed. Phase
-// synchronization applies to position-interface axes whose start is inside the limits; with
-// a velocity-interface axis or a degenerated start the fallback reason is Unsupported.
+// synchronization applies when every enabled axis' start is inside its limits and the axes
+// are all position axes or all velocity axes; with a mix of interfaces or a degenerated
+// start the fallback reason is Unsupported.
+//
+// Velocity interface (every enabled axis Interface::Velocity: target v and a, position free,
+// velocity limits not constraining): the line is in the space of velocities and
+// accelerations. Condition 1 takes v0, vf, a0, af only (no displacement), weighed by their
+// contribution to the velocity over T: |v| and |a| T, with the same relative test. The scaled
+// profiles' positions follow from their starts (p_k0 + lambda_k (p_ref - p_ref0)); Condition
+// 2 checks jerk and acceleration only; Condition 3 is unchanged. The straight line's 1-D
+// problem has the velocity interface and the tightened acceleration and jerk limits.
 //
 // PhaseMode::StraightLine (Kröger Sec. VI, "a matrix B'' ... which does not exceed the
 // original constraints"): whenever Condition 1 holds the straight line is kept. If the
 // scaled reference profile fails Condition 2, one 1-D problem is solved along the line, the
 // reference axis' own, with limits that every axis keeps: the tightest of every axis' limits
 // divided by |lambda_k|. The duration may then exceed the time-synchronized one. Fallback
-// only when Condition 1 fails, when the axes are not all position axes inside their limits
-// (Unsupported), or when the start or target is outside the tightened limits of the line (an
+// only when Condition 1 fails, when a start is outside its limits or the interfaces are
+// mixed (Unsupported), or when the start or target is outside the tightened limits of the line (an
 // axis would have to exceed its limits along the line: ScaledLimits).
 //
 // No allocation, no exceptions, no I/O; stack use is a few hundred bytes beyond solve_axis'.
@@ -62,8 +71,8 @@ namespace otgen {
 enum class SyncApplied : std::uint8_t { None, Time, Phase, StraightLine };
 
 // Why a requested phase-synchronized (or straight-line) motion was replaced by a
-// time-synchronized one: the condition that failed (Unsupported: a velocity-interface axis or
-// a start outside the limits).
+// time-synchronized one: the condition that failed (Unsupported: position and velocity axes
+// mixed, or a start outside the limits).
 enum class PhaseFallback : std::uint8_t { None, Collinearity, ScaledLimits, Duration, Unsupported };
 
 const char* sync_applied_name(SyncApplied s) noexcept;  // "none", "time", "phase", "straight_line"
@@ -80,12 +89,12 @@ enum class Collinearity : std::uint8_t {
   AtRest,  // every vector is zero, or the motion is below the positions' rounding
 };
 
-// Condition 1 for the enabled position-interface axes. `reference` is the axis the ratios
-// refer to (enabled); `time_scale` (> 0, seconds) weighs velocities and accelerations
-// against displacements when choosing the line's direction (the motion's duration; values
-// <= 0 count as 1). Writes ratios[k] (lambda_k; 1 for the reference, 0 for disabled axes)
-// when Collinear. A reference axis with a zero component along the direction is
-// NotCollinear: its motion does not follow the line.
+// Condition 1 for the enabled axes: with pf - p0, v0, vf, a0, af for position axes, with v0,
+// vf, a0, af only when every enabled axis has the velocity interface. `reference` is the axis
+// the ratios refer to (enabled); `time_scale` (> 0, seconds) weighs the vectors against each
+// other when choosing the line's direction (the motion's duration; values <= 0 count as 1). Writes
+// ratios[k] (lambda_k; 1 for the reference, 0 for disabled axes) when Collinear. A reference axis
+// with a zero component along the direction is NotCollinear: its motion does not follow the line.
 Collinearity test_collinearity(const AxisProblem* problems, const bool* enabled, std::size_t count,
                                std::size_t reference, double time_scale, double* ratios) noexcept;
 
