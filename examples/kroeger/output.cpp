@@ -152,7 +152,7 @@ std::string xy_script(const std::vector<const Run*>& runs, const std::vector<std
                       const std::string& svg) {
   const Setup& s = setup();
   std::string gp = header(svg, 800, 1000);
-  gp += "set size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset key bottom right\n";
+  gp += "set size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset key below\n";
   gp += "set offsets graph 0.1, graph 0.1, graph 0.05, graph 0.05\n";
   gp += "set title \"Kröger's experiment: XY path, time vs phase synchronization\"\n";
   gp += fmt::format("$targets << EOD\n{},{}\n{},{}\n{},{}\nEOD\n", s.start[0], s.start[1],
