@@ -68,23 +68,33 @@
 #include "generated/position_step2_udud_t234567_acc_mid_acc1.hpp"
 #include "generated/position_step2_udud_t234567_vel_acc1.hpp"
 #include "generated/position_step2_udud_t1234567_acc0_acc_mid_acc1.hpp"
+#include "generated/position_step2_uddu_plateau0_swing.hpp"
 #include "generated/position_step2_uddu_vel_alt.hpp"
+#include "generated/position_step2_uddu_vel_swing.hpp"
+#include "generated/position_step2_uddu_plateau1_swing.hpp"
 #include "generated/position_step2_udud_vel_alt.hpp"
 #include "generated/position_step2_udud_plateau1_alt.hpp"
 #include "generated/position_step2_uddu_t3457_alt.hpp"
 #include "generated/position_step2_udud_t1356_alt.hpp"
+#include "generated/position_step2_udud_t1356_swing.hpp"
 #include "generated/position_step2_udud_t1257_alt.hpp"
 #include "generated/position_step2_udud_t1357_alt.hpp"
+#include "generated/position_step2_udud_t1357_swing.hpp"
 #include "generated/position_step2_udud_t2357_alt.hpp"
+#include "generated/position_step2_udud_t2357_swing.hpp"
 #include "generated/position_step2_udud_t12357_acc0_alt.hpp"
+#include "generated/position_step2_udud_t12357_acc0_swing.hpp"
+#include "generated/position_step2_udud_t3457_swing.hpp"
 #include "generated/position_step2_udud_t13457_acc_mid_alt.hpp"
+#include "generated/position_step2_udud_t3567_swing.hpp"
 #include "generated/position_step2_udud_t13567_acc1_alt.hpp"
+#include "generated/position_step2_udud_t13567_acc1_swing.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep2CaseCount = 74;
+inline constexpr int kPositionStep2CaseCount = 84;
 
-inline constexpr std::array<CaseInfo, 74> kPositionStep2Cases = {{
+inline constexpr std::array<CaseInfo, 84> kPositionStep2Cases = {{
     {"position_step2_uddu_plateau0", "UDDU", "PLATEAU0", 4, {1, 0, -1, 0, -1, 0, 1}, "RFR...R"},
     {"position_step2_uddu_vel", "UDDU", "VEL", 5, {1, 0, -1, 0, -1, 0, 1}, "R.RZR.R"},
     {"position_step2_uddu_acc0_vel", "UDDU", "ACC0_VEL", 4, {1, 0, -1, 0, -1, 0, 1}, "RLRZR.R"},
@@ -148,17 +158,27 @@ inline constexpr std::array<CaseInfo, 74> kPositionStep2Cases = {{
     {"position_step2_udud_t234567_acc_mid_acc1", "UDUD", "T234567_ACC_MID_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, ".FRLRLR"},
     {"position_step2_udud_t234567_vel_acc1", "UDUD", "T234567_VEL_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, ".FRZRLR"},
     {"position_step2_udud_t1234567_acc0_acc_mid_acc1", "UDUD", "T1234567_ACC0_ACC_MID_ACC1", 1, {1, 0, -1, 0, 1, 0, -1}, "RLRLRLR"},
+    {"position_step2_uddu_plateau0_swing", "UDDU", "PLATEAU0_SWING", 4, {1, 0, -1, 0, -1, 0, 1}, "RFR...R"},
     {"position_step2_uddu_vel_alt", "UDDU", "VEL_ALT", 5, {1, 0, -1, 0, -1, 0, 1}, "R.RZR.R"},
+    {"position_step2_uddu_vel_swing", "UDDU", "VEL_SWING", 5, {1, 0, -1, 0, -1, 0, 1}, "R.RZR.R"},
+    {"position_step2_uddu_plateau1_swing", "UDDU", "PLATEAU1_SWING", 4, {1, 0, -1, 0, -1, 0, 1}, "R.R..FR"},
     {"position_step2_udud_vel_alt", "UDUD", "VEL_ALT", 6, {1, 0, -1, 0, 1, 0, -1}, "R.RZR.R"},
     {"position_step2_udud_plateau1_alt", "UDUD", "PLATEAU1_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R..FR"},
     {"position_step2_uddu_t3457_alt", "UDDU", "T3457_ALT", 4, {1, 0, -1, 0, -1, 0, 1}, "..RFR.R"},
     {"position_step2_udud_t1356_alt", "UDUD", "T1356_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RF."},
+    {"position_step2_udud_t1356_swing", "UDUD", "T1356_SWING", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RF."},
     {"position_step2_udud_t1257_alt", "UDUD", "T1257_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "RF..R.R"},
     {"position_step2_udud_t1357_alt", "UDUD", "T1357_ALT", 2, {1, 0, -1, 0, 1, 0, -1}, "R.R.R.R"},
+    {"position_step2_udud_t1357_swing", "UDUD", "T1357_SWING", 2, {1, 0, -1, 0, 1, 0, -1}, "R.R.R.R"},
     {"position_step2_udud_t2357_alt", "UDUD", "T2357_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, ".FR.R.R"},
+    {"position_step2_udud_t2357_swing", "UDUD", "T2357_SWING", 4, {1, 0, -1, 0, 1, 0, -1}, ".FR.R.R"},
     {"position_step2_udud_t12357_acc0_alt", "UDUD", "T12357_ACC0_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "RLR.R.R"},
+    {"position_step2_udud_t12357_acc0_swing", "UDUD", "T12357_ACC0_SWING", 4, {1, 0, -1, 0, 1, 0, -1}, "RLR.R.R"},
+    {"position_step2_udud_t3457_swing", "UDUD", "T3457_SWING", 4, {1, 0, -1, 0, 1, 0, -1}, "..RFR.R"},
     {"position_step2_udud_t13457_acc_mid_alt", "UDUD", "T13457_ACC_MID_ALT", 6, {1, 0, -1, 0, 1, 0, -1}, "R.RLR.R"},
+    {"position_step2_udud_t3567_swing", "UDUD", "T3567_SWING", 4, {1, 0, -1, 0, 1, 0, -1}, "..R.RFR"},
     {"position_step2_udud_t13567_acc1_alt", "UDUD", "T13567_ACC1_ALT", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RLR"},
+    {"position_step2_udud_t13567_acc1_swing", "UDUD", "T13567_ACC1_SWING", 4, {1, 0, -1, 0, 1, 0, -1}, "R.R.RLR"},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -354,37 +374,67 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
       position_step2_udud_t1234567_acc0_acc_mid_acc1_polynomial(in, poly);
       return poly.degree;
     case 63:
-      position_step2_uddu_vel_alt_polynomial(in, poly);
+      position_step2_uddu_plateau0_swing_polynomial(in, poly);
       return poly.degree;
     case 64:
-      position_step2_udud_vel_alt_polynomial(in, poly);
+      position_step2_uddu_vel_alt_polynomial(in, poly);
       return poly.degree;
     case 65:
-      position_step2_udud_plateau1_alt_polynomial(in, poly);
+      position_step2_uddu_vel_swing_polynomial(in, poly);
       return poly.degree;
     case 66:
-      position_step2_uddu_t3457_alt_polynomial(in, poly);
+      position_step2_uddu_plateau1_swing_polynomial(in, poly);
       return poly.degree;
     case 67:
-      position_step2_udud_t1356_alt_polynomial(in, poly);
+      position_step2_udud_vel_alt_polynomial(in, poly);
       return poly.degree;
     case 68:
-      position_step2_udud_t1257_alt_polynomial(in, poly);
+      position_step2_udud_plateau1_alt_polynomial(in, poly);
       return poly.degree;
     case 69:
-      position_step2_udud_t1357_alt_polynomial(in, poly);
+      position_step2_uddu_t3457_alt_polynomial(in, poly);
       return poly.degree;
     case 70:
-      position_step2_udud_t2357_alt_polynomial(in, poly);
+      position_step2_udud_t1356_alt_polynomial(in, poly);
       return poly.degree;
     case 71:
-      position_step2_udud_t12357_acc0_alt_polynomial(in, poly);
+      position_step2_udud_t1356_swing_polynomial(in, poly);
       return poly.degree;
     case 72:
-      position_step2_udud_t13457_acc_mid_alt_polynomial(in, poly);
+      position_step2_udud_t1257_alt_polynomial(in, poly);
       return poly.degree;
     case 73:
+      position_step2_udud_t1357_alt_polynomial(in, poly);
+      return poly.degree;
+    case 74:
+      position_step2_udud_t1357_swing_polynomial(in, poly);
+      return poly.degree;
+    case 75:
+      position_step2_udud_t2357_alt_polynomial(in, poly);
+      return poly.degree;
+    case 76:
+      position_step2_udud_t2357_swing_polynomial(in, poly);
+      return poly.degree;
+    case 77:
+      position_step2_udud_t12357_acc0_alt_polynomial(in, poly);
+      return poly.degree;
+    case 78:
+      position_step2_udud_t12357_acc0_swing_polynomial(in, poly);
+      return poly.degree;
+    case 79:
+      position_step2_udud_t3457_swing_polynomial(in, poly);
+      return poly.degree;
+    case 80:
+      position_step2_udud_t13457_acc_mid_alt_polynomial(in, poly);
+      return poly.degree;
+    case 81:
+      position_step2_udud_t3567_swing_polynomial(in, poly);
+      return poly.degree;
+    case 82:
       position_step2_udud_t13567_acc1_alt_polynomial(in, poly);
+      return poly.degree;
+    case 83:
+      position_step2_udud_t13567_acc1_swing_polynomial(in, poly);
       return poly.degree;
     default:
       return 0;
@@ -521,27 +571,47 @@ inline bool position_step2_durations(int index, const CaseInput& in, double u, D
     case 62:
       return position_step2_udud_t1234567_acc0_acc_mid_acc1_durations(in, u, t);
     case 63:
-      return position_step2_uddu_vel_alt_durations(in, u, t);
+      return position_step2_uddu_plateau0_swing_durations(in, u, t);
     case 64:
-      return position_step2_udud_vel_alt_durations(in, u, t);
+      return position_step2_uddu_vel_alt_durations(in, u, t);
     case 65:
-      return position_step2_udud_plateau1_alt_durations(in, u, t);
+      return position_step2_uddu_vel_swing_durations(in, u, t);
     case 66:
-      return position_step2_uddu_t3457_alt_durations(in, u, t);
+      return position_step2_uddu_plateau1_swing_durations(in, u, t);
     case 67:
-      return position_step2_udud_t1356_alt_durations(in, u, t);
+      return position_step2_udud_vel_alt_durations(in, u, t);
     case 68:
-      return position_step2_udud_t1257_alt_durations(in, u, t);
+      return position_step2_udud_plateau1_alt_durations(in, u, t);
     case 69:
-      return position_step2_udud_t1357_alt_durations(in, u, t);
+      return position_step2_uddu_t3457_alt_durations(in, u, t);
     case 70:
-      return position_step2_udud_t2357_alt_durations(in, u, t);
+      return position_step2_udud_t1356_alt_durations(in, u, t);
     case 71:
-      return position_step2_udud_t12357_acc0_alt_durations(in, u, t);
+      return position_step2_udud_t1356_swing_durations(in, u, t);
     case 72:
-      return position_step2_udud_t13457_acc_mid_alt_durations(in, u, t);
+      return position_step2_udud_t1257_alt_durations(in, u, t);
     case 73:
+      return position_step2_udud_t1357_alt_durations(in, u, t);
+    case 74:
+      return position_step2_udud_t1357_swing_durations(in, u, t);
+    case 75:
+      return position_step2_udud_t2357_alt_durations(in, u, t);
+    case 76:
+      return position_step2_udud_t2357_swing_durations(in, u, t);
+    case 77:
+      return position_step2_udud_t12357_acc0_alt_durations(in, u, t);
+    case 78:
+      return position_step2_udud_t12357_acc0_swing_durations(in, u, t);
+    case 79:
+      return position_step2_udud_t3457_swing_durations(in, u, t);
+    case 80:
+      return position_step2_udud_t13457_acc_mid_alt_durations(in, u, t);
+    case 81:
+      return position_step2_udud_t3567_swing_durations(in, u, t);
+    case 82:
       return position_step2_udud_t13567_acc1_alt_durations(in, u, t);
+    case 83:
+      return position_step2_udud_t13567_acc1_swing_durations(in, u, t);
     default:
       return false;
   }

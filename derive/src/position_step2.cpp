@@ -195,13 +195,19 @@ std::optional<CaseDerivation::KnownProfile> known_profile(const Shape& shape,
 // tells two nearby solutions apart is the well-conditioned unknown; which one that is
 // depends on the problem, so both are generated). Returns false where that has no
 // alternate.
+// `swing` (two free levels X_a, X_b, position interface): the unknown is the swing
+// u = X_a - X_b, where the velocity is linear in X_a + X_b (a cruise reached from both sides:
+// X_a^2 - X_b^2 fixed). Neither level alone tells a symmetric pair of solutions apart (a
+// double root); the swing does.
 bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bool alternate,
-                  CaseDerivation& out) {
+                  CaseDerivation& out, bool swing = false) {
   const char* named = reached_limit_name(shape.name());
   if (shape.velocity) named = nullptr;
   CaseDerivation c =
       position_case(shape.velocity ? "velocity_step2" : "position_step2", 2, shape.udud,
-                    std::string(named ? named : shape.name().c_str()) + (alternate ? "_ALT" : ""));
+                    std::string(named ? named : shape.name().c_str()) + (alternate ? "_ALT"
+                                                                         : swing   ? "_SWING"
+                                                                                   : ""));
   std::array<ex, 7> t;
   lst ramp_eqs, ramp_syms, holds;
   const std::array<GiNaC::symbol, 7> sym = {s.t1, s.t2, s.t3, s.t4, s.t5, s.t6, s.t7};
@@ -309,8 +315,21 @@ bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bo
 
     // One level left (u): the position is its polynomial. Two: eliminate one of them, taking
     // the choice of unknown with the lower degree.
-    if (free.size() != 2 && alternate) return false;
-    if (held_unknown >= 0) {
+    if (free.size() != 2 && (alternate || swing)) return false;
+    if (swing) {
+      const GiNaC::symbol w("w");
+      const GiNaC::symbol swing_u("swing");
+      const lst to_swing{free[0] == (swing_u + w) / 2, free[1] == (w - swing_u) / 2};
+      const ex sum = GiNaC::expand(GiNaC::numer(GiNaC::normal(velocity.subs(to_swing))));
+      if (sum.degree(w) != 1) return false;
+      const ex w_of_u = solve_linear(sum, w);
+      polynomial = GiNaC::normal(position.subs(to_swing).subs(w == w_of_u));
+      const ex n = GiNaC::expand(GiNaC::numer(polynomial));
+      if (n.degree(swing_u) > 6 || n.degree(swing_u) < 1) return false;
+      back.append(free[0] == GiNaC::normal(((swing_u + w) / 2).subs(w == w_of_u)));
+      back.append(free[1] == GiNaC::normal(((w - swing_u) / 2).subs(w == w_of_u)));
+      u_level = swing_u;
+    } else if (held_unknown >= 0) {
       u_level = sym[held_unknown];
       polynomial = position;
     } else if (free.size() == 1) {
@@ -340,8 +359,9 @@ bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bo
       back.append(free[1 - pick] == by[pick].value);
     }
   }
-  c.unknown = held_unknown >= 0 ? "the duration of phase " + std::to_string(held_unknown + 1)
-                                : "the acceleration after phase " + u_level.get_name().substr(1);
+  c.unknown = swing               ? "the swing " + free[0].get_name() + " - " + free[1].get_name()
+              : held_unknown >= 0 ? "the duration of phase " + std::to_string(held_unknown + 1)
+                                  : "the acceleration after phase " + u_level.get_name().substr(1);
   c.root_phase = held_unknown;
   if (!explicit_durations) {
     c.coefficients = polynomial_coefficients(polynomial.subs(u_level == s.u), s.u, s.inputs());
@@ -356,6 +376,9 @@ bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bo
   } else if (held_unknown >= 0) {
     c.lower_bounds.push_back(0);
     c.upper_bounds.push_back(s.tf);
+  } else if (swing) {
+    c.lower_bounds.push_back(s.aMin - s.aMax);
+    c.upper_bounds.push_back(s.aMax - s.aMin);
   } else {
     c.lower_bounds.push_back(s.aMin);
     c.upper_bounds.push_back(s.aMax);
@@ -370,6 +393,11 @@ bool derive_shape(const Symbols& s, const Shape& shape, const Levels& levels, bo
     known->u = 0;
   } else if (held_unknown >= 0) {
     known->u = known->t[held_unknown];
+  } else if (swing) {
+    const auto states = integrate_profile({0, known->v0, known->a0}, known->t, c.jerk_signs);
+    const int a = std::stoi(free[0].get_name().substr(1)) - 1;
+    const int b = std::stoi(free[1].get_name().substr(1)) - 1;
+    known->u = states[a].a - states[b].a;
   } else {
     const int ramp = std::stoi(u_level.get_name().substr(1)) - 1;
     const auto states = integrate_profile({0, known->v0, known->a0}, known->t, c.jerk_signs);
@@ -425,6 +453,7 @@ std::vector<CaseDerivation> derive_step2(const Symbols& s, bool velocity) {
     derive_shape(s, shape, levels, false, c);
     cases.push_back(c);
     if (derive_shape(s, shape, levels, true, c)) alternates.push_back(c);
+    if (!velocity && derive_shape(s, shape, levels, false, c, true)) alternates.push_back(c);
   }
   for (CaseDerivation& c : alternates) cases.push_back(c);
   return cases;
