@@ -113,6 +113,17 @@ std::string verify_all(const std::vector<AxisProblem>& axes, const std::vector<P
   return message;
 }
 
+// The generator's axes and their profiles, for the checks above.
+template <std::size_t N>
+void axes_and_profiles(const InputParameter<N>& input, const Trajectory<N>& trajectory,
+                       std::size_t count, std::vector<AxisProblem>& axes,
+                       std::vector<Profile>& profiles) {
+  for (std::size_t k = 0; k < count; ++k) {
+    axes.push_back({input.current[k], input.target[k], input.limits[k]});
+    profiles.push_back(trajectory.profile(k));
+  }
+}
+
 // The homothetic motion built the reference generator's way: the slowest axis' optimum,
 // scaled by the ratios, for every axis. The independent verifier's complaints ("" if none).
 std::string homothetic_excess(const std::vector<AxisProblem>& axes) {
@@ -308,10 +319,7 @@ TEST(PhaseSynchronization, GeneratorRestToRestIsAStraightLine) {
   EXPECT_NEAR(trajectory.duration(), 7.5, 1e-12);  // axis 0 is Beul & Behnke's Fig. 2
   std::vector<AxisProblem> axes;
   std::vector<Profile> profiles;
-  for (std::size_t k = 0; k < 3; ++k) {
-    axes.push_back({input.current[k], input.target[k], input.limits[k]});
-    profiles.push_back(trajectory.profile(k));
-  }
+  axes_and_profiles(input, trajectory, 3, axes, profiles);
   EXPECT_LE(relative_line_deviation(axes, profiles, trajectory.duration()), 1e-12);
   EXPECT_EQ(verify_all(axes, profiles, trajectory.duration()), "");
   std::array<State, 3> s;
@@ -363,10 +371,7 @@ TEST(PhaseSynchronization, FallbackReasons) {
   EXPECT_GT(trajectory.duration(), time_synchronized);
   std::vector<AxisProblem> axes;
   std::vector<Profile> profiles;
-  for (std::size_t k = 0; k < 2; ++k) {
-    axes.push_back({input.current[k], input.target[k], input.limits[k]});
-    profiles.push_back(trajectory.profile(k));
-  }
+  axes_and_profiles(input, trajectory, 2, axes, profiles);
   EXPECT_LE(relative_line_deviation(axes, profiles, trajectory.duration()), 1e-12);
   EXPECT_EQ(verify_all(axes, profiles, trajectory.duration()), "");
   input.limits[1].jmax = 1;
