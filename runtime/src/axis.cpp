@@ -210,6 +210,7 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
     // to the same position, velocity and acceleration): those profiles follow the zero one,
     // so the durations in between are inoperative for time synchronization.
     std::size_t loops = 0;
+    solution.cases_evaluated = 0;  // (the loop search below counts its own)
     // (With the velocity interface only an acceleration moves the state.)
     const bool moving = problem.start.a != 0.0 ||
                         (problem.interface == Interface::Position && problem.start.v != 0.0);

@@ -66,11 +66,11 @@ ReachedLimits reported_limits(const char* name) noexcept {
   return acc0 ? ReachedLimits::ACC0 : acc1 ? ReachedLimits::ACC1 : ReachedLimits::NONE;
 }
 
-// One fixed-duration case in one direction: its first candidate that is valid and lasts tf.
 // How hard a pass of the search tries: the candidates as they come; refined on the shape's
 // equations; the polynomials' touching points (refined too).
 enum class Pass { Plain, Refined, Touching };
 
+// One fixed-duration case in one direction: its first candidate that is valid and lasts tf.
 bool try_case(const Family& family, const AxisProblem& problem, const detail::Scale& scale,
               const generated::CaseInput& in, Direction direction, int index, Pass pass,
               Profile& out) noexcept {

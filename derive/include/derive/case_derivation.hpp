@@ -38,7 +38,7 @@ struct CaseDerivation {
   std::vector<GiNaC::ex> coefficients;
   std::vector<GiNaC::ex> lower_bounds, upper_bounds;
   std::string unknown;  // what u stands for, e.g. "A5 (acceleration of phase 6)"
-  int root_phase = -1;  // switching time (0-based) that the polynomial solves for
+  int root_phase = -1;  // switching time (0-based) the polynomial solves for; -1: a level
 
   // Degenerate template (two ramps of one sign in a row): their meeting point was pinned
   // so that the last ramp has zero duration.
