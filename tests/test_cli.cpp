@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "accuracy.hpp"
+#include "atomic_file.hpp"
 #include "beul_table.hpp"
 #include "cli_error.hpp"
 #include "json_reader.hpp"
@@ -204,6 +205,66 @@ std::vector<BadInputCase> bad_input_cases() {
                      "d,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1x\n",
        normal,
        {"problems.csv:5: field 'jmax': not a number: '1x'"}},
+      // Issue 8: rows sharing an id must be consecutive (else two result rows of one id).
+      {"RepeatedId",
+       true,
+       good_rows() + "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n" + kFig2Row + "\n",
+       normal,
+       {"problems.csv:4: field 'id'", "'fig2'", "line 2"}},
+      // A file cut off inside its last number, without its final newline.
+      {"TruncatedAfterThePoint",
+       true,
+       good_rows() + "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,8.",
+       normal,
+       {"problems.csv:3: field 'jmax'", "'8.'"}},
+      {"TruncatedInTheExponent",
+       true,
+       good_rows() + "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1e",
+       normal,
+       {"problems.csv:3: field 'jmax'", "'1e'"}},
+      {"TruncatedAfterTheExponentSign",
+       true,
+       good_rows() + "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1e-",
+       normal,
+       {"problems.csv:3: field 'jmax'", "'1e-'"}},
+      {"TruncatedAfterASign",
+       true,
+       good_rows() + "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,-",
+       normal,
+       {"problems.csv:3: field 'jmax'", "'-'"}},
+      // The same rule holds inside the file: a point needs digits after it.
+      {"PointWithoutDigitsInsideTheFile",
+       true,
+       good_rows() + "b,time,position,0,0,0,0,5.,0,0,1,-1,0.5,-0.5,1\n",
+       normal,
+       {"problems.csv:3: field 'pf'", "'5.'"}},
+      {"PointBeforeTheExponent",
+       true,
+       good_rows() + "b,time,position,0,0,0,0,5.e1,0,0,1,-1,0.5,-0.5,1\n",
+       normal,
+       {"problems.csv:3: field 'pf'", "'5.e1'"}},
+      // Ids are copied into the outputs: control characters would break their lines.
+      {"ControlCharacterInId",
+       true,
+       good_rows() + "b\x07"
+                     "c,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n",
+       normal,
+       {"problems.csv:3: field 'id'", "\\x07"}},
+      {"TabInsideId",
+       true,
+       good_rows() + "b\tc,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n",
+       normal,
+       {"problems.csv:3: field 'id'", "\\x09"}},
+      {"DeleteInId",
+       true,
+       good_rows() + "b\x7f,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n",
+       normal,
+       {"problems.csv:3: field 'id'", "\\x7f"}},
+      {"NulInId",
+       true,
+       good_rows() + "b" + '\0' + "c,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n",
+       normal,
+       {"problems.csv:3: field 'id'", "\\x00"}},
       {"UnknownOption",
        true,
        good_rows(),
@@ -241,7 +302,7 @@ TEST_P(BadInputTest, FailsWithMessageAndNoOutput) {
   EXPECT_EQ(files(), before) << "no results, segments or temporary file may be left behind";
 }
 
-INSTANTIATE_TEST_SUITE_P(Batch, BadInputTest, ::testing::ValuesIn(bad_input_cases()),
+INSTANTIATE_TEST_SUITE_P(CliBatch, BadInputTest, ::testing::ValuesIn(bad_input_cases()),
                          [](const auto& info) { return info.param.name; });
 
 TEST_F(CliTest, UnknownCommandIsAUsageError) {
@@ -256,6 +317,103 @@ TEST_F(CliTest, FailedRunLeavesAnEarlierResultsFileUntouched) {
   EXPECT_NE(run({"batch", "problems.csv", "-o", "results.csv"}).exit_code, 0);
   EXPECT_EQ(read_text(dir_ / "results.csv"), "earlier\n");
   EXPECT_EQ(files(), (std::set<std::string>{"problems.csv", "results.csv"}));
+}
+
+// A last line without its newline is fine when its last number is complete.
+TEST_F(CliTest, LastLineWithoutNewlineIsAccepted) {
+  write("problems.csv", good_rows() + "b,time,position,0,0,0,0,.5e1,0,0,1,-1,0.5,-0.5,1.0");
+  const RunResult r = run({"batch", "problems.csv", "-o", "results.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][0], "b");
+  EXPECT_EQ(rows[1][2], rows[0][2]) << "the same problem as fig2, written differently";
+}
+
+// Issue 8: "-o DIR" used to fail only after the segments file had been renamed into place.
+TEST_F(CliTest, OutputNamingADirectoryLeavesNothingBehind) {
+  write("problems.csv", good_rows());
+  fs::create_directory(dir_ / "out");
+  const RunResult r = run({"batch", "problems.csv", "-o", "out", "--segments", "segments.csv"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("out: cannot write: is a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(files(), std::set<std::string>{"problems.csv"});
+  EXPECT_TRUE(fs::is_empty(dir_ / "out"));
+}
+
+TEST_F(CliTest, SegmentsNamingADirectoryLeavesNothingBehind) {
+  write("problems.csv", good_rows());
+  write("results.csv", "earlier\n");
+  fs::create_directory(dir_ / "segs");
+  const RunResult r = run({"batch", "problems.csv", "-o", "results.csv", "--segments", "segs"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("segs: cannot write: is a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(read_text(dir_ / "results.csv"), "earlier\n");
+  EXPECT_EQ(files(), (std::set<std::string>{"problems.csv", "results.csv"}));
+}
+
+// Two spellings of one file would share a temporary file.
+TEST_F(CliTest, OutputAndSegmentsSpelledDifferentlyAreTheSameFile) {
+  write("problems.csv", good_rows());
+  fs::create_directory(dir_ / "sub");
+  const RunResult r = run({"batch", "problems.csv", "-o", "r.csv", "--segments", "sub/../r.csv"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("same file"), std::string::npos) << r.err;
+  EXPECT_EQ(files(), std::set<std::string>{"problems.csv"});
+}
+
+TEST_F(CliTest, PlanPlotNamingADirectoryLeavesNoSamples) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) GTEST_SKIP() << "no gnuplot";
+  fs::create_directory(dir_ / "plot");
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--limits",
+                           "1,-1,0.5,-0.5,1", "--samples", "s.csv", "--plot", "plot"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("is a directory"), std::string::npos) << r.err;
+  EXPECT_TRUE(files().empty());
+}
+
+// commit_together's rollback: a rename that fails after an earlier one succeeded (here the
+// second temporary file vanished) puts the first target's earlier content back.
+TEST_F(CliTest, CommitTogetherRestoresEarlierFilesWhenARenameFails) {
+  write("a.csv", "earlier a\n");
+  {
+    otgen::cli::AtomicFile a(dir_ / "a.csv");
+    otgen::cli::AtomicFile b(dir_ / "b.csv");
+    a.stream() << "new a\n";
+    b.stream() << "new b\n";
+    b.close_stream();
+    fs::remove(b.temp_path());
+    otgen::cli::AtomicFile* both[] = {&a, &b};
+    EXPECT_THROW(otgen::cli::commit_together(both), otgen::cli::CliError);
+  }
+  EXPECT_EQ(read_text(dir_ / "a.csv"), "earlier a\n");
+  EXPECT_EQ(files(), std::set<std::string>{"a.csv"}) << "no copies or temporary files left";
+
+  // A new target is removed again.
+  {
+    otgen::cli::AtomicFile c(dir_ / "c.csv");
+    otgen::cli::AtomicFile d(dir_ / "d.csv");
+    d.close_stream();
+    fs::remove(d.temp_path());
+    otgen::cli::AtomicFile* both[] = {&c, &d};
+    EXPECT_THROW(otgen::cli::commit_together(both), otgen::cli::CliError);
+  }
+  EXPECT_EQ(files(), std::set<std::string>{"a.csv"});
+}
+
+TEST_F(CliTest, CommitTogetherWritesEveryFile) {
+  write("a.csv", "earlier a\n");
+  {
+    otgen::cli::AtomicFile a(dir_ / "a.csv");
+    otgen::cli::AtomicFile b(dir_ / "b.csv");
+    a.stream() << "new a\n";
+    b.stream() << "new b\n";
+    otgen::cli::AtomicFile* both[] = {&a, &b};
+    otgen::cli::commit_together(both);
+  }
+  EXPECT_EQ(read_text(dir_ / "a.csv"), "new a\n");
+  EXPECT_EQ(read_text(dir_ / "b.csv"), "new b\n");
+  EXPECT_EQ(files(), (std::set<std::string>{"a.csv", "b.csv"}));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -859,7 +1017,7 @@ TEST_P(PlanUsageErrorTest, FailsWithMessageAndNoOutput) {
   EXPECT_TRUE(files().empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Plan, PlanUsageErrorTest, ::testing::ValuesIn(plan_usage_cases()),
+INSTANTIATE_TEST_SUITE_P(CliPlan, PlanUsageErrorTest, ::testing::ValuesIn(plan_usage_cases()),
                          [](const auto& info) { return info.param.name; });
 
 // An axis' invalid limits name the axis; nothing is planned or written.

@@ -5,13 +5,37 @@
 
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <system_error>
+#include <vector>
 
 #include "cli_error.hpp"
 
 namespace otgen::cli {
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+namespace fs = std::filesystem;
+
+namespace {
+
+// A second name for `target`'s current content, so that a failed commit_together() can put
+// it back. A hard link costs nothing; a copy serves file systems without links. Nothing
+// when the target does not exist yet. Throws CliError before anything was renamed.
+std::optional<fs::path> keep_earlier(const fs::path& target) {
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(target, error))) return std::nullopt;
+  fs::path backup = target;
+  backup += fmt::format(".bak.{}", ::getpid());
+  fs::remove(backup, error);
+  if (::link(target.c_str(), backup.c_str()) == 0) return backup;
+  if (fs::copy_file(target, backup, fs::copy_options::overwrite_existing, error)) return backup;
+  throw CliError(fmt::format("{}: cannot keep the earlier file while writing: {}", target.string(),
+                             error.message()));
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
+  check_target();
   // Same directory as the target, so that the final rename cannot cross file systems.
   temp_ = target_;
   temp_ += fmt::format(".tmp.{}", ::getpid());
@@ -25,7 +49,14 @@ AtomicFile::~AtomicFile() {
   if (committed_) return;
   stream_.close();
   std::error_code ignored;
-  std::filesystem::remove(temp_, ignored);
+  fs::remove(temp_, ignored);
+}
+
+void AtomicFile::check_target() const {
+  std::error_code ignored;
+  if (fs::is_directory(target_, ignored)) {
+    throw CliError(fmt::format("{}: cannot write: is a directory", target_.string()));
+  }
 }
 
 void AtomicFile::close_stream() {
@@ -39,12 +70,54 @@ void AtomicFile::close_stream() {
 void AtomicFile::commit() {
   close_stream();
   std::error_code error;
-  std::filesystem::rename(temp_, target_, error);
+  fs::rename(temp_, target_, error);
   if (error) {
     throw CliError(fmt::format("{}: cannot rename to '{}': {}", temp_.string(), target_.string(),
                                error.message()));
   }
   committed_ = true;
+}
+
+void commit_together(std::span<AtomicFile* const> files) {
+  for (AtomicFile* file : files) file->close_stream();
+  for (const AtomicFile* file : files) file->check_target();
+  // The last rename needs no copy: when it fails, its target has not changed.
+  std::vector<std::optional<fs::path>> earlier(files.size());
+  std::error_code ignored;
+  const auto drop_copies = [&] {
+    for (const std::optional<fs::path>& copy : earlier) {
+      if (copy) fs::remove(*copy, ignored);
+    }
+  };
+  std::size_t renamed = 0;
+  try {
+    for (std::size_t i = 0; i + 1 < files.size(); ++i) earlier[i] = keep_earlier(files[i]->target_);
+    for (; renamed < files.size(); ++renamed) files[renamed]->commit();
+  } catch (const CliError&) {
+    for (std::size_t i = 0; i < renamed; ++i) {
+      if (earlier[i]) {
+        fs::rename(*earlier[i], files[i]->target_, ignored);
+        earlier[i].reset();
+      } else {
+        fs::remove(files[i]->target_, ignored);
+      }
+    }
+    drop_copies();
+    throw;
+  }
+  drop_copies();
+}
+
+bool same_file(const fs::path& a, const fs::path& b) {
+  // Absolute first: weakly_canonical leaves a relative path that does not exist as it is.
+  const auto canonical = [](const fs::path& p) {
+    std::error_code error;
+    const fs::path absolute = fs::absolute(p, error);
+    if (error) return p.lexically_normal();
+    const fs::path result = fs::weakly_canonical(absolute, error);
+    return error ? absolute.lexically_normal() : result;
+  };
+  return canonical(a) == canonical(b);
 }
 
 }  // namespace otgen::cli

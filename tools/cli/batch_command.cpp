@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <map>
@@ -13,11 +12,10 @@
 
 #include "args.hpp"
 #include "atomic_file.hpp"
+#include "batch_output.hpp"
 #include "cli_error.hpp"
-#include "number_format.hpp"
 #include "problem_file.hpp"
 #include "problem_solver.hpp"
-#include "sync_text.hpp"
 
 namespace otgen::cli {
 
@@ -38,52 +36,21 @@ constexpr std::string_view kUsage =
     "                the brake pre-trajectory's (degenerated starts only), then the 7-phase\n"
     "                profile's; seg numbers them 1, 2, ... per axis (brake included), and\n"
     "                the t of an axis sum to its duration\n"
-    "calc_us is the solve time per problem, timed back to back after a warm-up pass.\n";
+    "calc_us is the solve time per problem, timed back to back after a warm-up pass.\n"
+    "\n"
+    "Input rules (a file that breaks one is an error naming file, line and field, and no\n"
+    "output file is written):\n"
+    "  - rows that share an id are one problem and must be consecutive: an id that comes\n"
+    "    back after another problem is an error (it would give two result rows);\n"
+    "  - an id is not empty and has no control characters (bytes below 0x20, and 0x7f);\n"
+    "  - a number is [+|-](DIGITS[.DIGITS] | .DIGITS)[(e|E)[+|-]DIGITS], or nan or inf:\n"
+    "    a '.' or an exponent needs digits after it, so '8.' or '1e' (what a file cut off\n"
+    "    in its last number ends with) is an error; a missing final newline is fine.\n";
 
 constexpr std::array<OptionSpec, 2> kOptions = {{
     {"output", "--output", "-o", true},
     {"segments", "--segments", "", true},
 }};
-
-void write_results(std::ostream& os, const std::vector<Problem>& problems,
-                   const std::vector<ProblemResult>& results) {
-  const bool multi_axis = std::any_of(problems.begin(), problems.end(),
-                                      [](const Problem& p) { return p.axes.size() > 1; });
-  fmt::print(os, "id,status,duration,calc_us{}\n",
-             multi_axis ? ",per_dof_min_durations,sync_applied" : "");
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    const ProblemResult& r = results[i];
-    const bool ok = !is_error(r.status);
-    // "nan" for no duration, as in the reference files.
-    fmt::print(os, "{},{},{},{:.3f}", problems[i].id, result_name(r.status),
-               ok ? format_double(r.duration) : std::string("nan"), r.calc_us);
-    if (multi_axis) {
-      fmt::print(os, ",{},{}", ok ? join_doubles(r.axis_durations, ";") : "",
-                 ok ? sync_applied_text(r.sync_applied, r.phase_fallback) : "");
-    }
-    os << '\n';
-  }
-}
-
-void write_segments(std::ostream& os, const std::vector<Problem>& problems,
-                    const std::vector<ProblemResult>& results) {
-  os << "id,dof,seg,t,j\n";
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    if (is_error(results[i].status)) continue;
-    for (std::size_t k = 0; k < results[i].profiles.size(); ++k) {
-      const Profile& profile = results[i].profiles[k];
-      std::size_t seg = 0;
-      const auto write = [&](double t, double j) {
-        if (!(t > 0.0)) return;  // zero-length phases (and an unused brake) are not segments
-        fmt::print(os, "{},{},{},{},{}\n", problems[i].id, k, ++seg, format_double(t),
-                   format_double(j));
-      };
-      for (std::size_t b = 0; b < kBrakePhases; ++b) write(profile.brake_t[b], profile.brake_j[b]);
-      for (std::size_t phase = 0; phase < kPhases; ++phase)
-        write(profile.t[phase], profile.j[phase]);
-    }
-  }
-}
 
 }  // namespace
 
@@ -107,7 +74,7 @@ int run_batch(std::span<const std::string> args, std::ostream& out) {
   if (output->empty() || (segments && segments->empty())) {
     throw CliError("otgen batch: empty output file name", kExitUsage);
   }
-  if (segments && std::filesystem::path(*segments) == std::filesystem::path(*output)) {
+  if (segments && same_file(*segments, *output)) {
     throw CliError("otgen batch: -o and --segments name the same file", kExitUsage);
   }
 
@@ -115,15 +82,17 @@ int run_batch(std::span<const std::string> args, std::ostream& out) {
   const std::vector<Problem> problems = read_problem_file(parsed.positional[0]);
   const std::vector<ProblemResult> results = solve_all_timed(problems);
 
+  // Both files are staged and committed together: a failure leaves neither behind.
   AtomicFile results_file(*output);
   write_results(results_file.stream(), problems, results);
+  std::vector<AtomicFile*> outputs = {&results_file};
   std::optional<AtomicFile> segments_file;
   if (segments) {
     segments_file.emplace(*segments);
     write_segments(segments_file->stream(), problems, results);
-    segments_file->commit();
+    outputs.push_back(&*segments_file);
   }
-  results_file.commit();
+  commit_together(outputs);
 
   std::map<std::string_view, std::size_t> statuses;
   for (const ProblemResult& r : results) ++statuses[result_name(r.status)];

@@ -20,6 +20,60 @@ std::string_view trim(std::string_view text) {
   return text;
 }
 
+namespace {
+
+bool is_control(char c) {
+  const auto byte = static_cast<unsigned char>(c);
+  return byte < 0x20 || byte == 0x7f;
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// The grammar of CsvReader::number for finite numbers; from_chars also takes "8." and "1.e5".
+bool complete_decimal(std::string_view text) {
+  std::size_t i = 0;
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  const auto digits = [&] {
+    const std::size_t begin = i;
+    while (i < text.size() && is_digit(text[i])) ++i;
+    return i > begin;
+  };
+  const bool integer = digits();
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    if (!digits()) return false;
+  } else if (!integer) {
+    return false;
+  }
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == text.size();
+}
+
+}  // namespace
+
+std::string printable(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (is_control(c) || c == '\\') {
+      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+CsvReader::CsvReader(std::string name, std::string text, bool skip_comments)
+    : name_(std::move(name)), text_(std::move(text)), skip_comments_(skip_comments) {}
+
+CsvReader CsvReader::from_text(std::string name, std::string text, bool skip_comments) {
+  return CsvReader(std::move(name), std::move(text), skip_comments);
+}
+
 CsvReader::CsvReader(const std::filesystem::path& path, bool skip_comments)
     : name_(path.string()), skip_comments_(skip_comments) {
   std::ifstream in(path, std::ios::binary);
@@ -74,12 +128,12 @@ std::vector<std::string> CsvReader::read_header(std::span<const std::string_view
       fail(
           fmt::format("header: field '{}' expected in column {}, got '{}' (the header must be "
                       "'{}')",
-                      required[i], i + 1, fields[i], expected));
+                      required[i], i + 1, printable(fields[i]), expected));
     }
   }
   if (!allow_extra && fields.size() > required.size()) {
     fail(fmt::format("header: unexpected extra field '{}' (the header must be '{}')",
-                     fields[required.size()], expected));
+                     printable(fields[required.size()]), expected));
   }
   return {fields.begin(), fields.end()};
 }
@@ -103,7 +157,14 @@ double CsvReader::number(std::string_view text, std::string_view field) const {
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (digits.empty() || end != digits.data() + digits.size() ||
       (error != std::errc() && error != std::errc::result_out_of_range)) {
-    fail_field(field, fmt::format("not a number: '{}'", text));
+    fail_field(field, fmt::format("not a number: '{}'", printable(text)));
+  }
+  const std::string_view unsigned_part = digits.substr(digits.front() == '-' ? 1 : 0);
+  const bool decimal = is_digit(unsigned_part.front()) || unsigned_part.front() == '.';
+  if (decimal && !complete_decimal(digits)) {
+    fail_field(field, fmt::format("incomplete number: '{}' (a '.' needs digits after it; is the "
+                                  "file cut off?)",
+                                  printable(text)));
   }
   if (error == std::errc::result_out_of_range) {
     // Overflow or underflow: take strtod's value (+-inf, or a denormal/zero), so that
@@ -118,9 +179,17 @@ std::size_t CsvReader::index(std::string_view text, std::string_view field) cons
   std::size_t value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
-    fail_field(field, fmt::format("not a non-negative integer: '{}'", text));
+    fail_field(field, fmt::format("not a non-negative integer: '{}'", printable(text)));
   }
   return value;
+}
+
+void CsvReader::check_printable(std::string_view text, std::string_view field) const {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (!is_control(text[i])) continue;
+    fail_field(field, fmt::format("control character \\x{:02x} at byte {} of '{}'",
+                                  static_cast<unsigned char>(text[i]), i + 1, printable(text)));
+  }
 }
 
 void CsvReader::fail(std::string_view message) const {

@@ -16,6 +16,8 @@ class CsvReader {
   // Reads the whole file. Throws CliError if it cannot be opened or read.
   // With `skip_comments`, lines starting with '#' are ignored. Blank lines are ignored.
   explicit CsvReader(const std::filesystem::path& path, bool skip_comments = false);
+  // Reads `text` as if it were the file `name` (for the fuzz target and unit tests).
+  static CsvReader from_text(std::string name, std::string text, bool skip_comments = false);
 
   // The next non-blank row split at commas (views into the reader's buffer, valid until
   // the next call). Returns false at the end of the file.
@@ -33,8 +35,13 @@ class CsvReader {
                          std::span<const std::string_view> names) const;
 
   // Parses a floating-point field. "nan" and "inf" are numbers (they become problem-level
-  // errors later); anything else that is not a complete number throws.
+  // errors later); anything else that is not a complete number throws. Complete means
+  // [+|-](DIGITS[.DIGITS] | .DIGITS)[(e|E)[+|-]DIGITS]: strtod's "8." is rejected, as that is
+  // how a file cut off inside its last number ends.
   double number(std::string_view text, std::string_view field) const;
+  // Throws if `text` has a control character (a byte below 0x20, or 0x7f): text fields are
+  // copied into the outputs, where such bytes would break lines or terminals.
+  void check_printable(std::string_view text, std::string_view field) const;
   // Parses a non-negative integer field.
   std::size_t index(std::string_view text, std::string_view field) const;
 
@@ -46,6 +53,8 @@ class CsvReader {
   std::size_t line() const { return line_; }
 
  private:
+  CsvReader(std::string name, std::string text, bool skip_comments);
+
   std::string name_;  // the path as the user gave it
   std::string text_;
   std::size_t pos_ = 0;
@@ -55,5 +64,8 @@ class CsvReader {
 
 // Removes ASCII blanks and a trailing '\r' (CRLF files) from both ends.
 std::string_view trim(std::string_view text);
+
+// `text` for an error message: control characters and '\\' written as \xNN.
+std::string printable(std::string_view text);
 
 }  // namespace otgen::cli

@@ -68,14 +68,14 @@ std::optional<std::filesystem::path> find_gnuplot() {
   return std::nullopt;
 }
 
-void plot_samples_svg(const std::filesystem::path& samples, const std::filesystem::path& svg,
+void plot_samples_svg(const std::filesystem::path& samples, AtomicFile& output,
                       std::string_view title, std::size_t axes) {
+  const std::filesystem::path& svg = output.target();
   const std::optional<std::filesystem::path> gnuplot = find_gnuplot();
   if (!gnuplot) {
     throw CliError(fmt::format("{}: cannot plot: gnuplot not found in PATH (install gnuplot-nox)",
                                svg.string()));
   }
-  AtomicFile output(svg);
   output.close_stream();  // gnuplot writes the temporary file itself
 
   AtomicFile script(std::filesystem::path(svg).concat(".gp"));
@@ -111,7 +111,6 @@ void plot_samples_svg(const std::filesystem::path& samples, const std::filesyste
   if (status != 0) {
     throw CliError(fmt::format("{}: gnuplot failed (exit status {})", svg.string(), status));
   }
-  output.commit();
   // The script's AtomicFile is never committed: its destructor removes it.
 }
 

@@ -294,8 +294,7 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
   const Synchronization sync = parse_sync(parsed.value("sync"));
   const std::optional<std::string> samples_path = parsed.value("samples");
   const std::optional<std::string> plot_path = parsed.value("plot");
-  if (samples_path && plot_path &&
-      std::filesystem::path(*samples_path) == std::filesystem::path(*plot_path)) {
+  if (samples_path && plot_path && same_file(*samples_path, *plot_path)) {
     throw CliError("otgen plan: --samples and --plot name the same file", kExitUsage);
   }
   // Fail before solving if the plot cannot be made at all.
@@ -309,7 +308,10 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
       several ? plan_axes(problems, sync, out, err) : plan_one_axis(problems[0], out, err);
   if (!plan) return kExitFailure;
 
+  // Both outputs are staged first and committed together: a failure leaves neither.
   std::optional<AtomicFile> samples;
+  std::optional<AtomicFile> plot;
+  if (plot_path) plot.emplace(*plot_path);
   if (samples_path || plot_path) {
     // Without --samples the plot still needs the data: a temporary file next to the plot.
     samples.emplace(samples_path ? std::filesystem::path(*samples_path)
@@ -321,8 +323,11 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
     }
     samples->close_stream();
   }
-  if (plot_path) plot_samples_svg(samples->temp_path(), *plot_path, plan->title, problems.size());
-  if (samples_path) samples->commit();
+  if (plot) plot_samples_svg(samples->temp_path(), *plot, plan->title, problems.size());
+  std::vector<AtomicFile*> outputs;
+  if (samples_path) outputs.push_back(&*samples);
+  if (plot) outputs.push_back(&*plot);
+  commit_together(outputs);
   return kExitOk;
 }
 

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <unordered_map>
+#include <utility>
 
 #include "csv_reader.hpp"
 
@@ -19,15 +21,16 @@ Sync parse_sync(const CsvReader& reader, std::string_view word) {
   if (word == "phase") return Sync::Phase;
   if (word == "straight_line") return Sync::StraightLine;
   if (word == "none") return Sync::None;
-  reader.fail_field(
-      "sync", fmt::format("unknown word '{}' (expected time, phase, straight_line or none)", word));
+  reader.fail_field("sync",
+                    fmt::format("unknown word '{}' (expected time, phase, straight_line or none)",
+                                printable(word)));
 }
 
 Interface parse_interface(const CsvReader& reader, std::string_view word) {
   if (word == "position") return Interface::Position;
   if (word == "velocity") return Interface::Velocity;
-  reader.fail_field("interface",
-                    fmt::format("unknown word '{}' (expected position or velocity)", word));
+  reader.fail_field("interface", fmt::format("unknown word '{}' (expected position or velocity)",
+                                             printable(word)));
 }
 
 AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_view>& f,
@@ -41,35 +44,16 @@ AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_vi
   return axis;
 }
 
-}  // namespace
-
-std::string_view sync_name(Sync sync) {
-  switch (sync) {
-    case Sync::Time:
-      return "time";
-    case Sync::Phase:
-      return "phase";
-    case Sync::StraightLine:
-      return "straight_line";
-    case Sync::None:
-      return "none";
-  }
-  return "?";
-}
-
-std::string_view interface_name(Interface interface) {
-  return interface == Interface::Position ? "position" : "velocity";
-}
-
-std::vector<Problem> read_problem_file(const std::filesystem::path& path) {
-  CsvReader reader(path);
+std::vector<Problem> read_problems(CsvReader& reader) {
   reader.read_header(kColumns, /*allow_extra=*/false);
   std::vector<Problem> problems;
+  std::unordered_map<std::string, std::size_t> first_lines;  // id -> line of its first row
   std::vector<std::string_view> fields;
   while (reader.next_row(fields)) {
     reader.check_field_count(fields, kColumns);
     const std::string_view id = fields[0];
     if (id.empty()) reader.fail_field("id", "empty");
+    reader.check_printable(id, "id");
     const Sync sync = parse_sync(reader, fields[1]);
     const Interface interface = parse_interface(reader, fields[2]);
     const std::size_t dof = reader.index(fields[3], "dof");
@@ -77,6 +61,13 @@ std::vector<Problem> read_problem_file(const std::filesystem::path& path) {
 
     const bool continues = !problems.empty() && problems.back().id == id;
     if (!continues) {
+      // A repeated id would give two result rows of one name.
+      const auto [first, fresh] = first_lines.try_emplace(std::string(id), reader.line());
+      if (!fresh) {
+        reader.fail_field("id", fmt::format("problem '{}' already appeared at line {} (rows that "
+                                            "share an id must be consecutive)",
+                                            id, first->second));
+      }
       if (dof != 0) {
         reader.fail_field(
             "dof", fmt::format("the first row of problem '{}' must be axis 0, not {}", id, dof));
@@ -103,6 +94,36 @@ std::vector<Problem> read_problem_file(const std::filesystem::path& path) {
     problem.axes.push_back(axis);
   }
   return problems;
+}
+
+}  // namespace
+
+std::string_view sync_name(Sync sync) {
+  switch (sync) {
+    case Sync::Time:
+      return "time";
+    case Sync::Phase:
+      return "phase";
+    case Sync::StraightLine:
+      return "straight_line";
+    case Sync::None:
+      return "none";
+  }
+  return "?";
+}
+
+std::string_view interface_name(Interface interface) {
+  return interface == Interface::Position ? "position" : "velocity";
+}
+
+std::vector<Problem> read_problem_file(const std::filesystem::path& path) {
+  CsvReader reader(path);
+  return read_problems(reader);
+}
+
+std::vector<Problem> read_problem_text(std::string name, std::string text) {
+  CsvReader reader = CsvReader::from_text(std::move(name), std::move(text));
+  return read_problems(reader);
 }
 
 }  // namespace otgen::cli

@@ -1,4 +1,4 @@
-// The problem CSV format of the reference sets (see /work/shared/reference/README.md):
+// The problem CSV format of the reference sets (see tests/data/README.md):
 //   id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax
 // one row per axis; consecutive rows with the same id form one problem.
 #pragma once
@@ -31,7 +31,11 @@ struct Problem {
 // rows out of order) throw CliError naming file, line and field. Values that parse but
 // are invalid (NaN, inf, bad limits) are kept: they are problem-level errors for the
 // solver to report.
+// Also errors: an id that comes back after another problem (rows sharing an id must be
+// consecutive), an id with a control character, an incomplete number such as "8.".
 std::vector<Problem> read_problem_file(const std::filesystem::path& path);
+// The same for the contents of a file, `name` standing for its path in messages.
+std::vector<Problem> read_problem_text(std::string name, std::string text);
 
 std::string_view sync_name(Sync sync);
 std::string_view interface_name(Interface interface);
