@@ -1,0 +1,284 @@
+// Issue 8, "the control loop must never fail": Generator<N>::update must not touch the
+// heap. Global operator new/delete (every variant) are replaced by counting versions; the
+// counting is active only inside a CountedRegion on this thread, so every other test of
+// the executable sees the ordinary behaviour (malloc, new_handler, bad_alloc).
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "otgen/otgen.hpp"
+
+namespace {
+
+constinit thread_local bool counting = false;
+constinit thread_local std::size_t allocations = 0;
+constinit thread_local std::size_t deallocations = 0;
+
+void* allocate(std::size_t size, std::size_t alignment) {
+  if (counting) ++allocations;
+  if (size == 0) size = 1;
+  while (true) {
+    // aligned_alloc wants a multiple of the alignment.
+    void* p = alignment <= __STDCPP_DEFAULT_NEW_ALIGNMENT__
+                  ? std::malloc(size)
+                  : std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+    if (p != nullptr) return p;
+    const std::new_handler handler = std::get_new_handler();
+    if (handler == nullptr) throw std::bad_alloc();
+    handler();
+  }
+}
+
+void* allocate_nothrow(std::size_t size, std::size_t alignment) noexcept {
+  try {
+    return allocate(size, alignment);
+  } catch (...) {
+    return nullptr;
+  }
+}
+
+void deallocate(void* p) noexcept {
+  if (p == nullptr) return;
+  if (counting) ++deallocations;
+  std::free(p);
+}
+
+constexpr std::size_t kDefault = __STDCPP_DEFAULT_NEW_ALIGNMENT__;
+
+}  // namespace
+
+// The replaceable global allocation functions ([new.delete]): plain, array, nothrow,
+// aligned, and the sized and aligned deallocations.
+void* operator new(std::size_t size) { return allocate(size, kDefault); }
+void* operator new[](std::size_t size) { return allocate(size, kDefault); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  return allocate_nothrow(size, kDefault);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  return allocate_nothrow(size, kDefault);
+}
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  return allocate(size, static_cast<std::size_t>(alignment));
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) {
+  return allocate(size, static_cast<std::size_t>(alignment));
+}
+void* operator new(std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return allocate_nothrow(size, static_cast<std::size_t>(alignment));
+}
+void* operator new[](std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  return allocate_nothrow(size, static_cast<std::size_t>(alignment));
+}
+void operator delete(void* p) noexcept { deallocate(p); }
+void operator delete[](void* p) noexcept { deallocate(p); }
+void operator delete(void* p, std::size_t) noexcept { deallocate(p); }
+void operator delete[](void* p, std::size_t) noexcept { deallocate(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { deallocate(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { deallocate(p); }
+void operator delete(void* p, std::align_val_t) noexcept { deallocate(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { deallocate(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { deallocate(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { deallocate(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { deallocate(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { deallocate(p); }
+
+namespace {
+
+// Counts this thread's heap calls from construction to stop(). No gtest assertion inside:
+// a failing one allocates its message.
+class CountedRegion {
+ public:
+  CountedRegion() {
+    allocations = 0;
+    deallocations = 0;
+    counting = true;
+  }
+  ~CountedRegion() { counting = false; }
+  CountedRegion(const CountedRegion&) = delete;
+  CountedRegion& operator=(const CountedRegion&) = delete;
+  void stop() { counting = false; }
+  std::size_t allocations_seen() const { return allocations; }
+  std::size_t deallocations_seen() const { return deallocations; }
+};
+
+// Escapes through a volatile store, so that no new-expression below can be elided.
+void* volatile sink = nullptr;
+
+struct alignas(64) OverAligned {
+  double x[8];
+};
+
+// The counting must see every variant; otherwise a zero below would prove nothing.
+TEST(HeapAllocations, CountingSeesEveryAllocationVariant) {
+  CountedRegion region;
+  int* one = new int(1);
+  sink = one;
+  delete one;
+  int* many = new int[5];
+  sink = many;
+  delete[] many;
+  int* maybe = new (std::nothrow) int(2);
+  sink = maybe;
+  delete maybe;
+  int* maybe_many = new (std::nothrow) int[3];
+  sink = maybe_many;
+  delete[] maybe_many;
+  OverAligned* aligned = new OverAligned{};
+  sink = aligned;
+  delete aligned;
+  OverAligned* aligned_many = new OverAligned[2];
+  sink = aligned_many;
+  delete[] aligned_many;
+  void* raw = ::operator new (24, std::align_val_t{128}, std::nothrow);
+  sink = raw;
+  ::operator delete (raw, std::align_val_t{128}, std::nothrow);
+  auto owned = std::make_unique<std::string>(100, 'x');  // through std::allocator
+  sink = owned.get();
+  owned.reset();
+  region.stop();
+  EXPECT_EQ(region.allocations_seen(), 9u);
+  EXPECT_EQ(region.deallocations_seen(), 9u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(aligned) % 64, 0u);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(raw) % 128, 0u);
+}
+
+TEST(HeapAllocations, NothingIsCountedOutsideARegion) {
+  { CountedRegion region; }
+  int* p = new int(3);
+  sink = p;
+  delete p;
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_EQ(deallocations, 0u);
+}
+
+struct LoopCase {
+  otgen::Synchronization sync;
+  otgen::Interface interface;
+  bool moving_target;  // a non-zero target velocity (and a moving start)
+};
+
+std::string case_name(const LoopCase& c) {
+  const char* sync = c.sync == otgen::Synchronization::Time           ? "Time"
+                     : c.sync == otgen::Synchronization::Phase        ? "Phase"
+                     : c.sync == otgen::Synchronization::StraightLine ? "StraightLine"
+                                                                      : "None";
+  return std::string(sync) + (c.interface == otgen::Interface::Position ? "Position" : "Velocity") +
+         (c.moving_target ? "MovingTarget" : "TargetAtRest");
+}
+
+struct LoopOutcome {
+  std::size_t cycles = 0;
+  bool finished = false;
+  otgen::Result first_error = otgen::Result::Working;
+  std::size_t allocations = 0;
+  std::size_t deallocations = 0;
+};
+
+// Axis k's problem: different displacements and limits per axis, so that synchronization
+// has work to do. Position interface: from rest to rest, or from a moving start to a moving
+// target. Velocity interface: from a moving start to rest, or from rest to a velocity.
+template <std::size_t DOFs>
+void fill_input(otgen::InputParameter<DOFs>& input, std::size_t axes, const LoopCase& c) {
+  input.synchronization = c.sync;
+  for (std::size_t k = 0; k < axes; ++k) {
+    const double s = static_cast<double>(k);
+    input.interface[k] = c.interface;
+    input.limits[k] = {1.0 + 0.1 * s, -0.9 - 0.05 * s, 0.8 + 0.1 * s, -0.9, 2.0 + 0.2 * s};
+    if (c.interface == otgen::Interface::Position) {
+      const bool moving = c.moving_target;
+      input.current[k] = {0.1 * s - 0.3, moving ? 0.2 - 0.1 * s : 0.0, moving ? -0.1 : 0.0};
+      input.target[k] = {1.0 + 0.5 * s, moving ? 0.3 - 0.15 * s : 0.0, 0.0};
+    } else {
+      const bool moving = c.moving_target;
+      input.current[k] = {0.0, moving ? 0.0 : 0.4 + 0.1 * s, 0.0};
+      input.target[k] = {0.0, moving ? 0.5 - 0.2 * s : 0.0, 0.0};
+    }
+  }
+}
+
+// Closed loop: output.new_state becomes the next cycle's current state until Finished.
+template <std::size_t DOFs>
+LoopOutcome run_loop(std::size_t axes, const LoopCase& c) {
+  constexpr double kCycle = 0.002;
+  constexpr std::size_t kMaxCycles = 20000;  // 40 s: far beyond these problems' durations
+  // Everything large lives on the heap, allocated before counting starts.
+  auto generator = std::make_unique<otgen::Generator<DOFs>>(kCycle);
+  std::unique_ptr<otgen::InputParameter<DOFs>> input;
+  if constexpr (DOFs == otgen::kDynamicDOFs) {
+    input = std::make_unique<otgen::InputParameter<DOFs>>(axes);
+  } else {
+    input = std::make_unique<otgen::InputParameter<DOFs>>();
+  }
+  auto output = std::make_unique<otgen::OutputParameter<DOFs>>();
+  fill_input(*input, axes, c);
+
+  LoopOutcome outcome;
+  CountedRegion region;
+  while (outcome.cycles < kMaxCycles) {
+    ++outcome.cycles;
+    const otgen::Result r = generator->update(*input, *output);
+    if (otgen::is_error(r)) {
+      outcome.first_error = r;
+      break;
+    }
+    if (r == otgen::Result::Finished) {
+      outcome.finished = true;
+      break;
+    }
+    for (std::size_t k = 0; k < axes; ++k) input->current[k] = output->new_state[k];
+  }
+  region.stop();
+  outcome.allocations = region.allocations_seen();
+  outcome.deallocations = region.deallocations_seen();
+  return outcome;
+}
+
+std::vector<LoopCase> loop_cases() {
+  std::vector<LoopCase> cases;
+  for (const otgen::Synchronization sync :
+       {otgen::Synchronization::Time, otgen::Synchronization::Phase,
+        otgen::Synchronization::StraightLine, otgen::Synchronization::None}) {
+    for (const otgen::Interface interface :
+         {otgen::Interface::Position, otgen::Interface::Velocity}) {
+      for (const bool moving : {false, true}) cases.push_back({sync, interface, moving});
+    }
+  }
+  return cases;
+}
+
+class ClosedLoopTest : public ::testing::TestWithParam<LoopCase> {};
+
+// Only the heap is this test's subject: a loop that ends in an error (the runtime's own
+// failures are test_closed_loop.cpp's subject) is still counted up to the error, which
+// covers the error path too, and named on stdout so that it is not lost.
+void expect_no_heap(const LoopOutcome& outcome, std::size_t axes) {
+  EXPECT_EQ(outcome.allocations, 0u) << axes << " axes, " << outcome.cycles << " cycles";
+  EXPECT_EQ(outcome.deallocations, 0u) << axes << " axes";
+  const bool failed = outcome.first_error != otgen::Result::Working;
+  EXPECT_TRUE(outcome.finished || failed)
+      << axes << " axes: not finished after " << outcome.cycles << " cycles";
+  EXPECT_GT(outcome.cycles, 10u) << "a loop that short would prove little";
+  if (failed) {
+    std::printf("note: %zu axes: the loop stopped at cycle %zu with %s\n", axes, outcome.cycles,
+                otgen::result_name(outcome.first_error));
+  }
+}
+
+TEST_P(ClosedLoopTest, UpdateNeverAllocates) {
+  expect_no_heap(run_loop<1>(1, GetParam()), 1);
+  expect_no_heap(run_loop<3>(3, GetParam()), 3);
+  expect_no_heap(run_loop<7>(7, GetParam()), 7);
+  expect_no_heap(run_loop<otgen::kDynamicDOFs>(5, GetParam()), 5);
+}
+
+INSTANTIATE_TEST_SUITE_P(HeapAllocations, ClosedLoopTest, ::testing::ValuesIn(loop_cases()),
+                         [](const auto& info) { return case_name(info.param); });
+
+}  // namespace
