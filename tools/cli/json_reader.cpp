@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <utility>
 
 #include "cli_error.hpp"
 
@@ -134,7 +135,7 @@ class Parser {
       expect(':');
       skip_blanks();
       JsonValue member = parse_value(depth + 1);
-      value.object.emplace_back(std::move(key), std::move(member));
+      value.object.push_back(JsonMember{std::move(key), std::move(member)});
       skip_blanks();
       if (peek() == ',') {
         ++pos_;

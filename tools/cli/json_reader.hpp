@@ -6,10 +6,11 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace otgen::cli {
+
+struct JsonMember;
 
 struct JsonValue {
   enum class Kind { Null, Bool, Number, String, Array, Object };
@@ -18,12 +19,19 @@ struct JsonValue {
   double number = 0.0;
   std::string string;
   std::vector<JsonValue> array;
-  std::vector<std::pair<std::string, JsonValue>> object;  // in file order
+  std::vector<JsonMember> object;  // in file order
   std::size_t line = 0;
   std::size_t column = 0;
 
   // The member named `key`, or nullptr.
   const JsonValue* find(std::string_view key) const;
+};
+
+// A named member of an object. A struct, not std::pair: a pair of the still incomplete
+// JsonValue cannot be instantiated (clang with libstdc++ rejects it).
+struct JsonMember {
+  std::string name;
+  JsonValue value;
 };
 
 std::string_view json_kind_name(JsonValue::Kind kind);
