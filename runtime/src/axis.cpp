@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "brake.hpp"
 #include "candidate.hpp"
@@ -112,6 +113,14 @@ struct Search {
       }
       return;
     }
+    // A profile on a case boundary (one of its durations zero: every remainder of a profile
+    // replanned from its own states is one) has its root at an end of the interval, where the
+    // rounding of the bounds may exclude it: the interval is widened by that rounding, and
+    // the validation clamps the slightly negative duration it gives.
+    const double margin =
+        tolerance::kRootIntervalMargin * std::max({1.0, std::abs(poly.lo), std::abs(poly.hi)});
+    poly.lo -= margin;
+    poly.hi += margin;
     double roots[kMaxPolynomialDegree];
     int n = 0;
     if (touching) {
@@ -194,10 +203,17 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
   p.duration += brake.t[0] + brake.t[1];
 }
 
-// The start already is the target (exactly): the trajectory has zero duration.
+// The start already is the target: exactly, or to the resolution of the numbers themselves
+// (kAtTargetUlps of each component's magnitude; a control loop's commanded state at a moving
+// target differs from the target by such rounding). The trajectory has zero duration.
 bool at_target(const AxisProblem& p) noexcept {
-  const bool position = p.interface == Interface::Velocity || p.start.p == p.target.p;
-  return position && p.start.v == p.target.v && p.start.a == p.target.a;
+  const auto same = [](double x, double y) {
+    return x == y || std::abs(x - y) <= tolerance::kAtTargetUlps *
+                                            std::numeric_limits<double>::epsilon() *
+                                            std::max(std::abs(x), std::abs(y));
+  };
+  const bool position = p.interface == Interface::Velocity || same(p.start.p, p.target.p);
+  return position && same(p.start.v, p.target.v) && same(p.start.a, p.target.a);
 }
 
 }  // namespace
@@ -231,6 +247,9 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
     return Result::Working;
   }
   if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order);
+  if (!detail::start_beyond_limits(problem) && !is_error(solve_inside(problem, solution, order))) {
+    return Result::Working;  // the target is met before the velocity crosses its limit
+  }
 
   // A start outside the limits: brake back inside, then the time-optimal profile.
   detail::Brake brake;

@@ -143,7 +143,7 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
 // none does, again with refinement, then with the polynomials' touching points.
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
             int preferred_slot) noexcept {
-  const detail::Scale scale = detail::scale_of(problem);
+  const detail::Scale scale = detail::scale_of(problem, duration);
   const Family& family =
       problem.interface == Interface::Velocity ? kVelocityFamily : kPositionFamily;
   const int cases = family.count;
@@ -190,6 +190,11 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
   if (!detail::start_outside_limits(problem)) {
     return search(problem, duration, out, first, preferred_slot) ? Result::Working
                                                                  : Result::ErrorSynchronization;
+  }
+  // Outside only by the envelope: met before the velocity crosses its limit, or braked.
+  if (!detail::start_beyond_limits(problem) &&
+      search(problem, duration, out, first, preferred_slot)) {
+    return Result::Working;
   }
   detail::Brake brake;
   detail::compute_brake(problem, brake);

@@ -33,6 +33,12 @@ bool start_outside_limits(const AxisProblem& p) noexcept {
   return outside(p.start.v, l.vmin, l.vmax) || outside(envelope, l.vmin, l.vmax);
 }
 
+bool start_beyond_limits(const AxisProblem& p) noexcept {
+  const Limits& l = p.limits;
+  if (outside(p.start.a, l.amin, l.amax)) return true;
+  return p.interface == Interface::Position && outside(p.start.v, l.vmin, l.vmax);
+}
+
 }  // namespace detail
 
 Result validate_axis_problem(const AxisProblem& p, const char** message) noexcept {

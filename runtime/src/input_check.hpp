@@ -11,4 +11,10 @@ namespace otgen::detail {
 // interface only the acceleration limits count.
 bool start_outside_limits(const AxisProblem& p) noexcept;
 
+// True when the start's velocity or acceleration itself is beyond a limit. A start that is
+// outside the limits only by the envelope (maximum jerk cannot keep the velocity inside for
+// ever) may still reach its target before the velocity crosses the limit: that profile keeps
+// every limit and is tried before the brake.
+bool start_beyond_limits(const AxisProblem& p) noexcept;
+
 }  // namespace otgen::detail

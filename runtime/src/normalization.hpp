@@ -13,11 +13,25 @@
 namespace otgen::detail {
 
 struct Scale {
-  double time;    // seconds per normalized time unit
-  double length;  // length units per normalized length unit
-  double velocity() const noexcept { return length / time; }
-  double acceleration() const noexcept { return length / (time * time); }
+  double time;               // seconds per normalized time unit
+  double velocity_unit;      // jmax time^2, computed directly: a residual state of 1e-216 makes
+  double acceleration_unit;  // the length unit jmax time^3 underflow, not these
+  double length;             // length units per normalized length unit (may underflow to 0)
+  double velocity() const noexcept { return velocity_unit; }
+  double acceleration() const noexcept { return acceleration_unit; }
 };
+
+// Normalized limits are capped here. The time unit comes from the state when the state is
+// smaller than the limits, so limits are >= 1 in normalized units; one 1e30 times the state's
+// own magnitudes is never reached by a profile whose magnitudes are O(1), and the cap keeps
+// the powers of the limits in the generated polynomials finite (a residual velocity of 1e-216
+// would make them 1e215).
+inline constexpr double kNormalizedLimitCap = 1e30;
+
+inline Scale make_scale(double time, double jmax) noexcept {
+  const double velocity = jmax * time * time;
+  return {time, velocity, jmax * time, velocity * time};
+}
 
 // The position to cover; none with the velocity interface (position free).
 inline double displacement(const AxisProblem& p) noexcept {
@@ -36,21 +50,44 @@ inline Scale scale_of(const AxisProblem& p) noexcept {
                 std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v)) / l.jmax),
                 std::max(std::abs(p.start.a), std::abs(p.target.a)) / l.jmax});
   const double time = state_time > 0.0 ? std::min(limit_time, state_time) : limit_time;
-  return {time, l.jmax * time * time * time};
+  return make_scale(time, l.jmax);
+}
+
+// For a profile of a given duration: the same, with a time unit no shorter than the duration
+// over kMaxNormalizedDuration, so that the powers of the normalized duration stay finite (an
+// axis whose residual state is 1e-216 asked to last a second). Its state is then far below
+// O(1), which the fixed-duration shapes handle like the exact zeros they approximate.
+inline constexpr double kMaxNormalizedDuration = 1e50;
+
+inline Scale scale_of(const AxisProblem& p, double duration) noexcept {
+  const Scale s = scale_of(p);
+  const double floor = duration / kMaxNormalizedDuration;
+  return s.time >= floor ? s : make_scale(floor, p.limits.jmax);
+}
+
+// The position to cover in normalized units: zero stays zero even where the length unit
+// underflowed (a residual velocity or acceleration of a start already at its target).
+inline double normalized_displacement(const AxisProblem& p, const Scale& s) noexcept {
+  const double dp = displacement(p);
+  return dp == 0.0 ? 0.0 : dp / s.length;
+}
+
+inline double capped(double limit) noexcept {
+  return std::clamp(limit, -kNormalizedLimitCap, kNormalizedLimitCap);
 }
 
 inline generated::CaseInput normalized_input(const AxisProblem& p, const Scale& s,
                                              Direction d) noexcept {
   const double pv = 1.0 / s.velocity(), pa = 1.0 / s.acceleration();
-  generated::CaseInput in{displacement(p) / s.length,
+  generated::CaseInput in{normalized_displacement(p, s),
                           p.start.v * pv,
                           p.start.a * pa,
                           p.target.v * pv,
                           p.target.a * pa,
-                          p.limits.vmax * pv,
-                          p.limits.vmin * pv,
-                          p.limits.amax * pa,
-                          p.limits.amin * pa};
+                          capped(p.limits.vmax * pv),
+                          capped(p.limits.vmin * pv),
+                          capped(p.limits.amax * pa),
+                          capped(p.limits.amin * pa)};
   if (d == Direction::Down) {
     in = {-in.dp, -in.v0, -in.a0, -in.vf, -in.af, -in.vMin, -in.vMax, -in.aMin, -in.aMax};
   }

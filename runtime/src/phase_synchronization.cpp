@@ -193,6 +193,53 @@ bool profile_within_limits(const Profile& profile, const Limits& limits) noexcep
 
 namespace {
 
+// The scales of a profile's rounding, as the runtime's validation measures them: the
+// distance travelled, the velocity and the acceleration swings.
+struct Swings {
+  double path = 0.0, velocity = 0.0, acceleration = 0.0;
+};
+
+Swings swings_of(const Profile& p) noexcept {
+  Swings s{0.0, std::max(std::abs(p.boundary[0].v), std::abs(p.boundary[kPhases].v)),
+           std::max(std::abs(p.boundary[0].a), std::abs(p.boundary[kPhases].a))};
+  for (std::size_t i = 0; i < kPhases; ++i) {
+    const State& b = p.boundary[i];
+    const State& e = p.boundary[i + 1];
+    s.path += p.t[i] * std::max(std::abs(b.v), std::abs(e.v));
+    s.velocity += p.t[i] * std::max(std::abs(b.a), std::abs(e.a));
+    s.acceleration += p.t[i] * std::abs(p.j[i]);
+  }
+  return s;
+}
+
+// The scaled profile leaves the axis' own start and ends on its own target: the axis' start
+// velocity and acceleration, target velocity and acceleration and displacement are `ratio`
+// times the reference's, to the final-state tolerances of the validation. Condition 1 weighs
+// the vectors by the duration, which can hide an axis that has to move (its displacement
+// small beside the reference's start acceleration times T^2); this check cannot be fooled.
+bool scaled_ends_match(const AxisProblem& axis, const AxisProblem& ref, double ratio,
+                       const Swings& ref_swings) noexcept {
+  const double r = std::abs(ratio);
+  const auto close = [](double x, double y, double tol, double scale) {
+    return std::abs(x - y) <= tol * scale;
+  };
+  const double v_scale =
+      r * ref_swings.velocity + std::max(std::abs(axis.start.v), std::abs(axis.target.v));
+  const double a_scale =
+      r * ref_swings.acceleration + std::max(std::abs(axis.start.a), std::abs(axis.target.a));
+  bool match = close(axis.start.v, ratio * ref.start.v, tolerance::kFinalVelocity, v_scale) &&
+               close(axis.target.v, ratio * ref.target.v, tolerance::kFinalVelocity, v_scale) &&
+               close(axis.start.a, ratio * ref.start.a, tolerance::kFinalAcceleration, a_scale) &&
+               close(axis.target.a, ratio * ref.target.a, tolerance::kFinalAcceleration, a_scale);
+  if (axis.interface == Interface::Position) {
+    const double dp = axis.target.p - axis.start.p;
+    const double dp_ref = ref.target.p - ref.start.p;
+    match = match && close(dp, ratio * dp_ref, tolerance::kFinalPosition,
+                           r * ref_swings.path + std::abs(dp));
+  }
+  return match;
+}
+
 // Every enabled axis' profile as ratios[k] times `reference`; the reference axis gets it
 // unchanged. False when an axis' scaled profile leaves its limits (Condition 2).
 bool scale_all(const Profile& reference, std::size_t ref, const AxisProblem* problems,
@@ -302,6 +349,15 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
         test_collinearity(problems, enabled, count, ref, min_durations[ref], outcome.ratios.data());
     if (c == Collinearity::AtRest) return own_optima();
     if (c == Collinearity::NotCollinear) reason = PhaseFallback::Collinearity;
+  }
+  if (reason == PhaseFallback::None) {
+    const Swings ref_swings = swings_of(solutions[ref].optimal);
+    for (std::size_t k = 0; k < count && reason == PhaseFallback::None; ++k) {
+      if (enabled[k] && k != ref &&
+          !scaled_ends_match(problems[k], problems[ref], outcome.ratios[k], ref_swings)) {
+        reason = PhaseFallback::Collinearity;
+      }
+    }
   }
 
   if (reason == PhaseFallback::None) {

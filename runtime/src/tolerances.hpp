@@ -23,6 +23,13 @@ inline constexpr double kVelocityRoundingInPath = 1e-5;
 // plateau acceleration (~1e-17) drifts the velocity over a long cruise (half the 1e-12
 // that the verification allows).
 inline constexpr double kLimit = 5e-13;
+// The admissible interval of a case polynomial's unknown is widened by this, relative, so a
+// root on its end (a profile on a case boundary) survives the rounding of the bounds.
+inline constexpr double kRootIntervalMargin = 1e-9;
+// A start whose position, velocity and acceleration each differ from the target's by at most
+// this many ulps of their magnitude is at the target (zero duration): closer than the numbers
+// resolve, and closer than any profile's own final-state rounding.
+inline constexpr double kAtTargetUlps = 16.0;
 // Input checks: a start or target state on a limit (or on the velocity envelope) stays
 // valid up to this excess relative to that limit; beyond it a start is braked.
 inline constexpr double kInputOnLimit = kLimit / 2;

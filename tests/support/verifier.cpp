@@ -357,6 +357,11 @@ void limit_failures(const VerifyReport& r, const Tolerances& tol, Add add) {
   // beyond it can be); then that excess only shrinks; from inside on, the plain rule.
   for (std::size_t L = first_kind; L < 4; ++L) {
     const char* name = limit_kind_name(kCheckPointKinds[L]);
+    // Kept at every check point: the limit holds, whatever the start committed to (a target
+    // met before the velocity crosses the limit that maximum jerk could not have avoided).
+    bool kept = true;
+    for (const CheckPoint& cp : r.checkpoints) kept = kept && cp.excess[L] <= tol.limits;
+    if (kept) continue;
     bool outside = tol.allow_start_excess && !(start.committed[L] <= tol.limits);
     const bool started_outside = outside;
     for (std::size_t k = 0; k < r.checkpoints.size(); ++k) {

@@ -54,6 +54,9 @@
 // The rule, with tol = Tolerances::limits and inc = Tolerances::excess_increase:
 //
 // Each limit is judged on its own:
+//   0. A limit that the plain excess keeps at every check point (within tol) holds: a start
+//      beyond the envelope whose trajectory meets its target before the velocity crosses
+//      the limit keeps every limit, and the rules below are for the excess it could not.
 //   1. The state is *outside* a limit while its committed excess over it exceeds tol; only
 //      a start beyond it can be.
 //   2. While outside, that committed excess is non-increasing from one check point to the
