@@ -28,3 +28,15 @@ if(OTGEN_REGENERATE)
 endif()
 include(GoogleTest)
 gtest_discover_tests(otgen_tests DISCOVERY_TIMEOUT 60)
+
+# Diagnostic program, not a test: census of the closed-loop failures (tools/closed_loop_census.cpp).
+add_executable(otgen_closed_loop_census tools/closed_loop_census.cpp support/closed_loop.cpp
+               support/sync_property.cpp support/verifier.cpp)
+target_include_directories(otgen_closed_loop_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(otgen_closed_loop_census PRIVATE otgen_runtime)
+
+# libFuzzer target of the problem-file path (clang only; see tests/fuzz/CMakeLists.txt).
+option(OTGEN_BUILD_FUZZ "Build the libFuzzer target in tests/fuzz (needs clang)" OFF)
+if(OTGEN_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -87,17 +87,48 @@ TEST(Api, ControlLoopReachesTheTarget) {
   while (r == Result::Working && cycles < 100000) {
     r = generator.update(input, output);
     ASSERT_FALSE(is_error(r)) << "cycle " << cycles;
-    // Memoryless replanning along the same optimal trajectory shortens it by one cycle, up
-    // to the sensitivity of the minimum time to the sampled state's rounding (~1e-16): like a
-    // square root on a switching surface, and like a cube root on the last ramp, where a
-    // position offset d costs a jerk pulse of about (6 d / jmax)^(1/3) = 1e-5 s.
-    EXPECT_NEAR(output.trajectory.duration(), first.duration() - 0.001 * cycles, 1e-4);
-    input.current = output.new_state;
+    // The fed-back state is the one commanded: the trajectory is followed, not planned again.
+    EXPECT_EQ(output.new_calculation, cycles == 0) << "cycle " << cycles;
+    EXPECT_EQ(output.trajectory.duration(), first.duration());
+    EXPECT_NEAR(output.time, 0.001 * (cycles + 1), 1e-12);
+    output.pass_to_input(input);
     ++cycles;
   }
   EXPECT_EQ(r, Result::Finished);
   EXPECT_NEAR(cycles * 0.001, first.duration(), 0.0011);
   EXPECT_NEAR(output.new_state[0].p, 2.0, 1e-9);
+}
+
+TEST(Api, UpdatePlansAnewWhenTheInputChanges) {
+  Generator<1> generator(0.001);
+  InputParameter<1> input;
+  input.current[0] = {0, 0, 0};
+  input.target[0] = {1, 0, 0};
+  input.limits[0] = {1, -1, 2, -2, 5};
+  OutputParameter<1> output;
+  ASSERT_EQ(generator.update(input, output), Result::Working);
+  EXPECT_TRUE(output.new_calculation);
+  output.pass_to_input(input);
+  ASSERT_EQ(generator.update(input, output), Result::Working);
+  EXPECT_FALSE(output.new_calculation);  // followed
+  const double followed = output.trajectory.duration();
+  // A measured state off the commanded one by 1e-9: planned anew from it.
+  output.pass_to_input(input);
+  input.current[0].p += 1e-9;
+  ASSERT_EQ(generator.update(input, output), Result::Working);
+  EXPECT_TRUE(output.new_calculation);
+  EXPECT_NEAR(output.time, 0.001, 1e-15);
+  EXPECT_LT(output.trajectory.duration(), followed);  // it started two cycles later
+  // So is a new target, and the same input again after an error.
+  output.pass_to_input(input);
+  input.target[0].p = 2;
+  ASSERT_EQ(generator.update(input, output), Result::Working);
+  EXPECT_TRUE(output.new_calculation);
+  input.limits[0].jmax = -1;
+  EXPECT_EQ(generator.update(input, output), Result::ErrorJerkLimit);
+  input.limits[0].jmax = 5;
+  ASSERT_EQ(generator.update(input, output), Result::Working);
+  EXPECT_TRUE(output.new_calculation);
 }
 
 TEST(Api, InterfaceChosenPerAxis) {

@@ -116,8 +116,33 @@ template <std::size_t DOFs>
 struct OutputParameter {
   std::array<State, AxisCount<DOFs>::capacity> new_state{};  // one cycle ahead: the command
   Trajectory<DOFs> trajectory;
-  double calculation_duration_cycles = 0.0;  // unused here; kept for the API's shape
+  double time = 0.0;             // of new_state along the trajectory, from its calculation
+  bool new_calculation = false;  // this update planned anew (its input had changed)
+  // Feeds the commanded state back as the next cycle's current state: then the next update
+  // follows the trajectory instead of planning again.
+  void pass_to_input(InputParameter<DOFs>& input) const noexcept {
+    for (std::size_t k = 0; k < trajectory.size(); ++k) input.current[k] = new_state[k];
+  }
 };
+
+// Two inputs that plan the same trajectory: every field of every axis, bit for bit.
+template <std::size_t DOFs>
+bool same_input(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) noexcept {
+  if (a.size() != b.size() || a.synchronization != b.synchronization) return false;
+  const auto same_state = [](const State& x, const State& y) {
+    return x.p == y.p && x.v == y.v && x.a == y.a;
+  };
+  for (std::size_t k = 0; k < a.size() && k < InputParameter<DOFs>::kCapacity; ++k) {
+    const Limits& x = a.limits[k];
+    const Limits& y = b.limits[k];
+    if (!same_state(a.current[k], b.current[k]) || !same_state(a.target[k], b.target[k]) ||
+        a.enabled[k] != b.enabled[k] || a.interface[k] != b.interface[k] || x.vmax != y.vmax ||
+        x.vmin != y.vmin || x.amax != y.amax || x.amin != y.amin || x.jmax != y.jmax) {
+      return false;
+    }
+  }
+  return true;
+}
 
 template <std::size_t DOFs>
 class Generator {
@@ -176,13 +201,29 @@ class Generator {
     return Result::Working;
   }
 
-  // One control cycle (memoryless): plan from the current state, output the state one
-  // cycle ahead. Finished once the whole trajectory fits in the cycle.
+  // One control cycle: the state one cycle ahead, in output.new_state. When the input is the
+  // one of the last update with its current state replaced by the state that update commanded
+  // (output.pass_to_input, or new_state copied into input.current), the trajectory in `output`
+  // is followed: time advances by a cycle, nothing is planned. Any other input (a measured
+  // state, a new target, other limits) is planned anew from input.current. Pass the same
+  // `output` every cycle. Finished once the trajectory ends within this cycle.
   Result update(const InputParameter<DOFs>& input, OutputParameter<DOFs>& output) noexcept {
-    const Result r = calculate(input, output.trajectory);
-    if (is_error(r)) return r;
-    output.trajectory.at_time(cycle_time_, output.new_state);
-    return output.trajectory.duration() <= cycle_time_ ? Result::Finished : Result::Working;
+    output.new_calculation = !following_ || &output != last_output_ || !same_input(input, last_);
+    if (output.new_calculation) {
+      following_ = false;
+      const Result r = calculate(input, output.trajectory);
+      if (is_error(r)) return r;
+      output.time = 0.0;
+      last_ = input;
+      last_output_ = &output;
+      following_ = true;
+    }
+    const double start = output.time;
+    output.time = start + cycle_time_;
+    output.trajectory.at_time(output.time, output.new_state);
+    for (std::size_t k = 0; k < output.trajectory.size(); ++k)
+      last_.current[k] = output.new_state[k];
+    return output.trajectory.duration() - start <= cycle_time_ ? Result::Finished : Result::Working;
   }
 
  private:
@@ -195,6 +236,11 @@ class Generator {
 
   static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
   double cycle_time_;
+  // What the trajectory being followed was planned for, its current state advanced to the
+  // last commanded one; and the output that holds the trajectory.
+  InputParameter<DOFs> last_{};
+  const OutputParameter<DOFs>* last_output_ = nullptr;
+  bool following_ = false;
   std::array<CaseOrder, kCapacity> orders_{};
   std::array<AxisSolution, kCapacity> solutions_{};
 };

@@ -1,0 +1,50 @@
+// Closed loops through Generator::update, fed back with the state it commanded (see
+// support/closed_loop.hpp): every cycle ok, the plan verified, every loop finishes in the cycle
+// its first plan said and stays finished while the target is held. OTGEN_LONG_TESTS=1 runs a
+// hundred times as many loops.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "support/closed_loop.hpp"
+
+namespace otgen::testing::closed_loop {
+namespace {
+
+std::size_t loop_count(std::size_t default_count) {
+  const char* long_tests = std::getenv("OTGEN_LONG_TESTS");
+  if (long_tests && std::string(long_tests) == "1") return 100 * default_count;
+#ifdef OTGEN_SANITIZED_BUILD
+  return default_count / 4;
+#else
+  return default_count;
+#endif
+}
+
+constexpr std::uint64_t kSeed = 20261216;
+
+void run_loops(std::size_t axes, double velocity_share, std::size_t count) {
+  std::size_t failures = 0, cycles = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const LoopOutcome out = run_loop(random_loop(kSeed, axes, i, velocity_share));
+    cycles += out.cycles;
+    if (!out.passed && ++failures <= 5) {
+      ADD_FAILURE() << "loop " << i << ": " << out.failure << "\n" << out.reproducer;
+    }
+  }
+  std::printf("%zu axes, velocity share %.2f: %zu loops, %zu failed, %zu cycles to finish\n", axes,
+              velocity_share, count, failures, cycles);
+  EXPECT_EQ(failures, 0u);
+}
+
+TEST(ClosedLoop, OneAxis) { run_loops(1, 0.0, loop_count(300)); }
+TEST(ClosedLoop, OneVelocityAxis) { run_loops(1, 1.0, loop_count(100)); }
+TEST(ClosedLoop, TwoAxes) { run_loops(2, 0.0, loop_count(200)); }
+TEST(ClosedLoop, ThreeAxes) { run_loops(3, 0.0, loop_count(200)); }
+TEST(ClosedLoop, ThreeMixedAxes) { run_loops(3, 0.4, loop_count(100)); }
+TEST(ClosedLoop, FiveAxes) { run_loops(5, 0.2, loop_count(100)); }
+TEST(ClosedLoop, SevenAxes) { run_loops(7, 0.0, loop_count(100)); }
+
+}  // namespace
+}  // namespace otgen::testing::closed_loop
