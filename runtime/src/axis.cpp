@@ -186,6 +186,12 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     search.touching = true;
     for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
   }
+  // A profile whose values overflowed is no answer (never an ok with a non-finite value).
+  std::size_t finite = 0;
+  for (std::size_t i = 0; i < solution.valid_count; ++i) {
+    if (solution.valid[i].finite()) solution.valid[finite++] = solution.valid[i];
+  }
+  solution.valid_count = finite;
   if (solution.valid_count == 0) return Result::ErrorNoProfile;
 
   std::sort(solution.valid.begin(), solution.valid.begin() + solution.valid_count,
@@ -205,7 +211,8 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
 
 // The start already is the target: exactly, or to the resolution of the numbers themselves
 // (kAtTargetUlps of each component's magnitude; a control loop's commanded state at a moving
-// target differs from the target by such rounding). The trajectory has zero duration.
+// target differs from the target by such rounding), or an acceleration apart by less than the
+// jerk limit makes up in the smallest normal time. The trajectory has zero duration.
 bool at_target(const AxisProblem& p) noexcept {
   const auto same = [](double x, double y) {
     return x == y || std::abs(x - y) <= tolerance::kAtTargetUlps *
@@ -213,7 +220,11 @@ bool at_target(const AxisProblem& p) noexcept {
                                             std::max(std::abs(x), std::abs(y));
   };
   const bool position = p.interface == Interface::Velocity || same(p.start.p, p.target.p);
-  return position && same(p.start.v, p.target.v) && same(p.start.a, p.target.a);
+  // An acceleration residual that maximum jerk removes in less than the smallest normal time.
+  const bool acceleration =
+      same(p.start.a, p.target.a) ||
+      std::abs(p.start.a - p.target.a) < p.limits.jmax * std::numeric_limits<double>::min();
+  return position && same(p.start.v, p.target.v) && acceleration;
 }
 
 }  // namespace

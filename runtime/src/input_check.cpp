@@ -52,6 +52,36 @@ Result validate_axis_problem(const AxisProblem& p, const char** message) noexcep
       return Result::ErrorNonFiniteInput;
     }
   }
+  // Beyond the supported magnitudes, named (after the sign checks below would be too late
+  // for a limit of 1e300, whose powers overflow).
+  struct Named {
+    double value;
+    const char* message;
+  };
+  const Named states[] = {{p.start.p, "p0 is beyond the supported magnitude 1e100"},
+                          {p.start.v, "v0 is beyond the supported magnitude 1e100"},
+                          {p.start.a, "a0 is beyond the supported magnitude 1e100"},
+                          {p.target.p, "pf is beyond the supported magnitude 1e100"},
+                          {p.target.v, "vf is beyond the supported magnitude 1e100"},
+                          {p.target.a, "af is beyond the supported magnitude 1e100"}};
+  for (const Named& x : states) {
+    if (std::abs(x.value) > kMaxMagnitude) {
+      msg = x.message;
+      return Result::ErrorOutOfRange;
+    }
+  }
+  const Named limits[] = {{l.vmax, "vmax is outside the supported magnitudes 1e-100..1e100"},
+                          {l.vmin, "vmin is outside the supported magnitudes 1e-100..1e100"},
+                          {l.amax, "amax is outside the supported magnitudes 1e-100..1e100"},
+                          {l.amin, "amin is outside the supported magnitudes 1e-100..1e100"},
+                          {l.jmax, "jmax is outside the supported magnitudes 1e-100..1e100"}};
+  for (const Named& x : limits) {
+    const double m = std::abs(x.value);
+    if (m != 0.0 && (m > kMaxMagnitude || m < 1.0 / kMaxMagnitude)) {
+      msg = x.message;
+      return Result::ErrorOutOfRange;
+    }
+  }
   if (!(l.vmax > 0.0) || !(l.vmin < 0.0)) {
     msg = "velocity limits need vmin < 0 < vmax";
     return Result::ErrorVelocityLimit;

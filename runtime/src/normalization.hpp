@@ -6,19 +6,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "generated/case_types.hpp"
 #include "otgen/axis.hpp"
 
 namespace otgen::detail {
 
+// The units jmax time^k underflow for the time unit of a residual state (v0 = 1e-216 gives
+// time = 1e-108 and a length unit of 1e-324): values are normalized by dividing by time and
+// jmax step by step, which never underflows, and only the way back multiplies by the units,
+// where a unit that underflowed stands for values that do too.
 struct Scale {
   double time;               // seconds per normalized time unit
-  double velocity_unit;      // jmax time^2, computed directly: a residual state of 1e-216 makes
-  double acceleration_unit;  // the length unit jmax time^3 underflow, not these
-  double length;             // length units per normalized length unit (may underflow to 0)
+  double jmax;               // the jerk unit
+  double velocity_unit;      // jmax time^2 (may underflow)
+  double acceleration_unit;  // jmax time
+  double length;             // jmax time^3 (may underflow)
   double velocity() const noexcept { return velocity_unit; }
   double acceleration() const noexcept { return acceleration_unit; }
+  // x / (jmax time^power), without forming the unit.
+  double per_unit(double x, int power) const noexcept {
+    if (x == 0.0) return 0.0;
+    for (int i = 0; i < power; ++i) x /= time;
+    return x / jmax;
+  }
 };
 
 // Normalized limits are capped here. The time unit comes from the state when the state is
@@ -30,7 +42,7 @@ inline constexpr double kNormalizedLimitCap = 1e30;
 
 inline Scale make_scale(double time, double jmax) noexcept {
   const double velocity = jmax * time * time;
-  return {time, velocity, jmax * time, velocity * time};
+  return {time, jmax, velocity, jmax * time, velocity * time};
 }
 
 // The position to cover; none with the velocity interface (position free).
@@ -50,7 +62,8 @@ inline Scale scale_of(const AxisProblem& p) noexcept {
                 std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v)) / l.jmax),
                 std::max(std::abs(p.start.a), std::abs(p.target.a)) / l.jmax});
   const double time = state_time > 0.0 ? std::min(limit_time, state_time) : limit_time;
-  return make_scale(time, l.jmax);
+  // (A residual acceleration of a few denormals gives a time below the smallest normal.)
+  return make_scale(std::max(time, std::numeric_limits<double>::min()), l.jmax);
 }
 
 // For a profile of a given duration: the same, with a time unit no shorter than the duration
@@ -65,29 +78,21 @@ inline Scale scale_of(const AxisProblem& p, double duration) noexcept {
   return s.time >= floor ? s : make_scale(floor, p.limits.jmax);
 }
 
-// The position to cover in normalized units: zero stays zero even where the length unit
-// underflowed (a residual velocity or acceleration of a start already at its target).
-inline double normalized_displacement(const AxisProblem& p, const Scale& s) noexcept {
-  const double dp = displacement(p);
-  return dp == 0.0 ? 0.0 : dp / s.length;
-}
-
 inline double capped(double limit) noexcept {
   return std::clamp(limit, -kNormalizedLimitCap, kNormalizedLimitCap);
 }
 
 inline generated::CaseInput normalized_input(const AxisProblem& p, const Scale& s,
                                              Direction d) noexcept {
-  const double pv = 1.0 / s.velocity(), pa = 1.0 / s.acceleration();
-  generated::CaseInput in{normalized_displacement(p, s),
-                          p.start.v * pv,
-                          p.start.a * pa,
-                          p.target.v * pv,
-                          p.target.a * pa,
-                          capped(p.limits.vmax * pv),
-                          capped(p.limits.vmin * pv),
-                          capped(p.limits.amax * pa),
-                          capped(p.limits.amin * pa)};
+  generated::CaseInput in{s.per_unit(displacement(p), 3),
+                          s.per_unit(p.start.v, 2),
+                          s.per_unit(p.start.a, 1),
+                          s.per_unit(p.target.v, 2),
+                          s.per_unit(p.target.a, 1),
+                          capped(s.per_unit(p.limits.vmax, 2)),
+                          capped(s.per_unit(p.limits.vmin, 2)),
+                          capped(s.per_unit(p.limits.amax, 1)),
+                          capped(s.per_unit(p.limits.amin, 1))};
   if (d == Direction::Down) {
     in = {-in.dp, -in.v0, -in.a0, -in.vf, -in.af, -in.vMin, -in.vMax, -in.aMin, -in.aMax};
   }

@@ -1,6 +1,7 @@
 #include "otgen/types.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "otgen/axis.hpp"
 
@@ -24,6 +25,8 @@ const char* result_name(Result r) noexcept {
       return "ErrorJerkLimit";
     case Result::ErrorUnreachableTarget:
       return "ErrorUnreachableTarget";
+    case Result::ErrorOutOfRange:
+      return "ErrorOutOfRange";
     case Result::ErrorNoProfile:
       return "ErrorNoProfile";
     case Result::ErrorSynchronization:
@@ -97,6 +100,14 @@ State Profile::at_time(double time, double* jerk) const noexcept {
   const double dt = time - (duration - brake_duration());
   if (jerk) *jerk = 0.0;
   return {f.p + dt * (f.v + dt * f.a / 2), f.v + dt * f.a, f.a};
+}
+
+bool Profile::finite() const noexcept {
+  double sum = duration;  // NaN or infinite anywhere makes the sum so
+  for (std::size_t k = 0; k < kBrakePhases; ++k) sum += 0.0 * (brake_t[k] + brake_j[k]);
+  for (std::size_t k = 0; k < kPhases; ++k) sum += 0.0 * (t[k] + j[k]);
+  for (const State& s : boundary) sum += 0.0 * (s.p + s.v + s.a);
+  return std::isfinite(sum);
 }
 
 void CaseOrder::move_to_front(std::uint8_t slot) noexcept {

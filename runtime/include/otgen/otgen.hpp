@@ -149,8 +149,43 @@ class Generator {
  public:
   explicit Generator(double cycle_time) noexcept : cycle_time_(cycle_time) {}
 
-  // Plans from input.current to input.target.
+  // Plans from input.current to input.target. Every profile of an ok trajectory is finite.
   Result calculate(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
+    const Result r = plan(input, trajectory);
+    if (is_error(r)) return r;
+    for (std::size_t k = 0; k < trajectory.size(); ++k) {
+      if (!trajectory.profiles_[k].finite()) return Result::ErrorNoProfile;
+    }
+    return r;
+  }
+
+  // One control cycle: the state one cycle ahead, in output.new_state. When the input is the
+  // one of the last update with its current state replaced by the state that update commanded
+  // (output.pass_to_input, or new_state copied into input.current), the trajectory in `output`
+  // is followed: time advances by a cycle, nothing is planned. Any other input (a measured
+  // state, a new target, other limits) is planned anew from input.current. Pass the same
+  // `output` every cycle. Finished once the trajectory ends within this cycle.
+  Result update(const InputParameter<DOFs>& input, OutputParameter<DOFs>& output) noexcept {
+    output.new_calculation = !following_ || &output != last_output_ || !same_input(input, last_);
+    if (output.new_calculation) {
+      following_ = false;
+      const Result r = calculate(input, output.trajectory);
+      if (is_error(r)) return r;
+      output.time = 0.0;
+      last_ = input;
+      last_output_ = &output;
+      following_ = true;
+    }
+    const double start = output.time;
+    output.time = start + cycle_time_;
+    output.trajectory.at_time(output.time, output.new_state);
+    for (std::size_t k = 0; k < output.trajectory.size(); ++k)
+      last_.current[k] = output.new_state[k];
+    return output.trajectory.duration() - start <= cycle_time_ ? Result::Finished : Result::Working;
+  }
+
+ private:
+  Result plan(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
     static_assert(kCapacity <= kMaxSynchronizedAxes);
     const std::size_t n = input.size();
     if (n > kCapacity) return Result::ErrorInvalidInput;
@@ -201,32 +236,6 @@ class Generator {
     return Result::Working;
   }
 
-  // One control cycle: the state one cycle ahead, in output.new_state. When the input is the
-  // one of the last update with its current state replaced by the state that update commanded
-  // (output.pass_to_input, or new_state copied into input.current), the trajectory in `output`
-  // is followed: time advances by a cycle, nothing is planned. Any other input (a measured
-  // state, a new target, other limits) is planned anew from input.current. Pass the same
-  // `output` every cycle. Finished once the trajectory ends within this cycle.
-  Result update(const InputParameter<DOFs>& input, OutputParameter<DOFs>& output) noexcept {
-    output.new_calculation = !following_ || &output != last_output_ || !same_input(input, last_);
-    if (output.new_calculation) {
-      following_ = false;
-      const Result r = calculate(input, output.trajectory);
-      if (is_error(r)) return r;
-      output.time = 0.0;
-      last_ = input;
-      last_output_ = &output;
-      following_ = true;
-    }
-    const double start = output.time;
-    output.time = start + cycle_time_;
-    output.trajectory.at_time(output.time, output.new_state);
-    for (std::size_t k = 0; k < output.trajectory.size(); ++k)
-      last_.current[k] = output.new_state[k];
-    return output.trajectory.duration() - start <= cycle_time_ ? Result::Finished : Result::Working;
-  }
-
- private:
   static Profile hold(const State& s) noexcept {
     Profile p;
     p.start = s;

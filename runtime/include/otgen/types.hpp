@@ -18,10 +18,17 @@ enum class Result : int {
   ErrorAccelerationLimit = -103,  // amax <= 0 or amin >= 0
   ErrorJerkLimit = -104,          // jmax <= 0
   ErrorUnreachableTarget = -105,  // target state needs a velocity-limit crossing
+  ErrorOutOfRange = -106,         // a value beyond the supported magnitudes (kMaxMagnitude)
   ErrorNoProfile = -110,          // no valid profile found (internal failure)
   ErrorSynchronization = -111,    // no profile of the synchronization duration found
   ErrorUnsupported = -120,        // not returned any more (every synchronization exists)
 };
+
+// The magnitudes the arithmetic supports: states up to kMaxMagnitude (denormal residuals
+// included), limits from 1 / kMaxMagnitude to kMaxMagnitude. The documented and tested range
+// is far inside (limits 1e-6..1e6, displacements 1e-9..1e9, durations up to 1e7 s); beyond
+// these bounds powers of the normalized values would overflow, so the input is refused.
+inline constexpr double kMaxMagnitude = 1e100;
 
 constexpr bool is_error(Result r) noexcept { return static_cast<int>(r) < 0; }
 const char* result_name(Result r) noexcept;
@@ -99,6 +106,9 @@ struct Profile {
   // continued with constant acceleration.
   State at_time(double time, double* jerk = nullptr) const noexcept;
   State final_state() const noexcept { return boundary[kPhases]; }
+  // Every duration, jerk and boundary state finite (never true of a profile returned as ok
+  // with a value that overflowed: the solve answers ErrorNoProfile instead).
+  bool finite() const noexcept;
 };
 
 // Fixed bound on the number of valid profiles of one axis (cases x roots x directions,
