@@ -25,6 +25,7 @@ if(OTGEN_REGENERATE)
   target_compile_definitions(otgen_tests PRIVATE
     OTGEN_FRESH_GENERATED_DIR="${CMAKE_BINARY_DIR}/generated_root/generated")
   add_subdirectory(derive)
+  add_subdirectory(exact)
 endif()
 include(GoogleTest)
 gtest_discover_tests(otgen_tests DISCOVERY_TIMEOUT 60)
