@@ -39,12 +39,25 @@ CompiledCase compile_case(const derive::CaseDerivation& c, VariableTable& table)
   CompiledCase out;
   out.name = c.signs + " " + c.limits;
   out.jerk_signs = c.jerk_signs;
+  // Even powers of a square-root definition are its radicand: exact rationals instead of a
+  // rounded root squared (a radicand that is exactly zero, e.g. a target on the velocity
+  // limit, would otherwise come out as +-1e-60 and lose its root).
+  GiNaC::lst squares;
+  const auto rational_squares = [&](const GiNaC::ex& e) {
+    return squares.nops() == 0 ? e : e.subs(squares, GiNaC::subs_options::algebraic);
+  };
   for (const derive::Definition& d : c.definitions) {
-    out.definitions.push_back(
-        {table.slot(d.name), CompiledExpression(d.value, table), d.is_sqrt, d.sign});
+    out.definitions.push_back({table.slot(d.name),
+                               CompiledExpression(rational_squares(d.value), table), d.is_sqrt,
+                               d.sign});
+    if (d.is_sqrt) squares.append(GiNaC::pow(d.name, 2) == d.value);
   }
-  for (const GiNaC::ex& k : c.coefficients) out.coefficients.emplace_back(k, table);
-  for (std::size_t k = 0; k < 7; ++k) out.durations[k] = CompiledExpression(c.durations[k], table);
+  for (const GiNaC::ex& k : c.coefficients) {
+    out.coefficients.emplace_back(rational_squares(k), table);
+  }
+  for (std::size_t k = 0; k < 7; ++k) {
+    out.durations[k] = CompiledExpression(rational_squares(c.durations[k]), table);
+  }
   return out;
 }
 

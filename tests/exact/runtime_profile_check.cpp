@@ -1,5 +1,6 @@
 #include "runtime_profile_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,32 +16,55 @@ double ulp(double x) {
 
 namespace {
 
-double in_ulps(const cln::cl_R& error, const cln::cl_R& magnitude) {
+ExactState exact_state(const State& s) { return {exact(s.p), exact(s.v), exact(s.a)}; }
+
+struct Magnitudes {
+  double p = 0, v = 0, a = 0;
+  void add(const State& s) {
+    p = std::max(p, std::fabs(s.p));
+    v = std::max(v, std::fabs(s.v));
+    a = std::max(a, std::fabs(s.a));
+  }
+};
+
+double in_ulps(const cln::cl_R& error, double magnitude) {
   if (cln::zerop(error)) return 0.0;
-  return std::fabs(cln::double_approx(error)) / ulp(cln::double_approx(magnitude));
+  return std::fabs(cln::double_approx(error)) / ulp(magnitude);
+}
+
+StateUlps difference(const ExactState& x, const State& y, const Magnitudes& m, bool position) {
+  const ExactState e = exact_state(y);
+  return {position ? in_ulps(x.p - e.p, m.p) : 0.0, in_ulps(x.v - e.v, m.v),
+          in_ulps(x.a - e.a, m.a)};
+}
+
+void keep_worst(StateUlps& worst, const StateUlps& u) {
+  worst.p = std::max(worst.p, u.p);
+  worst.v = std::max(worst.v, u.v);
+  worst.a = std::max(worst.a, u.a);
 }
 
 }  // namespace
 
-FinalStateUlps final_state_ulps(const AxisProblem& problem, const Profile& profile) {
-  ExactState s{exact(problem.start.p), exact(problem.start.v), exact(problem.start.a)};
-  const ExactState target{exact(problem.target.p), exact(problem.target.v),
-                          exact(problem.target.a)};
-  cln::cl_R mp = cln::max(cln::abs(s.p), cln::abs(target.p));
-  cln::cl_R mv = cln::max(cln::abs(s.v), cln::abs(target.v));
-  cln::cl_R ma = cln::max(cln::abs(s.a), cln::abs(target.a));
-  const auto segment = [&](double t, double j) {
-    s = integrate_phase(s, exact(t), exact(j));
-    mp = cln::max(mp, cln::abs(s.p));
-    mv = cln::max(mv, cln::abs(s.v));
-    ma = cln::max(ma, cln::abs(s.a));
-  };
-  for (std::size_t k = 0; k < kBrakePhases; ++k) segment(profile.brake_t[k], profile.brake_j[k]);
-  for (std::size_t k = 0; k < kPhases; ++k) segment(profile.t[k], profile.j[k]);
-  FinalStateUlps out;
-  if (problem.interface == Interface::Position) out.p = in_ulps(s.p - target.p, mp);
-  out.v = in_ulps(s.v - target.v, mv);
-  out.a = in_ulps(s.a - target.a, ma);
+ProfileUlps profile_ulps(const AxisProblem& problem, const Profile& profile) {
+  Magnitudes m;
+  m.add(problem.start);
+  m.add(problem.target);
+  for (const State& s : profile.boundary) m.add(s);
+
+  ProfileUlps out;
+  ExactState s = exact_state(problem.start);
+  for (std::size_t k = 0; k < kBrakePhases; ++k) {
+    s = integrate_phase(s, exact(profile.brake_t[k]), exact(profile.brake_j[k]));
+  }
+  keep_worst(out.continuity, difference(s, profile.boundary[0], m, true));
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    const ExactState end =
+        integrate_phase(exact_state(profile.boundary[k]), exact(profile.t[k]), exact(profile.j[k]));
+    keep_worst(out.continuity, difference(end, profile.boundary[k + 1], m, true));
+  }
+  const bool position = problem.interface == Interface::Position;
+  out.target = difference(exact_state(problem.target), profile.final_state(), m, position);
   return out;
 }
 

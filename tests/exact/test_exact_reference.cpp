@@ -55,6 +55,12 @@ constexpr double kFinalStateUlps = 1e4;
 constexpr std::uint64_t kSeed = 0x0e8ac7;
 constexpr std::size_t kMaxPrinted = 20;
 
+// How many failures to print: kMaxPrinted, or OTGEN_EXACT_PRINTED when set (all of a census).
+std::size_t max_printed() {
+  const char* e = std::getenv("OTGEN_EXACT_PRINTED");
+  return e != nullptr ? std::strtoul(e, nullptr, 10) : kMaxPrinted;
+}
+
 bool long_tests() {
   const char* e = std::getenv("OTGEN_LONG_TESTS");
   return e != nullptr && std::string(e) == "1";
@@ -134,7 +140,7 @@ struct Comparison {
   std::string failure;  // empty: otgen's profile is the fastest and lands on the target
   bool not_fastest = false;
   double duration_ulps = 0;
-  FinalStateUlps final_ulps;
+  ProfileUlps final_ulps;
   ExactStatus exact_status = ExactStatus::NoProfile;
 };
 
@@ -180,10 +186,13 @@ Comparison compare_with_exact(const AxisProblem& problem) {
                                             "the exact minimum: ") +
                 text + describe(e);
   }
-  c.final_ulps = final_state_ulps(problem, solution.optimal);
+  c.final_ulps = profile_ulps(problem, solution.optimal);
   if (!(c.final_ulps.worst() <= kFinalStateUlps)) {
-    std::snprintf(text, sizeof text, "final state off by %.3g / %.3g / %.3g ulps (p / v / a)",
-                  c.final_ulps.p, c.final_ulps.v, c.final_ulps.a);
+    std::snprintf(text, sizeof text,
+                  "final state off by %.3g / %.3g / %.3g ulps (p / v / a), phases discontinuous "
+                  "by up to %.3g / %.3g / %.3g ulps",
+                  c.final_ulps.target.p, c.final_ulps.target.v, c.final_ulps.target.a,
+                  c.final_ulps.continuity.p, c.final_ulps.continuity.v, c.final_ulps.continuity.a);
     c.failure += (c.failure.empty() ? "" : "; ") + std::string(text);
   }
   return c;
@@ -216,7 +225,7 @@ TEST(ExactReference, OtgenIsTheFastestValidProfileOnRandomProblems) {
     faster += c.failure.starts_with("otgen is faster") ? 1 : 0;
     final_off += c.final_ulps.worst() > kFinalStateUlps ? 1 : 0;
     unsolved += c.failure.starts_with("otgen is") || c.final_ulps.worst() > kFinalStateUlps ? 0 : 1;
-    if (printed++ < kMaxPrinted) {
+    if (printed++ < max_printed()) {
       ADD_FAILURE() << "problem " << i << " (" << r.kind << "): " << c.failure << "\n"
                     << kProblemHeader << "\n"
                     << problem_line("exact-" + std::to_string(i), r.problem);
