@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "exact_accuracy.hpp"
 #include "exact_csv.hpp"
 #include "exact_problem.hpp"
 #include "exact_reference_file.hpp"
@@ -245,19 +246,63 @@ TEST(ExactReference, OtgenIsTheFastestValidProfileOnRandomProblems) {
 }
 
 TEST(ExactReference, KnownReproducerRev12591) {
-  // otgen returned 20.66 s (a cruise at vmin); the UDDU NONE profile takes 4.9e-8 s.
+  // otgen returned 20.66 s (a cruise at vmin); 4.9e-8 s profiles exist. The target lies
+  // beyond its arrival envelope by rounding (vf - af^2 / (2 jmax) < vmin by 1e-16 relative),
+  // so the reference widens vmin to it and the fastest profile cruises there (UDDU VEL
+  // down); without the widening only a slightly longer UDDU NONE profile would be valid.
   AxisProblem p{{1.0714923673610886e-08, -0.21802165017273398, 0},
                 {0, -0.21802165011640737, 0.0059812699061584018},
                 {0.15564097807647218, -0.21802165017273398, 0.025139504812046288,
                  -0.159420799600932, 317572.71413616056}};
   const ExactSolution e = solver().solve(exact_problem(p));
   ASSERT_EQ(e.status, ExactStatus::Solved);
-  EXPECT_NEAR(cln::double_approx(e.optimal().duration), 4.9146145191322494e-08, 1e-22);
-  EXPECT_EQ(e.optimal().case_name, "UDDU NONE");
+  EXPECT_TRUE(e.widened);
+  EXPECT_NEAR(cln::double_approx(e.optimal().duration), 4.9146145190054757e-08, 1e-22);
+  EXPECT_EQ(e.optimal().case_name, "UDDU VEL");
+  EXPECT_TRUE(e.optimal().down);
   const Comparison c = compare_with_exact(p);
   EXPECT_TRUE(c.failure.empty()) << c.failure << "\n"
                                  << kProblemHeader << "\n"
                                  << problem_line("rev12591", p);
+}
+
+// ---- otgen report's table against the exact reference ---------------------------------------
+
+cli::ExactReference exact_row(const cli::Problem& problem) {
+  const ExactSolution e = solver().solve(exact_problem(problem.axes[0]));
+  cli::ExactReference r;
+  r.id = problem.id;
+  r.status = exact_status_name(e.status);
+  if (e.status == ExactStatus::Solved)
+    split_double(e.optimal().duration, r.duration_hi, r.duration_lo);
+  return r;
+}
+
+TEST(ExactReport, CountsUlpsAndDurationsOffTheExactMinimum) {
+  std::vector<cli::Problem> problems(3);
+  problems[0].axes.push_back({{0, 0, 0}, {5, 0, 0}, {1, -1, 0.5, -0.5, 1}});
+  problems[1].axes.push_back({{0.5, 0.25, -0.125}, {-3, 0.5, 0.25}, {2, -1.5, 1, -0.75, 3}});
+  problems[2].axes.push_back({{0, 3, 0}, {5, 0, 0}, {1, -1, 0.5, -0.5, 1}});  // v0 beyond vmax
+  for (std::size_t i = 0; i < problems.size(); ++i) problems[i].id = "p-" + std::to_string(i);
+  std::vector<cli::ExactReference> rows;
+  for (const cli::Problem& p : problems) rows.push_back(exact_row(p));
+  ASSERT_EQ(rows[2].status, "start_outside");
+
+  const cli::ExactAccuracy same = cli::evaluate_exact_set("s", problems, rows, "rows");
+  EXPECT_EQ(same.compared, 2u);
+  EXPECT_EQ(same.exact_unsolved, 1u);
+  EXPECT_EQ(same.not_fastest + same.faster, 0u);
+  EXPECT_LT(same.worst_duration_ulps, 64.0);
+  EXPECT_LT(std::max({same.worst_p_ulps, same.worst_v_ulps, same.worst_a_ulps}), 64.0);
+
+  // An exact minimum 1e-9 shorter makes otgen not the fastest; 1e-9 longer, faster.
+  rows[0].duration_hi *= 1 - 1e-9;
+  rows[1].duration_hi *= 1 + 1e-9;
+  const cli::ExactAccuracy off = cli::evaluate_exact_set("s", problems, rows, "rows");
+  EXPECT_EQ(off.not_fastest, 1u);
+  EXPECT_EQ(off.faster, 1u);
+  EXPECT_GT(off.worst_duration_ulps, 1e6);
+  EXPECT_EQ(off.not_fastest_ids.size(), 2u);
 }
 
 // ---- The checked-in exact reference files ---------------------------------------------------

@@ -14,6 +14,8 @@
 #include "atomic_file.hpp"
 #include "beul_table.hpp"
 #include "cli_error.hpp"
+#include "exact_accuracy.hpp"
+#include "exact_reference_file.hpp"
 #include "op_count_report.hpp"
 #include "op_counts.hpp"
 #include "problem_file.hpp"
@@ -34,8 +36,9 @@ constexpr std::string_view kUsage =
     "\n"
     "Writes DIR/op_counts.md and DIR/accuracy.md (DIR defaults to 'report'):\n"
     "  --generated DIR  where op_counts.json is (default: the source tree's generated/)\n"
-    "  --data DIR       reference sets NAME.problems.csv + NAME.reference.csv and\n"
-    "                   beul_table3.csv (default: the source tree's tests/data/)\n";
+    "  --data DIR       reference sets NAME.problems.csv + NAME.reference.csv,\n"
+    "                   beul_table3.csv and the exact references exact/NAME.exact.csv\n"
+    "                   (default: the source tree's tests/data/)\n";
 
 constexpr std::array<OptionSpec, 3> kOptions = {{
     {"out", "--out", "", true},
@@ -76,6 +79,15 @@ void print_set_summary(std::ostream& out, const SetAccuracy& s) {
              s.max_duration_error, static_cast<double>(s.max_limit_violation));
 }
 
+void print_exact_summary(std::ostream& out, const ExactAccuracy& s) {
+  fmt::print(out,
+             "  {:<14} vs exact: {} compared, duration error worst {:.3g} ulps (p99 {:.3g}), "
+             "final state worst {:.3g} / {:.3g} / {:.3g} ulps (p / v / a), {} not fastest, {} "
+             "faster\n",
+             s.name, s.compared, s.worst_duration_ulps, s.p99_duration_ulps, s.worst_p_ulps,
+             s.worst_v_ulps, s.worst_a_ulps, s.not_fastest, s.faster);
+}
+
 }  // namespace
 
 int run_report(std::span<const std::string> args, std::ostream& out) {
@@ -109,6 +121,17 @@ int run_report(std::span<const std::string> args, std::ostream& out) {
                                read_reference_file(reference_path), reference_path.string()));
   }
 
+  // The exact references (tests/data/exact/README.md) of the sets that have one.
+  const fs::path exact_dir = data_dir / "exact";
+  std::vector<ExactAccuracy> exact_sets;
+  for (const std::string& name : find_reference_sets(data_dir)) {
+    const fs::path exact_path = exact_dir / (name + ".exact.csv");
+    if (!fs::exists(exact_path)) continue;
+    exact_sets.push_back(
+        evaluate_exact_set(name, read_problem_file(data_dir / (name + ".problems.csv")),
+                           read_exact_reference_file(exact_path), exact_path.string()));
+  }
+
   std::error_code error;
   fs::create_directories(out_dir, error);
   if (error) {
@@ -120,6 +143,7 @@ int run_report(std::span<const std::string> args, std::ostream& out) {
                           beul_path.string());
   AtomicFile accuracy_md(out_dir / "accuracy.md");
   write_accuracy_markdown(accuracy_md.stream(), sets, data_dir.string());
+  write_exact_accuracy_markdown(accuracy_md.stream(), exact_sets, exact_dir.string());
   op_counts_md.commit();
   accuracy_md.commit();
 
@@ -133,6 +157,7 @@ int run_report(std::span<const std::string> args, std::ostream& out) {
              (out_dir / "op_counts.md").string(), solvers.size(), total_ops, matched);
   fmt::print(out, "{}: {} reference sets\n", (out_dir / "accuracy.md").string(), sets.size());
   for (const SetAccuracy& s : sets) print_set_summary(out, s);
+  for (const ExactAccuracy& s : exact_sets) print_exact_summary(out, s);
   return kExitOk;
 }
 
