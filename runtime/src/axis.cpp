@@ -31,7 +31,8 @@ struct Search {
   const detail::Scale& scale;
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
-  bool touching = false;  // roots are the polynomials' touching points (second pass)
+  double position_resolution = 0.0;  // see validate_candidate
+  bool touching = false;             // roots are the polynomials' touching points (second pass)
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
@@ -50,10 +51,11 @@ struct Search {
       target = &solution.valid[solution.valid_count++];
     }
     Profile& p = *target;
-    const std::size_t case_index = slot % cases_per_direction;
-    const Direction direction = slot < cases_per_direction ? Direction::Up : Direction::Down;
+    const std::size_t base = slot % kCaseSlots;  // (UDUD slots follow the UDDU ones)
+    const std::size_t case_index = base % cases_per_direction;
+    const Direction direction = base < cases_per_direction ? Direction::Up : Direction::Down;
     const auto& info = problem.interface == Interface::Position
-                           ? generated::kPositionStep1Cases[case_index]
+                           ? generated::kPositionStep1Cases[generated_case(slot)]
                            : generated::kVelocityStep1Cases[case_index];
     detail::fill_profile(c, info, direction, problem, scale, p);
     p.duration = duration;
@@ -66,8 +68,8 @@ struct Search {
   // Newton on the original equations: the polynomial's root is refined on the integrated
   // end position (the back-substitution meets the other conditions by construction), for
   // roots that lost accuracy to an ill-conditioned polynomial. Bounded: kPolishSteps.
-  static bool polish(int case_index, const generated::CaseInput& in, double u,
-                     detail::Candidate& candidate) noexcept {
+  bool polish(int case_index, const generated::CaseInput& in, double u,
+              detail::Candidate& candidate) const noexcept {
     const auto& jerk = generated::kPositionStep1Cases[case_index].jerk_signs;
     generated::Durations t;
     if (!std::isfinite(candidate.position_error) || candidate.position_error == 0.0) return false;
@@ -75,12 +77,15 @@ struct Search {
       const double h = tolerance::kPolishDifference * std::max(1.0, std::abs(u));
       detail::Candidate shifted;
       if (!generated::position_step1_durations(case_index, in, u + h, t)) return false;
-      detail::validate_candidate(in, jerk, t, shifted);
+      detail::validate_candidate(in, jerk, t, shifted, Interface::Position, position_resolution);
       const double slope = (shifted.position_error - candidate.position_error) / h;
       if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) return false;
       u -= candidate.position_error / slope;
       if (!generated::position_step1_durations(case_index, in, u, t)) return false;
-      if (detail::validate_candidate(in, jerk, t, candidate)) return true;
+      if (detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
+                                     position_resolution)) {
+        return true;
+      }
     }
     return false;
   }
@@ -98,8 +103,13 @@ struct Search {
     }
   }
 
+  // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above.
+  static int generated_case(std::uint8_t slot) noexcept {
+    return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
+  }
+
   void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
-    const int case_index = slot % kStep1Cases;
+    const int case_index = generated_case(slot);
     const auto& info = generated::kPositionStep1Cases[case_index];
     ++solution.cases_evaluated;
     generated::Durations t;
@@ -108,7 +118,8 @@ struct Search {
     const int degree = generated::position_step1_polynomial(case_index, in, poly);
     if (degree == 0) {
       if (generated::position_step1_durations(case_index, in, 0.0, t) &&
-          detail::validate_candidate(in, info.jerk_signs, t, candidate)) {
+          detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
+                                     position_resolution)) {
         add(candidate, slot);
       }
       return;
@@ -119,6 +130,12 @@ struct Search {
     // the validation clamps the slightly negative duration it gives.
     const double margin =
         tolerance::kRootIntervalMargin * std::max({1.0, std::abs(poly.lo), std::abs(poly.hi)});
+    // The interval's ends themselves: a remainder with several durations zero at once has a
+    // multiple root there, which the root finders may split off the axis.
+    double ends[2];
+    const int end_count =
+        touching ? 0 : detail::roots_at_ends(poly.c.data(), degree, poly.lo, poly.hi, ends);
+    for (int i = 0; i < end_count; ++i) try_root(case_index, in, ends[i], slot);
     poly.lo -= margin;
     poly.hi += margin;
     double roots[kMaxPolynomialDegree];
@@ -134,12 +151,19 @@ struct Search {
     } else {
       n = real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
     }
-    for (int i = 0; i < n; ++i) {
-      if (!generated::position_step1_durations(case_index, in, roots[i], t)) continue;
-      if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
-          polish(case_index, in, roots[i], candidate)) {
-        add(candidate, slot);
-      }
+    for (int i = 0; i < n; ++i) try_root(case_index, in, roots[i], slot);
+  }
+
+  void try_root(int case_index, const generated::CaseInput& in, double root,
+                std::uint8_t slot) noexcept {
+    const auto& info = generated::kPositionStep1Cases[case_index];
+    generated::Durations t;
+    detail::Candidate candidate;
+    if (!generated::position_step1_durations(case_index, in, root, t)) return;
+    if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
+                                   position_resolution) ||
+        polish(case_index, in, root, candidate)) {
+      add(candidate, slot);
     }
   }
 };
@@ -157,6 +181,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};
+  search.position_resolution = detail::position_resolution(problem, scale);
   static const CaseOrder kCold;
 
   if (problem.interface == Interface::Velocity) {
@@ -179,6 +204,15 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   } else {
     // Every slot is evaluated: the fixed order is as good as any and predicts better.
     for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+  }
+  if (problem.interface == Interface::Position) {
+    // The UDUD templates: in Step 1 only degenerate profiles, but those include remainders
+    // that the UDDU parametrizations reach only at a singular point (a lone ramp, where the
+    // swing of UDDU NONE is zero). Also for a target at rest: its profile is unique, but
+    // near such a point a UDDU candidate within the validation's tolerance can be slower.
+    for (std::uint8_t slot = kCaseSlots; slot < 2 * kCaseSlots; ++slot) {
+      search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
+    }
   }
   if (solution.valid_count == 0 && problem.interface == Interface::Position) {
     // On a case boundary rounding may have lifted the root off the axis: try the

@@ -14,6 +14,9 @@ inline constexpr double kSnapAcceleration = 1e-14;
 inline constexpr double kFinalPosition = 1e-10;
 inline constexpr double kFinalVelocity = 1e-10;
 inline constexpr double kFinalAcceleration = 1e-11;
+// A final position within this many ulps of the start's and target's magnitude is on the
+// target: the positions resolve no better (the distance travelled can be far smaller).
+inline constexpr double kPositionUlps = 4.0;
 // The velocity itself is only known to the rounding of its swing: over a long hold at a
 // velocity near zero that uncertainty, not the distance travelled, dominates the position's
 // error. The path that scales kFinalPosition counts this fraction of the swing per unit of
@@ -50,6 +53,11 @@ inline constexpr double kRefinableDuration = 1e-9;
 // of its coefficients when |p| there is within this of the coefficients' size (a few
 // thousand ulps: the coefficients are sums of O(1) terms).
 inline constexpr double kTouchingRoot = 1e-12;
+// An end of a case polynomial's interval is tried as a root when |p| there is within this of
+// the coefficients' size: a multiple root is as flat as its multiplicity (a triple root
+// displaced by the coefficients' rounding eps moves |p| by eps but the root by eps^(1/3)),
+// and the validation judges the candidate.
+inline constexpr double kRootAtEnd = 1e-8;
 // A valid fixed-duration candidate whose final position misses by more than this (relative
 // to the normalized displacement, at least 1) is polished on its shape's equations.
 inline constexpr double kPolishPosition = 1e-13;

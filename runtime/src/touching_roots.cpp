@@ -8,6 +8,31 @@
 
 namespace otgen::detail {
 
+namespace {
+
+// |p(x)| relative to the size of its terms at max(1, |x|): near zero the constant term alone
+// is no measure of the coefficients' rounding.
+double relative_value(const double* k, int degree, double x) noexcept {
+  const double reach = std::max(1.0, std::abs(x));
+  double value = 0.0, size = 0.0, power = 1.0;
+  for (int j = degree; j >= 0; --j) value = value * x + k[j];
+  for (int j = 0; j <= degree; ++j, power *= reach) size = std::max(size, std::abs(k[j]) * power);
+  return size > 0.0 ? std::abs(value) / size : 0.0;
+}
+
+}  // namespace
+
+int roots_at_ends(const double* k, int degree, double lo, double hi, double* roots) noexcept {
+  int count = 0;
+  for (const double x : {lo, hi}) {
+    if (std::isfinite(x) && relative_value(k, degree, x) <= tolerance::kRootAtEnd &&
+        (count == 0 || x != roots[0])) {
+      roots[count++] = x;
+    }
+  }
+  return count;
+}
+
 int touching_roots(const double* k, int degree, double lo, double hi, double* roots) noexcept {
   if (degree < 2 || degree > kMaxPolynomialDegree) return 0;
   double derivative[kMaxPolynomialDegree];
@@ -16,15 +41,8 @@ int touching_roots(const double* k, int degree, double lo, double hi, double* ro
   const int n = real_roots_in_interval(derivative, degree - 1, lo, hi, critical);
   int count = 0;
   for (int i = 0; i < n; ++i) {
-    const double x = critical[i];
-    // The coefficients' rounding, relative to the largest term at max(1, |x|): near zero
-    // the constant term alone is no measure of it.
-    const double reach = std::max(1.0, std::abs(x));
-    double value = 0.0, size = 0.0, power = 1.0;
-    for (int j = degree; j >= 0; --j) value = value * x + k[j];
-    for (int j = 0; j <= degree; ++j, power *= reach) size = std::max(size, std::abs(k[j]) * power);
-    if (std::abs(value) <= tolerance::kTouchingRoot * size) {
-      roots[count++] = x;
+    if (relative_value(k, degree, critical[i]) <= tolerance::kTouchingRoot) {
+      roots[count++] = critical[i];
     }
   }
   return count;

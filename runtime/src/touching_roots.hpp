@@ -15,4 +15,11 @@ namespace otgen::detail {
 int touching_roots(const double* coefficients, int degree, double lo, double hi,
                    double* roots) noexcept;
 
+// The ends lo and hi (when finite) where |p| is within tolerance::kRootAtEnd of the
+// coefficients' size: a profile on a case boundary, where a duration that is linear in the
+// unknown vanishes, has its root there, often a multiple one (a remainder of a profile, with
+// several durations zero at once). Returns their count (at most 2).
+int roots_at_ends(const double* coefficients, int degree, double lo, double hi,
+                  double* roots) noexcept;
+
 }  // namespace otgen::detail
