@@ -243,17 +243,18 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
   p.duration += brake.t[0] + brake.t[1];
 }
 
-// The start already is the target: exactly, or to the resolution of the numbers themselves
-// (kAtTargetUlps of each component's magnitude; a control loop's commanded state at a moving
-// target differs from the target by such rounding), or an acceleration apart by less than the
-// jerk limit makes up in the smallest normal time. The trajectory has zero duration.
+// The start already is the target: exactly, or its velocity and acceleration to the
+// resolution of the numbers themselves (kAtTargetUlps of their magnitude; a control loop's
+// commanded state at a moving target differs from the target by such rounding), or an acceleration
+// apart by less than the jerk limit makes up in the smallest normal time. The trajectory has zero
+// duration.
 bool at_target(const AxisProblem& p) noexcept {
   const auto same = [](double x, double y) {
     return x == y || std::abs(x - y) <= tolerance::kAtTargetUlps *
                                             std::numeric_limits<double>::epsilon() *
                                             std::max(std::abs(x), std::abs(y));
   };
-  const bool position = p.interface == Interface::Velocity || same(p.start.p, p.target.p);
+  const bool position = p.interface == Interface::Velocity || p.start.p == p.target.p;
   // An acceleration residual that maximum jerk removes in less than the smallest normal time.
   const bool acceleration =
       same(p.start.a, p.target.a) ||

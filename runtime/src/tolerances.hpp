@@ -15,8 +15,9 @@ inline constexpr double kFinalPosition = 1e-10;
 inline constexpr double kFinalVelocity = 1e-10;
 inline constexpr double kFinalAcceleration = 1e-11;
 // A final position within this many ulps of the start's and target's magnitude is on the
-// target: the positions resolve no better (the distance travelled can be far smaller).
-inline constexpr double kPositionUlps = 4.0;
+// target: the target stands for half an ulp around it, and the sum p0 + dp rounds by another
+// half (the distance travelled can be far smaller: a sub-cycle remainder far from zero).
+inline constexpr double kPositionUlps = 0.0;
 // The velocity itself is only known to the rounding of its swing: over a long hold at a
 // velocity near zero that uncertainty, not the distance travelled, dominates the position's
 // error. The path that scales kFinalPosition counts this fraction of the swing per unit of
@@ -29,10 +30,10 @@ inline constexpr double kLimit = 5e-13;
 // The admissible interval of a case polynomial's unknown is widened by this, relative, so a
 // root on its end (a profile on a case boundary) survives the rounding of the bounds.
 inline constexpr double kRootIntervalMargin = 1e-9;
-// A start whose position, velocity and acceleration each differ from the target's by at most
-// this many ulps of their magnitude is at the target (zero duration): closer than the numbers
-// resolve, and closer than any profile's own final-state rounding.
-inline constexpr double kAtTargetUlps = 16.0;
+// A start whose velocity and acceleration each differ from the target's by at most this many
+// ulps of their magnitude, at the target's position exactly, is at the target (zero
+// duration): closer than the numbers resolve. (A position a few ulps away is a motion.)
+inline constexpr double kAtTargetUlps = 0.0;
 // Input checks: a start or target state on a limit (or on the velocity envelope) stays
 // valid up to this excess relative to that limit; beyond it a start is braked.
 inline constexpr double kInputOnLimit = kLimit / 2;

@@ -25,6 +25,28 @@ struct Magnitudes {
     v = std::max(v, std::fabs(s.v));
     a = std::max(a, std::fabs(s.a));
   }
+  // The extrema inside a phase of duration h and jerk j from s: the position where the
+  // velocity crosses zero (a long hold that reverses goes far from both its ends) and the
+  // velocity where the acceleration does.
+  void add_interior(const State& s, double h, double j) {
+    const auto position_at = [&](double t) { return s.p + t * (s.v + t * (s.a / 2 + t * j / 6)); };
+    double roots[2];
+    int n = 0;
+    if (j == 0.0) {
+      if (s.a != 0.0) roots[n++] = -s.v / s.a;
+    } else {
+      const double disc = s.a * s.a - 2 * j * s.v;
+      if (disc >= 0.0) {
+        roots[n++] = (-s.a + std::sqrt(disc)) / j;
+        roots[n++] = (-s.a - std::sqrt(disc)) / j;
+      }
+      const double t = -s.a / j;
+      if (t > 0.0 && t < h) v = std::max(v, std::fabs(s.v + t * s.a / 2));
+    }
+    for (int i = 0; i < n; ++i) {
+      if (roots[i] > 0.0 && roots[i] < h) p = std::max(p, std::fabs(position_at(roots[i])));
+    }
+  }
 };
 
 double in_ulps(const cln::cl_R& error, double magnitude) {
@@ -51,6 +73,8 @@ ProfileUlps profile_ulps(const AxisProblem& problem, const Profile& profile) {
   m.add(problem.start);
   m.add(problem.target);
   for (const State& s : profile.boundary) m.add(s);
+  for (std::size_t k = 0; k < kPhases; ++k)
+    m.add_interior(profile.boundary[k], profile.t[k], profile.j[k]);
 
   ProfileUlps out;
   ExactState s = exact_state(problem.start);

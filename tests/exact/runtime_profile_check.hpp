@@ -6,8 +6,9 @@
 // - target: boundary[7] (the final state) against the target;
 // - continuity: each phase integrated exactly from its boundary state (the brake from the
 //   start) against the next boundary state, the largest jump.
-// Both in ulps of the quantity's magnitude m_x: the largest |x| at the start, the target and
-// every boundary state, the spacing of the doubles the motion passes through. The position
+// Both in ulps of the quantity's magnitude m_x: the largest |x| at the start, the target,
+// every boundary state and the extrema inside the phases (a hold that reverses the velocity
+// goes far from both its ends), the spacing of the doubles the motion passes through. The position
 // of the target is not counted for the velocity interface.
 #pragma once
 

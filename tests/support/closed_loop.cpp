@@ -113,6 +113,12 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
   bool finished = false;
   std::size_t hold = 0;
   const sync_property::SyncProblem& problem = loop.problem;
+  bool resting_targets = true;  // an axis that meets its target stays there
+  for (std::size_t k = 0; k < n; ++k) {
+    const State& target = problem.axis[k].problem.target;
+    const bool position = problem.axis[k].problem.interface == Interface::Position;
+    resting_targets = resting_targets && target.a == 0.0 && (!position || target.v == 0.0);
+  }
   for (std::size_t cycle_index = 1; cycle_index <= max_cycles + kHoldCycles; ++cycle_index) {
     Result r;
     if (replan) {
@@ -170,6 +176,9 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
                         cycle_index, out.expected_cycles);
           return fail(buffer, cycle_index);
         }
+        // Memoryless replanning from past a moving target has to come back to it: only
+        // targets that stay where they were met are held that way.
+        if (replan && !resting_targets) break;
       } else if (cycle_index >= max_cycles) {
         std::snprintf(buffer, sizeof buffer, "not finished after %zu cycles (expected %zu)",
                       cycle_index, out.expected_cycles);

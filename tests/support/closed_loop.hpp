@@ -20,7 +20,8 @@
 //   in time, and reported (not failed) for the synchronized modes;
 // - the loop finishes in the cycle the first plan predicts (ceil(T / cycle)), and once finished
 //   stays finished for kHoldCycles while the target is held (an axis that met a moving target
-//   moves on with the target's velocity and acceleration).
+//   moves on with the target's velocity and acceleration; with Feedback::Replan only targets
+//   that stay where they are met are held, the others the axis has to come back to).
 #pragma once
 
 #include <cstddef>
