@@ -74,15 +74,25 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     if (h == 0.0) continue;
     const double j = jerk_signs[k];
     const double v_start = s.v, a_start = s.a;
+    // The velocity is known to the rounding of its swing, which can be far larger than a
+    // small limit's own tolerance (vmax / |vmin| = 1e5: a ramp from 0.45 onto vmin = -8e-6).
+    const double v_rounding =
+        tolerance::kSnapVelocity * (v_swing + h * std::max(std::abs(s.a), std::abs(s.a + j * h)));
     // Interior extremum of v where the acceleration crosses zero inside the phase.
     if (j != 0.0 && s.a * (s.a + j * h) < 0.0) {
       const double v_ext = s.v - s.a * s.a / (2 * j);
-      if (v_ext > v_up || v_ext < v_down) return false;
+      if (v_ext > v_up + v_rounding || v_ext < v_down - v_rounding) return false;
     }
     s.p += h * (s.v + h * (s.a / 2 + h * j / 6));
     s.v += h * (s.a + h * j / 2);
     s.a = j != 0.0 ? snap_to_level(s.a + j * h, a_start, h, in) : s.a;
     out.duration += h;
+    // A ramp onto a cruise at a velocity limit ends on it exactly (the cruise then does not
+    // integrate the rounding over its length).
+    if (position && s.a == 0.0 && j != 0.0) {
+      if (std::abs(s.v - in.vMax) <= v_rounding) s.v = in.vMax;
+      if (std::abs(s.v - in.vMin) <= v_rounding) s.v = in.vMin;
+    }
     if (s.v > v_up || s.v < v_down || s.a > a_hi || s.a < a_lo) return false;
     v_up = std::max(v_hi, s.v);  // a remaining excess may only shrink from here on
     v_down = std::min(v_lo, s.v);

@@ -9,6 +9,9 @@ inline constexpr double kNegativeDuration = 1e-10;
 // A ramp that ends this close to a plateau level (relative to the accelerations and the
 // ramp involved) ends on it: some tens of ulps.
 inline constexpr double kSnapAcceleration = 1e-14;
+// A ramp that ends this close to a velocity limit, relative to the velocity swing (its
+// rounding: some tens of ulps), ends on it; limits are kept to this rounding too.
+inline constexpr double kSnapVelocity = 1e-14;
 // Final state accepted by the solver's validation, relative to the natural scale of its
 // rounding error (distance travelled, velocity and acceleration swings).
 inline constexpr double kFinalPosition = 1e-10;
