@@ -90,6 +90,23 @@ struct Search {
     return false;
   }
 
+  // An explicit case with a cruise (phase 4 at zero acceleration) whose end position missed:
+  // the position is linear in the cruise's duration, so one exact Newton step on it (its
+  // formula cancels terms of the velocity squared, which a velocity far above the
+  // acceleration's scale makes large). Bounded: one step, then the validation judges.
+  bool refine_cruise(const generated::CaseInput& in, const std::array<int, 7>& jerk,
+                     detail::Candidate& candidate) const noexcept {
+    const double v = candidate.boundary[3].v;
+    if (!(candidate.t[3] > 0.0) || candidate.boundary[3].a != 0.0 || !(std::abs(v) > 0.0) ||
+        !std::isfinite(candidate.position_error)) {
+      return false;
+    }
+    generated::Durations t = candidate.t;
+    t[3] -= candidate.position_error / v;
+    return detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
+                                      position_resolution);
+  }
+
   // The velocity interface: explicit cases only.
   void evaluate_velocity(std::uint8_t slot, const generated::CaseInput& in) noexcept {
     const int case_index = static_cast<int>(slot % kVelocityCases);
@@ -117,9 +134,10 @@ struct Search {
     generated::CasePolynomial poly;
     const int degree = generated::position_step1_polynomial(case_index, in, poly);
     if (degree == 0) {
-      if (generated::position_step1_durations(case_index, in, 0.0, t) &&
-          detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
-                                     position_resolution)) {
+      if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
+      if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
+                                     position_resolution) ||
+          refine_cruise(in, info.jerk_signs, candidate)) {
         add(candidate, slot);
       }
       return;

@@ -34,7 +34,11 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     total += std::abs(tk);
     lowest = std::min(lowest, tk);
   }
-  if (lowest < -tolerance::kNegativeDuration * std::max(total, 1.0)) return false;
+  // Rounding of a duration scales with the problem's magnitudes (normalized: O(1), but a
+  // velocity far above the acceleration's own scale, 2.6e6 units, leaves its rounding in the
+  // differences the durations are made of); the integration below judges what is clamped.
+  const double magnitude = std::max({total, 1.0, std::abs(in.v0), std::abs(in.vf)});
+  if (lowest < -tolerance::kNegativeDuration * magnitude) return false;
   for (std::size_t k = 0; k < 7; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
   if (lowest < 0.0) {
     for (std::size_t k = 0; k < 7; ++k) {

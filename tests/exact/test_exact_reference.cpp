@@ -210,9 +210,7 @@ double percentile(std::vector<double> x, double q) {
 // is still compared and reported, and one that passes is reported as fixed.
 // - 3686, 6136: a target on its velocity limit after a long cruise: the final velocity is off
 //   by about 3e4 ulps (1e-10 relative: the validation's tolerance, the root is not polished).
-// - 3931: two valid profiles 3.4e-11 apart (ACC0_VEL down, ACC0_ACC1 up); otgen keeps the
-//   slower one.
-constexpr std::size_t kKnownFailures[] = {3686, 3931, 6136};
+constexpr std::size_t kKnownFailures[] = {3686, 6136};
 
 bool known_failure(std::size_t index) {
   return std::find(std::begin(kKnownFailures), std::end(kKnownFailures), index) !=
