@@ -223,12 +223,13 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // Every slot is evaluated: the fixed order is as good as any and predicts better.
     for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
   }
-  const bool at_rest = problem.target.v == 0.0 && problem.target.a == 0.0;
-  if (problem.interface == Interface::Position && (!at_rest || solution.valid_count == 0)) {
+  if (problem.interface == Interface::Position) {
     // The explicit UDUD templates: in Step 1 only degenerate profiles, but those include
     // remainders that the UDDU parametrizations reach only at a singular point (a lone ramp,
-    // where the swing of UDDU NONE is zero). A target at rest has one valid profile: they are
-    // tried there only when the UDDU cases found none.
+    // where the swing of UDDU NONE is zero). Also for a target at rest: its profile is unique,
+    // but near such a point a UDDU candidate within the validation's tolerance can be slower
+    // (memoryless replanning of one axis: 175 of 1000 census loops fail with them, 302
+    // without them for targets at rest).
     for (std::uint8_t slot = kCaseSlots; slot < 2 * kCaseSlots; ++slot) {
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
