@@ -6,12 +6,12 @@
 // - target: boundary[7] (the final state) against the target;
 // - continuity: each phase integrated exactly from its boundary state (the brake from the
 //   start) against the next boundary state, the largest jump.
-// Both in ulps of the quantity's magnitude m_x: the largest |x| at the start, the target,
-// every boundary state and the extrema inside the phases (a hold that reverses the velocity
-// goes far from both its ends), the spacing of the doubles the motion passes through. The position
+// Both in ulps of the quantity's magnitude m_x (cli::motion_magnitudes, the same as
+// `otgen report`'s): the spacing of the doubles the motion passes through. The position
 // of the target is not counted for the velocity interface.
 #pragma once
 
+#include "exact_accuracy.hpp"
 #include "otgen/axis.hpp"
 
 namespace otgen::exact {
@@ -31,7 +31,7 @@ struct ProfileUlps {
 
 ProfileUlps profile_ulps(const AxisProblem& problem, const Profile& profile);
 
-// The spacing of the doubles at |x| (ulp(0) is the smallest subnormal).
-double ulp(double x);
+// The spacing of the doubles at |x| (ulp(0) is the smallest subnormal): the report's.
+using cli::ulp;
 
 }  // namespace otgen::exact

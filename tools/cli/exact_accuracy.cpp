@@ -12,29 +12,55 @@
 
 namespace otgen::cli {
 
-namespace {
-
-constexpr std::size_t kListedIds = 10;
-
 double ulp(double x) {
   const double m = std::fabs(x);
   return std::nextafter(m, std::numeric_limits<double>::infinity()) - m;
 }
+
+MotionMagnitudes motion_magnitudes(const AxisProblem& problem, const Profile& profile) {
+  MotionMagnitudes m;
+  const auto add = [&m](double p, double v, double a) {
+    m.p = std::max(m.p, std::fabs(p));
+    m.v = std::max(m.v, std::fabs(v));
+    m.a = std::max(m.a, std::fabs(a));
+  };
+  for (const State& s : {problem.start, problem.target}) add(s.p, s.v, s.a);
+  for (const State& s : profile.boundary) add(s.p, s.v, s.a);
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    const State& s = profile.boundary[k];
+    const double h = profile.t[k], j = profile.j[k];
+    // Where the velocity crosses zero (a position extremum), and where the acceleration does
+    // (a velocity extremum).
+    double roots[2];
+    int n = 0;
+    if (j == 0.0) {
+      if (s.a != 0.0) roots[n++] = -s.v / s.a;
+    } else {
+      const double disc = s.a * s.a - 2 * j * s.v;
+      if (disc >= 0.0) {
+        roots[n++] = (-s.a + std::sqrt(disc)) / j;
+        roots[n++] = (-s.a - std::sqrt(disc)) / j;
+      }
+      const double t = -s.a / j;
+      if (t > 0.0 && t < h) add(0.0, s.v + t * s.a / 2, 0.0);
+    }
+    for (int i = 0; i < n; ++i) {
+      const double t = roots[i];
+      if (t > 0.0 && t < h) add(s.p + t * (s.v + t * (s.a / 2 + t * j / 6)), 0.0, 0.0);
+    }
+  }
+  return m;
+}
+
+namespace {
+
+constexpr std::size_t kListedIds = 10;
 
 // |error| / ulp(magnitude); 0 for no error, infinite for an error where nothing moves.
 double in_ulps(long double error, double magnitude) {
   if (error == 0) return 0.0;
   return static_cast<double>(std::fabs(error) / ulp(magnitude));
 }
-
-struct Magnitudes {
-  double p = 0, v = 0, a = 0;
-  void add(const State& s) {
-    p = std::max(p, std::fabs(s.p));
-    v = std::max(v, std::fabs(s.v));
-    a = std::max(a, std::fabs(s.a));
-  }
-};
 
 struct LongState {
   long double p, v, a;
@@ -48,7 +74,7 @@ LongState widen(const State& s) { return {s.p, s.v, s.a}; }
 
 struct StateUlps {
   double p = 0, v = 0, a = 0;
-  void keep_worst(const LongState& x, const State& y, const Magnitudes& m, bool position) {
+  void keep_worst(const LongState& x, const State& y, const MotionMagnitudes& m, bool position) {
     if (position) p = std::max(p, in_ulps(x.p - y.p, m.p));
     v = std::max(v, in_ulps(x.v - y.v, m.v));
     a = std::max(a, in_ulps(x.a - y.a, m.a));
@@ -59,10 +85,7 @@ struct StateUlps {
 // state): boundary[7] against the target, and each phase, integrated in long double from
 // its boundary state (the brake from the start), against the next boundary state.
 StateUlps profile_ulps(const AxisProblem& problem, const Profile& profile) {
-  Magnitudes m;
-  m.add(problem.start);
-  m.add(problem.target);
-  for (const State& s : profile.boundary) m.add(s);
+  const MotionMagnitudes m = motion_magnitudes(problem, profile);
   StateUlps out;
   LongState s = widen(problem.start);
   for (std::size_t k = 0; k < kBrakePhases; ++k) {
@@ -153,22 +176,24 @@ ExactAccuracy evaluate_exact_set(const std::string& name, const std::vector<Prob
 void write_exact_accuracy_markdown(std::ostream& os, std::span<const ExactAccuracy> sets,
                                    const std::string& exact_source) {
   fmt::print(os, "\n## Against the exact reference\n\n");
-  fmt::print(os,
-             "Exact minimum durations T* from `{}` (tests/exact/otgen_exact: the derived case "
-             "equations on the exact rational inputs at 60 digits, every valid profile "
-             "validated; see its README). *ΔT ulps*: |T − T*| / ulp(T*). *Δp, Δv, Δa ulps*: "
-             "the profile as it is sampled (each phase advanced from its boundary state): the "
-             "larger of its final state's error against the target and its worst jump between "
-             "phases (each phase integrated in long double from its boundary state against the "
-             "next one), over ulp(m_x), m_x the largest |x| at the start, the target and "
-             "otgen's phase boundaries (the spacing of the doubles the motion passes through); "
-             "the target's position only for the position interface. *not fastest*: T > T*(1 + "
-             "{:g}); *faster*: "
-             "T < T*(1 − {:g}), a profile that is not exactly valid (it reaches the target or "
-             "keeps the limits only within the runtime's tolerances). *compared*: problems "
-             "both solved; *no exact*: rows the reference does not solve (e.g. a start outside "
-             "the limits).\n\n",
-             exact_source, kExactDurationTolerance, kExactDurationTolerance);
+  fmt::print(
+      os,
+      "Exact minimum durations T* from `{}` (tests/exact/otgen_exact: the derived case "
+      "equations on the exact rational inputs at 60 digits, every valid profile "
+      "validated; see its README). *ΔT ulps*: |T − T*| / ulp(T*). *Δp, Δv, Δa ulps*: "
+      "the profile as it is sampled (each phase advanced from its boundary state): the "
+      "larger of its final state's error against the target and its worst jump between "
+      "phases (each phase integrated in long double from its boundary state against the "
+      "next one), over ulp(m_x), m_x the largest |x| at the start, the target and "
+      "otgen's phase boundaries and the extrema inside its phases (the spacing of the doubles the "
+      "motion passes through); "
+      "the target's position only for the position interface. *not fastest*: T > T*(1 + "
+      "{:g}); *faster*: "
+      "T < T*(1 − {:g}), a profile that is not exactly valid (it reaches the target or "
+      "keeps the limits only within the runtime's tolerances). *compared*: problems "
+      "both solved; *no exact*: rows the reference does not solve (e.g. a start outside "
+      "the limits).\n\n",
+      exact_source, kExactDurationTolerance, kExactDurationTolerance);
   if (sets.empty()) {
     fmt::print(os, "No exact reference files (exact/NAME.exact.csv) found.\n");
     return;

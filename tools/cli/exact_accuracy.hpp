@@ -14,6 +14,15 @@
 
 namespace otgen::cli {
 
+// The magnitudes m_p, m_v, m_a a profile's final-state errors are measured in ulps of: the
+// largest |x| at the start, the target, every boundary state and the extrema inside the
+// phases (a hold that reverses the velocity goes far from both its ends).
+struct MotionMagnitudes {
+  double p = 0, v = 0, a = 0;
+};
+MotionMagnitudes motion_magnitudes(const AxisProblem& problem, const Profile& profile);
+double ulp(double x);
+
 // otgen's duration T is the exact minimum T* when |T - T*| <= this * T*: the tolerance of
 // the exact-reference test (tests/exact/test_exact_reference.cpp).
 inline constexpr double kExactDurationTolerance = 1e-12;
@@ -29,8 +38,8 @@ struct ExactAccuracy {
   // quantity x (p, v, a), for the profile as it is sampled (Profile::at_time advances each
   // phase from its boundary state): the larger of |boundary[7].x - x_target| and the worst
   // jump |x_k(t_k) - boundary[k+1].x| (phase k integrated in long double from boundary[k];
-  // the brake from the start), over ulp(m_x), m_x the largest |x| at the start, the target
-  // and the boundaries: the spacing of the doubles the motion passes through. The target's
+  // the brake from the start), over ulp(m_x), m_x of motion_magnitudes: the spacing of the
+  // doubles the motion passes through. The target's
   // position only for the position interface. (Same definition as the exact-reference test,
   // tests/exact/runtime_profile_check.hpp, there in rationals.)
   double worst_duration_ulps = 0;
