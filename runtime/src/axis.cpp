@@ -264,23 +264,15 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
   p.duration += brake.t[0] + brake.t[1];
 }
 
-// The start already is the target: exactly, or its velocity and acceleration to the
-// resolution of the numbers themselves (kAtTargetUlps of their magnitude; a control loop's
-// commanded state at a moving target differs from the target by such rounding), or an acceleration
-// apart by less than the jerk limit makes up in the smallest normal time. The trajectory has zero
-// duration.
+// The start already is the target: exactly, or but for an acceleration residual that
+// maximum jerk removes in less than the smallest normal time. The trajectory has zero
+// duration. (A start a few ulps off its target is a motion: the exact reference needs it.)
 bool at_target(const AxisProblem& p) noexcept {
-  const auto same = [](double x, double y) {
-    return x == y || std::abs(x - y) <= tolerance::kAtTargetUlps *
-                                            std::numeric_limits<double>::epsilon() *
-                                            std::max(std::abs(x), std::abs(y));
-  };
   const bool position = p.interface == Interface::Velocity || p.start.p == p.target.p;
-  // An acceleration residual that maximum jerk removes in less than the smallest normal time.
   const bool acceleration =
-      same(p.start.a, p.target.a) ||
+      p.start.a == p.target.a ||
       std::abs(p.start.a - p.target.a) < p.limits.jmax * std::numeric_limits<double>::min();
-  return position && same(p.start.v, p.target.v) && acceleration;
+  return position && p.start.v == p.target.v && acceleration;
 }
 
 }  // namespace

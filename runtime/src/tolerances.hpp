@@ -33,10 +33,6 @@ inline constexpr double kLimit = 5e-13;
 // The admissible interval of a case polynomial's unknown is widened by this, relative, so a
 // root on its end (a profile on a case boundary) survives the rounding of the bounds.
 inline constexpr double kRootIntervalMargin = 1e-9;
-// A start whose velocity and acceleration each differ from the target's by at most this many
-// ulps of their magnitude, at the target's position exactly, is at the target (zero
-// duration): closer than the numbers resolve. (A position a few ulps away is a motion.)
-inline constexpr double kAtTargetUlps = 0.0;
 // Input checks: a start or target state on a limit (or on the velocity envelope) stays
 // valid up to this excess relative to that limit; beyond it a start is braked.
 inline constexpr double kInputOnLimit = kLimit / 2;
