@@ -31,8 +31,7 @@ struct Search {
   const detail::Scale& scale;
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
-  double position_resolution = 0.0;  // see validate_candidate
-  bool touching = false;             // roots are the polynomials' touching points (second pass)
+  bool touching = false;  // roots are the polynomials' touching points (second pass)
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
@@ -77,13 +76,12 @@ struct Search {
       const double h = tolerance::kPolishDifference * std::max(1.0, std::abs(u));
       detail::Candidate shifted;
       if (!generated::position_step1_durations(case_index, in, u + h, t)) return false;
-      detail::validate_candidate(in, jerk, t, shifted, Interface::Position, position_resolution);
+      detail::validate_candidate(in, jerk, t, shifted);
       const double slope = (shifted.position_error - candidate.position_error) / h;
       if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) return false;
       u -= candidate.position_error / slope;
       if (!generated::position_step1_durations(case_index, in, u, t)) return false;
-      if (detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
-                                     position_resolution)) {
+      if (detail::validate_candidate(in, jerk, t, candidate)) {
         return true;
       }
     }
@@ -103,8 +101,7 @@ struct Search {
     }
     generated::Durations t = candidate.t;
     t[3] -= candidate.position_error / v;
-    return detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
-                                      position_resolution);
+    return detail::validate_candidate(in, jerk, t, candidate);
   }
 
   // The velocity interface: explicit cases only.
@@ -135,8 +132,7 @@ struct Search {
     const int degree = generated::position_step1_polynomial(case_index, in, poly);
     if (degree == 0) {
       if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
-      if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
-                                     position_resolution) ||
+      if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
           refine_cruise(in, info.jerk_signs, candidate)) {
         add(candidate, slot);
       }
@@ -178,8 +174,7 @@ struct Search {
     generated::Durations t;
     detail::Candidate candidate;
     if (!generated::position_step1_durations(case_index, in, root, t)) return;
-    if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
-                                   position_resolution) ||
+    if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
         polish(case_index, in, root, candidate)) {
       add(candidate, slot);
     }
@@ -199,7 +194,6 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};
-  search.position_resolution = detail::position_resolution(problem, scale);
   static const CaseOrder kCold;
 
   if (problem.interface == Interface::Velocity) {

@@ -24,8 +24,8 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 }  // namespace
 
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                        const generated::Durations& durations, Candidate& out, Interface interface,
-                        double position_resolution) noexcept {
+                        const generated::Durations& durations, Candidate& out,
+                        Interface interface) noexcept {
   const bool position = interface == Interface::Position;
   out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
   double total = 0.0, lowest = 0.0;
@@ -107,17 +107,9 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
   }
   out.boundary[7] = s;
   out.position_error = s.p - in.dp;
-  return (!position ||
-          std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path + position_resolution) &&
+  return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path) &&
          std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing &&
          std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing;
-}
-
-double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept {
-  if (problem.interface != Interface::Position) return 0.0;
-  const double magnitude = std::max(std::abs(problem.start.p), std::abs(problem.target.p));
-  return scale.per_unit(
-      tolerance::kPositionUlps * std::numeric_limits<double>::epsilon() * magnitude, 3);
 }
 
 }  // namespace otgen::detail

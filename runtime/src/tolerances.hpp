@@ -17,10 +17,6 @@ inline constexpr double kSnapVelocity = 1e-14;
 inline constexpr double kFinalPosition = 1e-10;
 inline constexpr double kFinalVelocity = 1e-10;
 inline constexpr double kFinalAcceleration = 1e-11;
-// A final position within this many ulps of the start's and target's magnitude is on the
-// target: the target stands for half an ulp around it, and the sum p0 + dp rounds by another
-// half (the distance travelled can be far smaller: a sub-cycle remainder far from zero).
-inline constexpr double kPositionUlps = 0.0;
 // The velocity itself is only known to the rounding of its swing: over a long hold at a
 // velocity near zero that uncertainty, not the distance travelled, dominates the position's
 // error. The path that scales kFinalPosition counts this fraction of the swing per unit of
