@@ -1,5 +1,5 @@
 // otgen's single-axis solve against the reference sets (Ruckig 0.17.3 durations) and the
-// independent verifier. Data: tests/data (see its README.md); never ../shared.
+// independent verifier. Data: tests/data (see its README.md); never a path outside the repository.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -174,8 +174,8 @@ TEST(ReferenceSets, Edge1MatchesRuckigAndVerifies) {
   check_single_axis_set("edge1");
 }
 
-// The case order is an optimization only (MATH.md section 6): solving with the cold order and
-// with one CaseOrder carried from problem to problem must give the same result, bit for bit.
+// The case order is an optimization only (docs/method.md section 6): solving with the cold order
+// and with one CaseOrder carried from problem to problem must give the same result, bit for bit.
 void check_order_independence(const std::string& name) {
   const ReferenceSet& set = reference_set(name);
   ASSERT_GT(set.size(), 0u);
@@ -223,7 +223,7 @@ TEST(ReferenceSets, Pos1ZeroCaseOrderDoesNotChangeDurations) {
   check_order_independence("pos1_zero");
 }
 
-// Beul & Behnke, ICUAS 2017, Fig. 2 (MATH.md section 8): rest to rest from 0 to 5 with
+// Beul & Behnke, ICUAS 2017, Fig. 2 (docs/method.md section 8): rest to rest from 0 to 5 with
 // vmax = 1, amax = 0.5, jmax = 1 has switching times 0.5, 1.5, 0.5, 2.5, 0.5, 1.5, 0.5 s.
 void check_fig2(double direction) {
   AxisProblem problem;

@@ -1,4 +1,4 @@
-// The brake pre-trajectory for a start outside the limits (MATH.md section 3), UP form:
+// The brake pre-trajectory for a start outside the limits (docs/method.md section 3), UP form:
 // the state is too fast or accelerates too much, so the brake ramps with jerk -jMax (t1)
 // and may hold the acceleration it reached (t2). Each piece ends where its condition says
 // the state is back inside; the runtime picks the piece (the first condition met).

@@ -56,8 +56,8 @@ struct Shape {
 
 bool is_ramp(int k) { return k % 2 == 0; }
 
-// The shapes that have a reached-limit name (MATH.md), for the tables and the report; the
-// free levels of the ones without a cruise are PLATEAU (a hold at a free acceleration).
+// The shapes that have a reached-limit name (docs/method.md section 1), for the tables and the
+// report; the free levels of the ones without a cruise are PLATEAU (a hold at a free acceleration).
 const char* reached_limit_name(const std::string& shape) {
   static const std::pair<const char*, const char*> kNames[] = {
       {"T1234567_ACC0_VEL_ACC1", "ACC0_ACC1_VEL"},

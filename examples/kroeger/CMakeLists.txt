@@ -1,4 +1,4 @@
-# Kröger's experiment (MATH.md section 8): a 6-axis move with two sensor-triggered target
+# Kröger's experiment (docs/method.md section 8): a 6-axis move with two sensor-triggered target
 # switches, run in a 1 kHz loop with time and with phase synchronization.
 find_package(fmt REQUIRED)
 add_executable(otgen_kroeger main.cpp experiment.cpp checks.cpp output.cpp)

@@ -1,5 +1,5 @@
 // Kröger's experiment (T. Kröger, "Online Trajectory Generation: Straight-Line
-// Trajectories", IEEE T-RO 27(5), 2011, Sec. V; MATH.md section 8): six axes
+// Trajectories", IEEE T-RO 27(5), 2011, Sec. V; docs/method.md section 8): six axes
 // (x, y, z, roll, pitch, yaw), z masked out, two sensor-triggered target switches, run in a
 // 1 kHz loop through otgen::Generator<6>::update.
 #pragma once

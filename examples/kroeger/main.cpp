@@ -1,4 +1,4 @@
-// otgen_kroeger [OUTPUT_DIR]: Kröger's experiment (MATH.md section 8) with time and with
+// otgen_kroeger [OUTPUT_DIR]: Kröger's experiment (docs/method.md section 8) with time and with
 // phase synchronization. Prints a summary, writes CSV files and SVG plots into OUTPUT_DIR
 // and exits non-zero if a check fails (or on an I/O error, or without gnuplot).
 #include <fmt/format.h>

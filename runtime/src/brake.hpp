@@ -1,4 +1,4 @@
-// The brake pre-trajectory (MATH.md section 3): from a start outside the limits, maximum
+// The brake pre-trajectory (docs/method.md section 3): from a start outside the limits, maximum
 // jerk toward the allowed range, possibly a hold of the acceleration it reaches, until the
 // state is back inside. The piece durations come from generated/position_brake.hpp; this
 // file only decides which piece applies.

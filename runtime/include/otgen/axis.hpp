@@ -16,7 +16,7 @@ constexpr std::size_t kStep1Cases = 8;
 constexpr std::size_t kCaseSlots = 2 * kStep1Cases;
 
 // Order in which the (case, direction) slots are tried. The winning slot moves to the
-// front (previous-cycle order, MATH.md section 6); the order never changes the result,
+// front (previous-cycle order, docs/method.md section 6); the order never changes the result,
 // only the work.
 struct CaseOrder {
   std::array<std::uint8_t, kCaseSlots> order{};

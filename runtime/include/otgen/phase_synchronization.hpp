@@ -1,5 +1,5 @@
-// Phase synchronization (homothetic motion, Kröger 2011; MATH.md section 2): every axis moves
-// along one straight line in the space of the axes, its jerk, acceleration, velocity and
+// Phase synchronization (homothetic motion, Kröger 2011; docs/method.md section 2): every axis
+// moves along one straight line in the space of the axes, its jerk, acceleration, velocity and
 // displacement being a constant ratio times those of a reference axis.
 //
 // Kröger's three conditions, as decided here (the reference axis kappa is the one with the

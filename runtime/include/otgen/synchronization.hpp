@@ -1,4 +1,4 @@
-// Time synchronization (MATH.md section 2): from each axis' valid Step-1 profiles, the
+// Time synchronization (docs/method.md section 2): from each axis' valid Step-1 profiles, the
 // durations in which it can reach its target, the synchronization time of several axes, and
 // (Step 2) each axis' profile of exactly that duration from the fixed-duration
 // cases: an axis for which none of the derived ones fits gets ErrorSynchronization.)

@@ -52,7 +52,7 @@ struct Limits {
 // Control-sign pattern of a 7-phase profile (jerk signs of phases 1, 3, 5, 7).
 enum class ControlSigns : std::uint8_t { UDDU = 0, UDUD = 1 };
 
-// Which limits a profile reaches (MATH.md section 1).
+// Which limits a profile reaches (docs/method.md section 1).
 enum class ReachedLimits : std::uint8_t {
   ACC0_ACC1_VEL = 0,
   ACC0_ACC1 = 1,
