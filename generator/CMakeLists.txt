@@ -7,7 +7,7 @@ add_executable(otgen-generate src/main.cpp)
 target_link_libraries(otgen-generate PRIVATE otgen_generator)
 
 # Regenerate into the build tree on every build where derive/ or generator/ changed.
-set(OTGEN_FRESH_DIR ${CMAKE_BINARY_DIR}/generated_root)
+set(OTGEN_FRESH_DIR ${PROJECT_BINARY_DIR}/generated_root)
 add_custom_command(
   OUTPUT ${OTGEN_FRESH_DIR}/generated/op_counts.json
   COMMAND otgen-generate ${OTGEN_FRESH_DIR}
@@ -18,7 +18,7 @@ add_custom_target(otgen_generated ALL DEPENDS ${OTGEN_FRESH_DIR}/generated/op_co
 
 # `cmake --build build --target regenerate` updates the checked-in generated/.
 add_custom_target(regenerate
-  COMMAND otgen-generate ${CMAKE_SOURCE_DIR}
+  COMMAND otgen-generate ${PROJECT_SOURCE_DIR}
   DEPENDS otgen-generate
-  COMMENT "Regenerating ${CMAKE_SOURCE_DIR}/generated"
+  COMMENT "Regenerating ${PROJECT_SOURCE_DIR}/generated"
   VERBATIM)

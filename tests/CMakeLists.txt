@@ -6,8 +6,8 @@ target_include_directories(otgen_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(otgen_tests PRIVATE otgen_cli_lib otgen_runtime GTest::gtest GTest::gtest_main)
 target_compile_definitions(otgen_tests PRIVATE
   OTGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  OTGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  OTGEN_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  OTGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  OTGEN_BINARY_DIR="${PROJECT_BINARY_DIR}"
   OTGEN_CLI_PATH="$<TARGET_FILE:otgen>")
 add_dependencies(otgen_tests otgen)
 # The sanitizer build runs the long random property tests with fewer problems.
@@ -23,7 +23,7 @@ target_include_directories(otgen_sync_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(otgen_sync_census PRIVATE otgen_runtime)
 if(OTGEN_REGENERATE)
   target_compile_definitions(otgen_tests PRIVATE
-    OTGEN_FRESH_GENERATED_DIR="${CMAKE_BINARY_DIR}/generated_root/generated")
+    OTGEN_FRESH_GENERATED_DIR="${PROJECT_BINARY_DIR}/generated_root/generated")
   add_subdirectory(derive)
   add_subdirectory(exact)
 endif()
