@@ -6,6 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev libfmt-dev
           libgtest-dev libbenchmark-dev gnuplot-nox clang)
+# The Python module (python/): pybind11, and Debian's interpreter's NumPy, pytest, matplotlib.
+packages+=(python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,142 @@
+"""pytest suite of the Python module: the binding, not the solver (tests/ checks that)."""
+import math
+
+import numpy as np
+import pytest
+
+import otgen
+
+LIMITS = otgen.Limits(vmax=1.0, vmin=-1.0, amax=1.0, amin=-1.0, jmax=1.0)
+
+
+def two_axis_input(sync=otgen.Synchronization.Time):
+    inp = otgen.InputParameter(2)
+    inp.current = [otgen.State(0.0), (1.0, 0.0, 0.0)]  # a State or a (p, v, a) tuple
+    inp.target = [otgen.State(10.0), otgen.State(-2.0)]
+    inp.limits = LIMITS  # one Limits for every axis
+    inp.synchronization = sync
+    return inp
+
+
+def test_calculate_known_duration_and_end_state():
+    # Axis 0 reaches every limit: 2 s up, 8 s at vmax, 2 s down.
+    trajectory = otgen.Generator(0.001).calculate(two_axis_input())
+    assert trajectory.dofs == 2
+    assert trajectory.duration == pytest.approx(12.0, rel=1e-12)
+    assert trajectory.synchronization_applied == otgen.SyncApplied.Time
+    assert trajectory.independent_min_durations[0] == pytest.approx(12.0, rel=1e-12)
+    assert trajectory.independent_min_durations[1] < 12.0
+    for state, goal in zip(trajectory.at_time(trajectory.duration), [10.0, -2.0]):
+        assert state.p == pytest.approx(goal, abs=1e-9)
+        assert state.v == pytest.approx(0.0, abs=1e-9)
+    profile = trajectory.profile(0)
+    assert profile.duration == pytest.approx(12.0)
+    assert sum(profile.t) == pytest.approx(12.0)
+    assert profile.final_state.p == pytest.approx(10.0)
+    with pytest.raises(IndexError):
+        trajectory.profile(2)
+
+
+def test_calculate_into_trajectory_returns_result():
+    trajectory = otgen.Trajectory()
+    assert otgen.Generator(0.001).calculate(two_axis_input(), trajectory) == otgen.Result.Working
+    assert trajectory.duration == pytest.approx(12.0)
+
+
+def test_sample_arrays():
+    trajectory = otgen.Generator(0.001).calculate(two_axis_input())
+    times = np.linspace(0.0, trajectory.duration, 1201)
+    p, v, a, j = trajectory.sample(times)
+    for array in (p, v, a, j):
+        assert array.shape == (1201, 2)
+        assert array.dtype == np.float64
+    assert p[0].tolist() == [0.0, 1.0]
+    assert p[-1] == pytest.approx([10.0, -2.0], abs=1e-9)
+    assert np.all(np.abs(v) <= 1.0 + 1e-12)
+    assert np.all(np.abs(a) <= 1.0 + 1e-12)
+    assert np.all(np.abs(j) <= 1.0 + 1e-12)
+    # The samples agree with at_time and with integrating the velocity.
+    middle = trajectory.at_time(times[600])
+    assert p[600, 0] == middle[0].p and v[600, 1] == middle[1].v
+    assert np.trapz(v[:, 0], times) == pytest.approx(10.0, rel=1e-4)
+    # Lists convert too.
+    assert trajectory.sample([0.0, 1.0])[0].shape == (2, 2)
+    with pytest.raises(ValueError):
+        trajectory.sample(np.zeros((2, 2)))
+
+
+def test_update_loop_follows_and_finishes():
+    generator = otgen.Generator(0.01)
+    inp = two_axis_input()
+    out = otgen.OutputParameter()
+    cycles = 0
+    result = otgen.Result.Working
+    while result == otgen.Result.Working:
+        result = generator.update(inp, out)
+        assert out.new_calculation == (cycles == 0)  # planned once, then followed
+        out.pass_to_input(inp)
+        cycles += 1
+        assert cycles < 10000
+    assert result == otgen.Result.Finished
+    assert cycles in (1200, 1201)  # 12 s of 10 ms cycles, up to the rounding of the time sum
+    assert [s.p for s in inp.current] == pytest.approx([10.0, -2.0], abs=1e-9)
+
+
+def test_error_result_raises_with_code():
+    inp = two_axis_input()
+    inp.limits = [LIMITS, otgen.Limits(vmax=1.0, vmin=-1.0, amax=1.0, amin=-1.0, jmax=-1.0)]
+    with pytest.raises(otgen.Error) as info:
+        otgen.Generator(0.001).calculate(inp)
+    assert info.value.result == otgen.Result.ErrorJerkLimit
+    assert isinstance(info.value, RuntimeError)
+    inp = two_axis_input()
+    inp.target = [otgen.State(math.nan), otgen.State(0.0)]
+    with pytest.raises(otgen.Error) as info:
+        otgen.Generator(0.001).update(inp, otgen.OutputParameter())
+    assert info.value.result == otgen.Result.ErrorNonFiniteInput
+
+
+def test_per_axis_fields():
+    inp = otgen.InputParameter(3)
+    assert inp.dofs == 3
+    assert inp.enabled == [True, True, True]
+    assert inp.interface == [otgen.Interface.Position] * 3
+    inp.enabled = [True, False, True]
+    inp.interface = [otgen.Interface.Position, otgen.Interface.Position, otgen.Interface.Velocity]
+    assert inp.enabled == [True, False, True]
+    inp.current[0].p = 5.0  # a copy: the input is unchanged
+    assert inp.current[0].p == 0.0
+    with pytest.raises(ValueError):
+        inp.current = [otgen.State()] * 2
+    with pytest.raises(ValueError):
+        inp.target = [(1.0, 2.0)] * 3
+    with pytest.raises(ValueError):
+        otgen.InputParameter(otgen.MAX_DOFS + 1)
+
+
+def test_disabled_axis_and_velocity_interface():
+    inp = otgen.InputParameter(3)
+    inp.current = [otgen.State()] * 3
+    inp.target = [otgen.State(1.0), otgen.State(5.0), otgen.State(0.0, 0.5)]
+    inp.limits = LIMITS
+    inp.enabled = [True, False, True]
+    inp.interface = [otgen.Interface.Position, otgen.Interface.Position, otgen.Interface.Velocity]
+    inp.synchronization = otgen.Synchronization.None_
+    trajectory = otgen.Generator(0.001).calculate(inp)
+    end = trajectory.at_time(trajectory.duration)
+    assert end[0].p == pytest.approx(1.0)
+    assert end[1].p == 0.0  # disabled: holds its state
+    assert end[2].v == pytest.approx(0.5)
+
+
+def test_phase_synchronization_reports_what_was_applied():
+    inp = otgen.InputParameter(2)
+    inp.current = [otgen.State(), otgen.State()]
+    inp.target = [otgen.State(2.0), otgen.State(1.0)]  # collinear, at rest
+    inp.limits = LIMITS
+    inp.synchronization = otgen.Synchronization.Phase
+    trajectory = otgen.Generator(0.001).calculate(inp)
+    assert trajectory.synchronization_applied == otgen.SyncApplied.Phase
+    assert trajectory.phase_fallback == otgen.PhaseFallback.None_
+    p, _, _, _ = trajectory.sample(np.linspace(0.0, trajectory.duration, 50))
+    assert p[:, 1] == pytest.approx(p[:, 0] / 2.0, abs=1e-12)  # on the straight line
