@@ -109,6 +109,7 @@ void bind_enums(py::module_& m) {
       .value("Finished", otgen::Result::Finished)
       .value("ErrorInvalidInput", otgen::Result::ErrorInvalidInput)
       .value("ErrorNonFiniteInput", otgen::Result::ErrorNonFiniteInput)
+      .value("ErrorMissingLimit", otgen::Result::ErrorMissingLimit)
       .value("ErrorVelocityLimit", otgen::Result::ErrorVelocityLimit)
       .value("ErrorAccelerationLimit", otgen::Result::ErrorAccelerationLimit)
       .value("ErrorJerkLimit", otgen::Result::ErrorJerkLimit)
@@ -120,16 +121,13 @@ void bind_enums(py::module_& m) {
   py::enum_<otgen::Interface>(m, "Interface")
       .value("Position", otgen::Interface::Position)
       .value("Velocity", otgen::Interface::Velocity);
+  // What is requested and what a trajectory got (synchronization_applied): one enum.
   py::enum_<otgen::Synchronization>(m, "Synchronization")
       .value("Time", otgen::Synchronization::Time)
+      .value("TimeIfNecessary", otgen::Synchronization::TimeIfNecessary)
       .value("Phase", otgen::Synchronization::Phase)
       .value("StraightLine", otgen::Synchronization::StraightLine)
       .value("None_", otgen::Synchronization::None);
-  py::enum_<otgen::SyncApplied>(m, "SyncApplied")
-      .value("None_", otgen::SyncApplied::None)
-      .value("Time", otgen::SyncApplied::Time)
-      .value("Phase", otgen::SyncApplied::Phase)
-      .value("StraightLine", otgen::SyncApplied::StraightLine);
   py::enum_<otgen::PhaseFallback>(m, "PhaseFallback")
       .value("None_", otgen::PhaseFallback::None)
       .value("Collinearity", otgen::PhaseFallback::Collinearity)

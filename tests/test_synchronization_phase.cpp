@@ -47,8 +47,8 @@ PhaseRun run_phase(const std::vector<AxisProblem>& axes, PhaseMode mode) {
   std::vector<AxisSolution> solutions(n);
   bool enabled[kMaxSynchronizedAxes];
   std::fill(enabled, enabled + n, true);
-  run.result = synchronize_phase(axes.data(), enabled, n, mode, solutions.data(), nullptr,
-                                 run.profiles.data(), run.minima.data(), run.duration, run.outcome);
+  const SynchronizationAxes sync_axes{axes, {enabled, n}, solutions, {}, run.profiles, run.minima};
+  run.result = synchronize_phase(sync_axes, mode, run.duration, run.outcome);
   return run;
 }
 
@@ -179,10 +179,11 @@ bool kroeger_scaled_limits_hold(const std::vector<AxisProblem>& axes, const Phas
 // Names
 
 TEST(PhaseSynchronization, Names) {
-  EXPECT_STREQ(sync_applied_name(SyncApplied::None), "none");
-  EXPECT_STREQ(sync_applied_name(SyncApplied::Time), "time");
-  EXPECT_STREQ(sync_applied_name(SyncApplied::Phase), "phase");
-  EXPECT_STREQ(sync_applied_name(SyncApplied::StraightLine), "straight_line");
+  EXPECT_STREQ(synchronization_name(Synchronization::None), "none");
+  EXPECT_STREQ(synchronization_name(Synchronization::Time), "time");
+  EXPECT_STREQ(synchronization_name(Synchronization::TimeIfNecessary), "time_if_necessary");
+  EXPECT_STREQ(synchronization_name(Synchronization::Phase), "phase");
+  EXPECT_STREQ(synchronization_name(Synchronization::StraightLine), "straight_line");
   EXPECT_STREQ(phase_fallback_name(PhaseFallback::None), "none");
   EXPECT_STREQ(phase_fallback_name(PhaseFallback::Collinearity), "condition 1: collinearity");
   EXPECT_STREQ(phase_fallback_name(PhaseFallback::ScaledLimits), "condition 2: scaled limits");
@@ -314,7 +315,7 @@ TEST(PhaseSynchronization, GeneratorRestToRestIsAStraightLine) {
   input.limits.fill(Limits{1, -1, 0.5, -0.5, 1});
   Trajectory<3> trajectory;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Phase);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Phase);
   EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::None);
   EXPECT_NEAR(trajectory.duration(), 7.5, 1e-12);  // axis 0 is Beul & Behnke's Fig. 2
   std::vector<AxisProblem> axes;
@@ -331,11 +332,11 @@ TEST(PhaseSynchronization, GeneratorRestToRestIsAStraightLine) {
   // Time synchronization of the same problem reports itself, and None does.
   input.synchronization = Synchronization::Time;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Time);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Time);
   EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::None);
   input.synchronization = Synchronization::None;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::None);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::None);
 }
 
 TEST(PhaseSynchronization, FallbackReasons) {
@@ -349,7 +350,7 @@ TEST(PhaseSynchronization, FallbackReasons) {
   // Condition 1: the second axis starts moving across the line.
   input.current[1] = State{0, 0.3, 0};
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Time);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Time);
   EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::Collinearity);
   input.synchronization = Synchronization::StraightLine;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
@@ -361,12 +362,12 @@ TEST(PhaseSynchronization, FallbackReasons) {
   input.synchronization = Synchronization::Phase;
   input.limits[1].jmax = 0.2;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Time);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Time);
   EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::ScaledLimits);
   const double time_synchronized = trajectory.duration();
   input.synchronization = Synchronization::StraightLine;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::StraightLine);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::StraightLine);
   EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::None);
   EXPECT_GT(trajectory.duration(), time_synchronized);
   std::vector<AxisProblem> axes;
@@ -380,20 +381,20 @@ TEST(PhaseSynchronization, FallbackReasons) {
   input.synchronization = Synchronization::Phase;
   input.current = {State{0, 1.5, 0}, State{0, 0.6, 0}};
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Time);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Time);
   EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::Unsupported);
   input.current = {State{}, State{}};
   input.interface[1] = Interface::Velocity;
   input.target[1] = State{0, 0.4, 0};
   EXPECT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Time);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Time);
   EXPECT_EQ(trajectory.phase_fallback(), PhaseFallback::Unsupported);
 
   // One enabled axis: trivially a line.
   input.interface[1] = Interface::Position;
   input.enabled[1] = false;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Phase);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Phase);
   EXPECT_NEAR(trajectory.duration(), 7.5, 1e-12);
 
   // Input errors stay errors.
@@ -407,9 +408,10 @@ TEST(PhaseSynchronization, NothingToDo) {
   InputParameter<2> input;
   input.synchronization = Synchronization::Phase;
   input.current = input.target = {State{1, 0, 0}, State{2, 0, 0}};
+  input.limits.fill(Limits{1, -1, 1, -1, 1});
   Trajectory<2> trajectory;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Phase);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Phase);
   EXPECT_EQ(trajectory.duration(), 0.0);
 }
 
@@ -433,7 +435,7 @@ TEST(PhaseSynchronization, ControlLoopStaysOnTheLine) {
   while (r == Result::Working && cycles < 100000) {
     r = generator.update(input, output);
     ASSERT_FALSE(is_error(r)) << "cycle " << cycles << ": " << result_name(r);
-    if (output.trajectory.synchronization_applied() != SyncApplied::Phase) ++off_line;
+    if (output.trajectory.synchronization_applied() != Synchronization::Phase) ++off_line;
     // The commanded point stays on the line from the start to the target.
     const double s = (output.new_state[0].p - start[0].p) / (input.target[0].p - start[0].p);
     for (std::size_t k = 1; k < 3; ++k) {
@@ -478,7 +480,7 @@ TEST(PhaseSynchronization, ControlLoopThroughACruise) {
   while (r == Result::Working && cycles < 100000) {
     r = generator.update(input, output);
     ASSERT_FALSE(is_error(r)) << "cycle " << cycles << ": " << result_name(r);
-    if (output.trajectory.synchronization_applied() != SyncApplied::Phase) ++off_line;
+    if (output.trajectory.synchronization_applied() != Synchronization::Phase) ++off_line;
     const double s = (output.new_state[1].p - start[1]) / (target[1] - start[1]);
     for (std::size_t k : {0, 3, 4, 5}) {
       worst = std::max(worst,
@@ -582,7 +584,7 @@ TEST(PhaseSynchronization, Pos3PhaseHomotheticAgainstReference) {
     }
     const bool match = solved && same_duration(run.duration, ref.duration);
 
-    if (o.applied == SyncApplied::Phase) {
+    if (o.applied == Synchronization::Phase) {
       const double dev = relative_line_deviation(axes, run.profiles, run.duration);
       worst_line = std::max(worst_line, dev);
       if (dev > 1e-9)
@@ -599,8 +601,8 @@ TEST(PhaseSynchronization, Pos3PhaseHomotheticAgainstReference) {
       }
       continue;
     }
-    if (o.applied != SyncApplied::Time) {
-      failures.add(problem.id, std::string("applied ") + sync_applied_name(o.applied));
+    if (o.applied != Synchronization::Time) {
+      failures.add(problem.id, std::string("applied ") + synchronization_name(o.applied));
       continue;
     }
     if (!collinear) {
@@ -695,9 +697,9 @@ TEST(PhaseSynchronization, Pos3PhaseDecisionIsScaleInvariant) {
             run.outcome.fallback != unit.outcome.fallback ||
             !same_duration(run.duration, unit.duration)) {
           failures.add(set.problems[i].id,
-                       format("length x %g: ", length) + sync_applied_name(run.outcome.applied) +
+                       format("length x %g: ", length) + synchronization_name(run.outcome.applied) +
                            " (" + phase_fallback_name(run.outcome.fallback) + ") instead of " +
-                           sync_applied_name(unit.outcome.applied) + " (" +
+                           synchronization_name(unit.outcome.applied) + " (" +
                            phase_fallback_name(unit.outcome.fallback) + ")");
         }
       }
@@ -720,7 +722,7 @@ TEST(PhaseSynchronization, Pos3PhaseStraightLine) {
     const PhaseRun run = run_phase(axes, PhaseMode::StraightLine);
     const PhaseOutcome& o = run.outcome;
     if (!is_col(problem)) {
-      if (o.applied == SyncApplied::Time && o.fallback == PhaseFallback::Collinearity) {
+      if (o.applied == Synchronization::Time && o.fallback == PhaseFallback::Collinearity) {
         ++ncol_fallback;
       } else {
         failures.add(problem.id, "ncol-* straight-line mode not falling back for condition 1");
@@ -738,7 +740,7 @@ TEST(PhaseSynchronization, Pos3PhaseStraightLine) {
     ++col;
     std::string why;
     const int feasible = line_feasible(axes, why);
-    if (o.applied != SyncApplied::StraightLine) {
+    if (o.applied != Synchronization::StraightLine) {
       // Only where no straight line keeps every axis' limits (the start would overshoot a
       // limit along the line, or the target cannot be approached along it without crossing
       // one): condition 2 then, and time synchronization.
@@ -865,7 +867,7 @@ TEST(PhaseSynchronization, VelocityInterfaceCollinearIsPhaseSynchronized) {
       velocity_line({1.0, -0.5, 0.8}, 0.2, 1.5, 0.1, -0.2, Limits{1, -1, 1, -1, 1});
   const PhaseRun run = run_phase(axes, PhaseMode::Homothetic);
   ASSERT_EQ(run.result, Result::Working);
-  EXPECT_EQ(run.outcome.applied, SyncApplied::Phase);
+  EXPECT_EQ(run.outcome.applied, Synchronization::Phase);
   EXPECT_EQ(run.outcome.fallback, PhaseFallback::None);
   EXPECT_EQ(run.outcome.reference, 0u);
   EXPECT_DOUBLE_EQ(run.outcome.ratios[1], -0.5);
@@ -891,7 +893,7 @@ TEST(PhaseSynchronization, VelocityInterfaceCollinearIsPhaseSynchronized) {
   }
   Trajectory<3> trajectory;
   ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_EQ(trajectory.synchronization_applied(), SyncApplied::Phase);
+  EXPECT_EQ(trajectory.synchronization_applied(), Synchronization::Phase);
   EXPECT_EQ(trajectory.duration(), run.duration);
 }
 
@@ -932,7 +934,7 @@ TEST(PhaseSynchronization, VelocityInterfaceFallbacks) {
   axes[1].target.v += 0.3;
   PhaseRun run = run_phase(axes, PhaseMode::Homothetic);
   ASSERT_EQ(run.result, Result::Working);
-  EXPECT_EQ(run.outcome.applied, SyncApplied::Time);
+  EXPECT_EQ(run.outcome.applied, Synchronization::Time);
   EXPECT_EQ(run.outcome.fallback, PhaseFallback::Collinearity);
   EXPECT_EQ(verify_all_velocity(axes, run.profiles, run.duration), "");
   run = run_phase(axes, PhaseMode::StraightLine);
@@ -951,7 +953,7 @@ TEST(PhaseSynchronization, VelocityInterfaceFallbacks) {
   for (const PhaseMode mode : {PhaseMode::Homothetic, PhaseMode::StraightLine}) {
     run = run_phase(axes, mode);
     ASSERT_EQ(run.result, Result::Working);
-    EXPECT_EQ(run.outcome.applied, SyncApplied::Time);
+    EXPECT_EQ(run.outcome.applied, Synchronization::Time);
     EXPECT_EQ(run.outcome.fallback, PhaseFallback::Unsupported);
   }
   // A velocity axis starting beyond an acceleration limit (a brake): Unsupported.
@@ -973,7 +975,7 @@ TEST(PhaseSynchronization, VelocityInterfaceStraightLine) {
   EXPECT_EQ(verify_all_velocity(axes, homothetic.profiles, homothetic.duration), "");
   const PhaseRun line = run_phase(axes, PhaseMode::StraightLine);
   ASSERT_EQ(line.result, Result::Working);
-  EXPECT_EQ(line.outcome.applied, SyncApplied::StraightLine);
+  EXPECT_EQ(line.outcome.applied, Synchronization::StraightLine);
   EXPECT_EQ(line.outcome.fallback, PhaseFallback::None);
   EXPECT_GT(line.duration, homothetic.duration);
   EXPECT_EQ(verify_all_velocity(axes, line.profiles, line.duration), "");
@@ -987,7 +989,7 @@ TEST(PhaseSynchronization, VelocityInterfaceStraightLine) {
   axes[1].limits.amax = 1;
   axes[1].limits.amin = -1;
   const PhaseRun same = run_phase(axes, PhaseMode::StraightLine);
-  EXPECT_EQ(same.outcome.applied, SyncApplied::StraightLine);
+  EXPECT_EQ(same.outcome.applied, Synchronization::StraightLine);
   EXPECT_EQ(same.duration, run_phase(axes, PhaseMode::Homothetic).duration);
 }
 
@@ -1033,10 +1035,10 @@ TEST(PhaseSynchronization, VelocityInterfaceRandomCollinear) {
       }
       const PhaseOutcome& o = run.outcome;
       ++counts[std::string(mode == PhaseMode::Homothetic ? "phase: " : "line: ") +
-               sync_applied_name(o.applied) + " / " + phase_fallback_name(o.fallback)];
+               synchronization_name(o.applied) + " / " + phase_fallback_name(o.fallback)];
       const std::string bad = verify_all_velocity(axes, run.profiles, run.duration);
       if (!bad.empty()) failures.add(where, bad);
-      if (o.applied == SyncApplied::Time) {
+      if (o.applied == Synchronization::Time) {
         if (o.fallback == PhaseFallback::Collinearity || o.fallback == PhaseFallback::Unsupported ||
             o.fallback == PhaseFallback::None ||
             (mode == PhaseMode::StraightLine && o.fallback != PhaseFallback::ScaledLimits)) {

@@ -18,14 +18,14 @@ TEST(SynchronizationTime, IntervalsAreOpenAndSkipped) {
   AxisDurations a{1.0, 1, {{Interval{2.0, 5.0}}}};
   AxisDurations b{3.0, 0, {}};
   AxisDurations both[] = {a, b};
-  EXPECT_DOUBLE_EQ(synchronization_time(both, 2), 5.0);  // 3 lies in a's (2, 5)
+  EXPECT_DOUBLE_EQ(synchronization_time(both), 5.0);  // 3 lies in a's (2, 5)
   b.t_min = 2.0;
   AxisDurations at_begin[] = {a, b};
-  EXPECT_DOUBLE_EQ(synchronization_time(at_begin, 2), 2.0);  // the interval is open
+  EXPECT_DOUBLE_EQ(synchronization_time(at_begin), 2.0);  // the interval is open
   AxisDurations c{4.0, 1, {{Interval{4.5, 7.0}}}};
   AxisDurations chained[] = {a, b, c};
   // 4 is in a's interval; a's end 5 is in c's interval; c's end 7 is free.
-  EXPECT_DOUBLE_EQ(synchronization_time(chained, 3), 7.0);
+  EXPECT_DOUBLE_EQ(synchronization_time(chained), 7.0);
 }
 
 // Durations agree with the reference when |T - T_ref| <= 1e-9 * max(1, T_ref).
@@ -68,7 +68,7 @@ void check_set(const std::string& name) {
       }
     }
     if (!solved) continue;
-    const double t_sync = synchronization_time(axes.data(), axes.size());
+    const double t_sync = synchronization_time(axes);
     double t_min = 0.0;
     for (const AxisDurations& a : axes) t_min = std::max(t_min, a.t_min);
     if (t_sync > t_min * (1 + 1e-12)) ++beyond_minimum;
@@ -92,8 +92,8 @@ void check_set(const std::string& name) {
     bool enabled[kMaxSynchronizedAxes];
     for (std::size_t k = 0; k < n; ++k) enabled[k] = true;
     double duration = 0.0;
-    const Result r = synchronize_time(problems.data(), enabled, n, solutions.data(), nullptr,
-                                      profiles.data(), minima.data(), duration);
+    const Result r =
+        synchronize_time({problems, {enabled, n}, solutions, {}, profiles, minima}, {}, duration);
     if (is_error(r)) {
       failures.add(problem.id, std::string("synchronize_time: ") + result_name(r));
       continue;

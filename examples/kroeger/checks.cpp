@@ -130,7 +130,7 @@ Check check_straight_line(const Run& run) {
   bool in_stretch = false;
   for (std::size_t i = 0; i + 1 < run.rows.size(); ++i) {
     const Row& row = run.rows[i];
-    const bool phase = row.planned && row.sync == otgen::SyncApplied::Phase;
+    const bool phase = row.planned && row.sync == otgen::Synchronization::Phase;
     if (!phase) {
       in_stretch = false;
       continue;
@@ -160,7 +160,7 @@ Check check_phase_at_switches(const Run& run) {
   std::string detail;
   bool ok = true;
   for (const Segment& segment : run.segments) {
-    ok &= segment.sync == otgen::SyncApplied::Phase;
+    ok &= segment.sync == otgen::Synchronization::Phase;
     detail += fmt::format("{}{}: {}", detail.empty() ? "" : "; ", segment.trigger,
                           sync_description(segment.sync, segment.fallback));
   }

@@ -65,8 +65,8 @@ const Setup& setup() {
   return s;
 }
 
-std::string sync_description(otgen::SyncApplied sync, otgen::PhaseFallback fallback) {
-  std::string text = otgen::sync_applied_name(sync);
+std::string sync_description(otgen::Synchronization sync, otgen::PhaseFallback fallback) {
+  std::string text = otgen::synchronization_name(sync);
   if (fallback != otgen::PhaseFallback::None) {
     text += fmt::format(" ({})", otgen::phase_fallback_name(fallback));
   }

@@ -49,7 +49,7 @@ struct Row {
   bool planned = false;  // false for the final state's row and a failed cycle
   // The synchronization this cycle's trajectory got and, when phase synchronization was
   // asked for but not applied, why (Trajectory::synchronization_applied, phase_fallback).
-  otgen::SyncApplied sync = otgen::SyncApplied::None;
+  otgen::Synchronization sync = otgen::Synchronization::None;
   otgen::PhaseFallback fallback = otgen::PhaseFallback::None;
   bool target_moving = false;           // the segment's target was reached and moves on (see below)
   double planned_max_jerk_ratio = 0.0;  // max |j| / jmax over the planned profiles' phases
@@ -64,7 +64,7 @@ struct Segment {
   States target{};
   double planned_duration = 0.0;   // trajectory duration planned at t_begin
   std::size_t reference_axis = 0;  // the axis with the largest minimum duration at t_begin
-  otgen::SyncApplied sync = otgen::SyncApplied::None;  // applied at t_begin
+  otgen::Synchronization sync = otgen::Synchronization::None;  // applied at t_begin
   otgen::PhaseFallback fallback = otgen::PhaseFallback::None;
   bool reached = false;  // the target state was reached within the segment
   double t_reached = 0.0;
@@ -90,6 +90,6 @@ Run run_experiment(const RunSpec& spec);
 
 // "time", "phase", ..., with the fallback reason when phase synchronization was asked for
 // but not applied: "time (condition 1: collinearity)".
-std::string sync_description(otgen::SyncApplied sync, otgen::PhaseFallback fallback);
+std::string sync_description(otgen::Synchronization sync, otgen::PhaseFallback fallback);
 
 }  // namespace kroeger

@@ -108,7 +108,7 @@ void write_csv(const Run& run, const fs::path& path) {
       text += fmt::format(",{:.12g},{:.12g},{:.12g},{:.12g}", s.p, s.v, s.a, row.jerk[k]);
     }
     text += fmt::format(",{},{},{},{},{:.12g},{}\n", row.segment, otgen::result_name(row.result),
-                        row.planned ? otgen::sync_applied_name(row.sync) : "-",
+                        row.planned ? otgen::synchronization_name(row.sync) : "-",
                         row.planned ? otgen::phase_fallback_name(row.fallback) : "-",
                         row.planned_duration, row.target_moving ? 1 : 0);
   }

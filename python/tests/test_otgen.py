@@ -23,7 +23,7 @@ def test_calculate_known_duration_and_end_state():
     trajectory = otgen.Generator(0.001).calculate(two_axis_input())
     assert trajectory.dofs == 2
     assert trajectory.duration == pytest.approx(12.0, rel=1e-12)
-    assert trajectory.synchronization_applied == otgen.SyncApplied.Time
+    assert trajectory.synchronization_applied == otgen.Synchronization.Time
     assert trajectory.independent_min_durations[0] == pytest.approx(12.0, rel=1e-12)
     assert trajectory.independent_min_durations[1] < 12.0
     for state, goal in zip(trajectory.at_time(trajectory.duration), [10.0, -2.0]):
@@ -136,7 +136,7 @@ def test_phase_synchronization_reports_what_was_applied():
     inp.limits = LIMITS
     inp.synchronization = otgen.Synchronization.Phase
     trajectory = otgen.Generator(0.001).calculate(inp)
-    assert trajectory.synchronization_applied == otgen.SyncApplied.Phase
+    assert trajectory.synchronization_applied == otgen.Synchronization.Phase
     assert trajectory.phase_fallback == otgen.PhaseFallback.None_
     p, _, _, _ = trajectory.sample(np.linspace(0.0, trajectory.duration, 50))
     assert p[:, 1] == pytest.approx(p[:, 0] / 2.0, abs=1e-12)  # on the straight line

@@ -9,20 +9,6 @@
 
 namespace otgen {
 
-const char* sync_applied_name(SyncApplied s) noexcept {
-  switch (s) {
-    case SyncApplied::None:
-      return "none";
-    case SyncApplied::Time:
-      return "time";
-    case SyncApplied::Phase:
-      return "phase";
-    case SyncApplied::StraightLine:
-      return "straight_line";
-  }
-  return "unknown";
-}
-
 const char* phase_fallback_name(PhaseFallback f) noexcept {
   switch (f) {
     case PhaseFallback::None:
@@ -300,13 +286,18 @@ Limits line_limits(const AxisProblem* problems, const bool* enabled, std::size_t
 
 }  // namespace
 
-Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                         PhaseMode mode, AxisSolution* solutions, CaseOrder* orders,
-                         Profile* profiles, double* min_durations, double& duration,
+Result synchronize_phase(const SynchronizationAxes& axes, PhaseMode mode, double& duration,
                          PhaseOutcome& outcome) noexcept {
   outcome = PhaseOutcome{};
   duration = 0.0;
-  if (count > kMaxSynchronizedAxes) return Result::ErrorInvalidInput;
+  if (!axes.consistent()) return Result::ErrorInvalidInput;
+  const std::size_t count = axes.problems.size();
+  const AxisProblem* problems = axes.problems.data();
+  const bool* enabled = axes.enabled.data();
+  AxisSolution* solutions = axes.solutions.data();
+  CaseOrder* orders = axes.orders.empty() ? nullptr : axes.orders.data();
+  Profile* profiles = axes.profiles.data();
+  double* min_durations = axes.min_durations.data();
 
   // Step 1 of every axis (also what the time-synchronized fallback starts from).
   std::size_t active = 0, ref = count;
@@ -325,8 +316,8 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
     applicable = applicable && !detail::start_outside_limits(problems[k]);
   }
   applicable = applicable && !(any_position && any_velocity);
-  const SyncApplied kept =
-      mode == PhaseMode::Homothetic ? SyncApplied::Phase : SyncApplied::StraightLine;
+  const Synchronization kept =
+      mode == PhaseMode::Homothetic ? Synchronization::Phase : Synchronization::StraightLine;
   outcome.reference = ref == count ? 0 : ref;
 
   // Nothing to synchronize: no axis, one axis (a line in one dimension), or none moves.
@@ -375,7 +366,7 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
         for (std::size_t k = 0; k < count; ++k) {
           if (enabled[k]) reachable[n++] = reachable_durations(solutions[k]);
         }
-        const double t_sync = synchronization_time(reachable.data(), n);
+        const double t_sync = synchronization_time({reachable.data(), n});
         const double t_ref = min_durations[ref];
         if (!(std::abs(t_sync - t_ref) <= tolerance::kSameDuration * t_ref)) {
           reason = PhaseFallback::Duration;
@@ -406,10 +397,10 @@ Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::
   }
 
   // Fallback: time synchronization from the same Step-1 solutions.
-  outcome.applied = SyncApplied::Time;
+  outcome.applied = Synchronization::Time;
   outcome.fallback = reason;
   outcome.ratios.fill(0.0);
-  return synchronize_time_solved(problems, enabled, count, solutions, orders, profiles, duration);
+  return synchronize_time_solved(axes, {}, duration);
 }
 
 }  // namespace otgen

@@ -21,64 +21,104 @@ AxisDurations reachable_durations(const AxisSolution& solution) noexcept {
   return d;
 }
 
+const char* synchronization_name(Synchronization s) noexcept {
+  switch (s) {
+    case Synchronization::None:
+      return "none";
+    case Synchronization::Time:
+      return "time";
+    case Synchronization::TimeIfNecessary:
+      return "time_if_necessary";
+    case Synchronization::Phase:
+      return "phase";
+    case Synchronization::StraightLine:
+      return "straight_line";
+  }
+  return "unknown";
+}
+
 namespace {
 
-bool blocked(double t, const AxisDurations* axes, std::size_t count) noexcept {
-  for (std::size_t k = 0; k < count; ++k) {
-    for (std::size_t i = 0; i < axes[k].interval_count; ++i) {
-      const Interval& z = axes[k].inoperative[i];
-      if (t > z.begin && t < z.end) return true;
+// The inoperative interval of any axis that holds t, or null.
+const Interval* blocking(double t, std::span<const AxisDurations> axes) noexcept {
+  for (const AxisDurations& a : axes) {
+    for (std::size_t i = 0; i < a.interval_count; ++i) {
+      const Interval& z = a.inoperative[i];
+      if (t > z.begin && t < z.end) return &z;
     }
   }
-  return false;
+  return nullptr;
+}
+
+// The smallest multiple k * step (as computed in double) that is at least t.
+double multiple_at_or_after(double t, double step) noexcept {
+  double k = std::ceil(t / step);
+  if (k > 0.0 && (k - 1.0) * step >= t) k -= 1.0;
+  if (k * step < t) k += 1.0;
+  return k * step;
 }
 
 }  // namespace
 
-double synchronization_time(const AxisDurations* axes, std::size_t count) noexcept {
-  double t_min = 0.0;
-  for (std::size_t k = 0; k < count; ++k) t_min = std::max(t_min, axes[k].t_min);
-  if (!blocked(t_min, axes, count)) return t_min;
+double synchronization_time(std::span<const AxisDurations> axes,
+                            const DurationRequest& request) noexcept {
+  double t_min = request.minimum > 0.0 ? request.minimum : 0.0;
+  for (const AxisDurations& a : axes) t_min = std::max(t_min, a.t_min);
+  if (request.step > 0.0) {
+    // Each multiple in an interval moves on to the first multiple at or after its end (the
+    // end itself is reachable): every step passes an interval, so at most all of them.
+    double t = multiple_at_or_after(t_min, request.step);
+    for (std::size_t k = 0; k <= axes.size() * kMaxInoperativeIntervals; ++k) {
+      const Interval* z = blocking(t, axes);
+      if (!z) return t;
+      t = multiple_at_or_after(z->end, request.step);
+    }
+    return -1.0;
+  }
+  if (!blocking(t_min, axes)) return t_min;
   // Otherwise the answer is the end of an interval: the smallest end above t_min that no
   // other interval covers. Bounded: at most count * kMaxInoperativeIntervals candidates.
   double best = -1.0;
-  for (std::size_t k = 0; k < count; ++k) {
-    for (std::size_t i = 0; i < axes[k].interval_count; ++i) {
-      const double t = axes[k].inoperative[i].end;
-      if (t >= t_min && (best < 0.0 || t < best) && !blocked(t, axes, count)) best = t;
+  for (const AxisDurations& a : axes) {
+    for (std::size_t i = 0; i < a.interval_count; ++i) {
+      const double t = a.inoperative[i].end;
+      if (t >= t_min && (best < 0.0 || t < best) && !blocking(t, axes)) best = t;
     }
   }
   return best;
 }
 
-Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                        AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
-                        double* min_durations, double& duration) noexcept {
-  if (count > kMaxSynchronizedAxes) return Result::ErrorInvalidInput;
-  for (std::size_t k = 0; k < count; ++k) {
-    min_durations[k] = 0.0;
-    if (!enabled[k]) continue;
-    const Result r = solve_axis(problems[k], solutions[k], orders ? &orders[k] : nullptr);
+Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& request,
+                        double& duration) noexcept {
+  if (!axes.consistent()) return Result::ErrorInvalidInput;
+  for (std::size_t k = 0; k < axes.problems.size(); ++k) {
+    axes.min_durations[k] = 0.0;
+    if (!axes.enabled[k]) continue;
+    const Result r = solve_axis(axes.problems[k], axes.solutions[k],
+                                axes.orders.empty() ? nullptr : &axes.orders[k]);
     if (is_error(r)) return r;
-    min_durations[k] = solutions[k].optimal.duration;
+    axes.min_durations[k] = axes.solutions[k].optimal.duration;
   }
-  return synchronize_time_solved(problems, enabled, count, solutions, orders, profiles, duration);
+  return synchronize_time_solved(axes, request, duration);
 }
 
-Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                               const AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
+Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRequest& request,
                                double& duration) noexcept {
-  if (count > kMaxSynchronizedAxes) return Result::ErrorInvalidInput;
+  if (!axes.consistent()) return Result::ErrorInvalidInput;
+  const std::size_t count = axes.problems.size();
+  const std::span<const AxisProblem> problems = axes.problems;
+  const std::span<const AxisSolution> solutions = axes.solutions;
   std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
   std::size_t active = 0;
   for (std::size_t k = 0; k < count; ++k) {
-    if (enabled[k]) reachable[active++] = reachable_durations(solutions[k]);
+    if (axes.enabled[k]) reachable[active++] = reachable_durations(solutions[k]);
   }
-  duration = synchronization_time(reachable.data(), active);
+  duration = synchronization_time({reachable.data(), active}, request);
+  if (duration < 0.0) return Result::ErrorSynchronization;
   int unused_slot = -1;
   for (std::size_t k = 0; k < count; ++k) {
-    Profile& p = profiles[k];
-    if (!enabled[k]) {
+    Profile& p = axes.profiles[k];
+    if (!axes.enabled[k]) {
       p = Profile{};
       p.start = problems[k].start;
       p.boundary.fill(problems[k].start);
@@ -98,7 +138,7 @@ Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled,
     // The axis' own optimum usually moves the way its slower profile has to; the case that
     // gave it its profile in the last cycle goes first (in a control loop the continuation
     // of that profile is found again: no switching between shapes of the same duration).
-    int& last = orders ? orders[k].fixed_duration_slot : unused_slot;
+    int& last = axes.orders.empty() ? unused_slot : axes.orders[k].fixed_duration_slot;
     const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction, last);
     if (is_error(r)) return r;
     last = p.slot;

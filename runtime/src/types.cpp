@@ -17,6 +17,8 @@ const char* result_name(Result r) noexcept {
       return "ErrorInvalidInput";
     case Result::ErrorNonFiniteInput:
       return "ErrorNonFiniteInput";
+    case Result::ErrorMissingLimit:
+      return "ErrorMissingLimit";
     case Result::ErrorVelocityLimit:
       return "ErrorVelocityLimit";
     case Result::ErrorAccelerationLimit:

@@ -308,19 +308,18 @@ struct SyncSet {
 otgen::Result synchronize(const std::vector<otgen::AxisProblem>& axes,
                           std::vector<otgen::AxisSolution>& solutions,
                           std::vector<otgen::Profile>& profiles, std::vector<double>& minima,
-                          SyncMode mode, otgen::SyncApplied* applied = nullptr) {
+                          SyncMode mode, otgen::Synchronization* applied = nullptr) {
   bool enabled[otgen::kMaxSynchronizedAxes];
   std::fill(enabled, enabled + axes.size(), true);
   double duration = 0.0;
-  if (mode == SyncMode::Time) {
-    return otgen::synchronize_time(axes.data(), enabled, axes.size(), solutions.data(), nullptr,
-                                   profiles.data(), minima.data(), duration);
-  }
+  const otgen::SynchronizationAxes sync_axes{axes,  {enabled, axes.size()}, solutions, {}, profiles,
+                                             minima};
+  if (mode == SyncMode::Time) return otgen::synchronize_time(sync_axes, {}, duration);
   otgen::PhaseOutcome outcome;
   const otgen::Result r = otgen::synchronize_phase(
-      axes.data(), enabled, axes.size(),
+      sync_axes,
       mode == SyncMode::Phase ? otgen::PhaseMode::Homothetic : otgen::PhaseMode::StraightLine,
-      solutions.data(), nullptr, profiles.data(), minima.data(), duration, outcome);
+      duration, outcome);
   if (applied) *applied = outcome.applied;
   return r;
 }
@@ -331,13 +330,14 @@ SyncSet synchronizable(const std::string& name, SyncMode mode = SyncMode::Time) 
   std::vector<otgen::Profile> profiles(otgen::kMaxSynchronizedAxes);
   std::vector<double> minima(otgen::kMaxSynchronizedAxes);
   for (auto& axes : load_grouped(name)) {
-    otgen::SyncApplied applied = otgen::SyncApplied::Time;
+    otgen::Synchronization applied = otgen::Synchronization::Time;
     if (otgen::is_error(synchronize(axes, solutions, profiles, minima, mode, &applied))) {
       ++set.skipped;
     } else {
-      set.lines +=
-          applied == otgen::SyncApplied::Phase || applied == otgen::SyncApplied::StraightLine ? 1
-                                                                                              : 0;
+      set.lines += applied == otgen::Synchronization::Phase ||
+                           applied == otgen::Synchronization::StraightLine
+                       ? 1
+                       : 0;
       set.problems.push_back(std::move(axes));
     }
   }

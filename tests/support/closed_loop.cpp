@@ -18,19 +18,7 @@ using sync_property::SyncProblem;
 constexpr Synchronization kModes[] = {Synchronization::Time, Synchronization::Phase,
                                       Synchronization::StraightLine, Synchronization::None};
 
-const char* mode_name(Synchronization s) {
-  switch (s) {
-    case Synchronization::Time:
-      return "time";
-    case Synchronization::Phase:
-      return "phase";
-    case Synchronization::StraightLine:
-      return "straight_line";
-    case Synchronization::None:
-      return "none";
-  }
-  return "?";
-}
+const char* mode_name(Synchronization s) { return synchronization_name(s); }
 
 std::string verify(const AxisCase& c, const State& start, const Profile& profile,
                    bool degenerated) {

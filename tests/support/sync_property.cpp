@@ -425,7 +425,7 @@ Check check_problem(const SyncProblem& problem, Synchronization sync) {
   }
   const bool time_sync = sync == Synchronization::Time && n > 1;
   const double expected = !all_solved ? NAN
-                          : time_sync ? synchronization_time(reachable.data(), n)
+                          : time_sync ? synchronization_time({reachable.data(), n})
                                       : slowest;
   check.duration = expected;
 

@@ -16,27 +16,27 @@ void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
   const std::size_t axes = problem.axes.size();
   // Both interfaces go to the runtime: each AxisProblem carries the problem's interface.
   if (orders_.size() < axes) orders_.resize(axes);  // grows only on a new, larger dof count
-  result.sync_applied = problem.sync == Sync::None ? SyncApplied::None : SyncApplied::Time;
+  result.sync_applied = problem.sync == Sync::None ? Synchronization::None : Synchronization::Time;
   result.phase_fallback = PhaseFallback::None;
   const bool phase = problem.sync == Sync::Phase || problem.sync == Sync::StraightLine;
   if ((axes > 1 && problem.sync == Sync::Time) || phase) {
     if (solutions_.size() < axes) solutions_.resize(axes);
     bool enabled[kMaxSynchronizedAxes];
-    std::fill(enabled, enabled + std::min(axes, kMaxSynchronizedAxes), true);
+    const std::size_t enabled_count = std::min(axes, kMaxSynchronizedAxes);  // more: refused
+    std::fill(enabled, enabled + enabled_count, true);
     double duration = 0.0;
+    const SynchronizationAxes sync_axes{
+        problem.axes,           {enabled, enabled_count}, {solutions_.data(), axes},
+        {orders_.data(), axes}, result.profiles,          result.axis_durations};
     if (phase) {
       PhaseOutcome outcome;
       result.status = synchronize_phase(
-          problem.axes.data(), enabled, axes,
-          problem.sync == Sync::Phase ? PhaseMode::Homothetic : PhaseMode::StraightLine,
-          solutions_.data(), orders_.data(), result.profiles.data(), result.axis_durations.data(),
+          sync_axes, problem.sync == Sync::Phase ? PhaseMode::Homothetic : PhaseMode::StraightLine,
           duration, outcome);
       result.sync_applied = outcome.applied;
       result.phase_fallback = outcome.fallback;
     } else {
-      result.status =
-          synchronize_time(problem.axes.data(), enabled, axes, solutions_.data(), orders_.data(),
-                           result.profiles.data(), result.axis_durations.data(), duration);
+      result.status = synchronize_time(sync_axes, {}, duration);
     }
     result.duration = duration;
     return;

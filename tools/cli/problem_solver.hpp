@@ -18,9 +18,9 @@ struct ProblemResult {
   double duration = 0.0;               // valid when status is not an error
   std::vector<double> axis_durations;  // each axis' own minimum duration
   std::vector<Profile> profiles;       // each axis' profile (synchronized when time-synced)
-  SyncApplied sync_applied = SyncApplied::None;        // what the profiles are
-  PhaseFallback phase_fallback = PhaseFallback::None;  // why phase sync fell back to time
-  double calc_us = 0.0;                                // wall time of solve(), when timed
+  Synchronization sync_applied = Synchronization::None;  // what the profiles are
+  PhaseFallback phase_fallback = PhaseFallback::None;    // why phase sync fell back to time
+  double calc_us = 0.0;                                  // wall time of solve(), when timed
 };
 
 class ProblemSolver {

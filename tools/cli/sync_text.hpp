@@ -12,9 +12,9 @@ namespace otgen::cli {
 
 // "time", "phase", ...; a fallback from phase synchronization with its reason, e.g.
 // "time (condition 1: collinearity)".
-inline std::string sync_applied_text(SyncApplied applied, PhaseFallback fallback) {
-  if (fallback == PhaseFallback::None) return sync_applied_name(applied);
-  return fmt::format("{} ({})", sync_applied_name(applied), phase_fallback_name(fallback));
+inline std::string sync_applied_text(Synchronization applied, PhaseFallback fallback) {
+  if (fallback == PhaseFallback::None) return synchronization_name(applied);
+  return fmt::format("{} ({})", synchronization_name(applied), phase_fallback_name(fallback));
 }
 
 }  // namespace otgen::cli

@@ -1,34 +1,42 @@
-// The public multi-axis API, in the shape users of online trajectory generators know:
-// input parameters, a trajectory that can be sampled at any time, output parameters for
-// the control loop, and result codes (no exceptions). Nothing here allocates.
+// The public multi-axis API, in the shape users of online trajectory generators (Ruckig) know:
+// input parameters, a trajectory that can be sampled and queried at any time, output
+// parameters for the control loop, and result codes (no exceptions). Nothing here allocates.
 //
 // Independent axes (Synchronization::None, or one active axis) with the position or the
 // velocity interface chosen per axis; time synchronization through the fixed-duration
-// (Step 2) cases of both interfaces; phase
+// (Step 2) cases of both interfaces, of all axes or only those that need it
+// (TimeIfNecessary), with axes left out one by one (InputParameter::synchronized); phase
 // synchronization (homothetic, Kröger 2011: a straight line, time-optimal, or time
 // synchronization as fallback) and the straight line at limits every axis keeps (Kröger's
-// Sec. VI), see phase_synchronization.hpp. Trajectory::synchronization_applied() says which
-// synchronization the trajectory got, phase_fallback() which condition made a requested
-// phase synchronization fall back to time synchronization.
+// Sec. VI), see phase_synchronization.hpp. A minimum duration and durations rounded up to a
+// multiple of the control cycle (DurationDiscretization::Discrete, blocked intervals
+// respected). Trajectory::synchronization_applied() says which synchronization the trajectory
+// got, phase_fallback() which condition made a requested phase synchronization fall back to
+// time synchronization; position_extrema() and first_time_at_position() answer where each
+// axis goes, calculation_duration() how long the calculation took.
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
 
 #include "otgen/axis.hpp"
 #include "otgen/phase_synchronization.hpp"
 #include "otgen/synchronization.hpp"
+#include "otgen/trajectory_queries.hpp"
 #include "otgen/types.hpp"
 
 namespace otgen {
 
-// Time: all axes end together (Step 1-2). Phase: homothetic (a straight line in the space of
-// the axes) when Kröger's Conditions 1-3 hold, else time synchronization. StraightLine: the
-// straight line whenever the states are collinear (Condition 1), at the limits every axis
-// keeps, possibly slower than time synchronization; else time synchronization. None: each
-// axis on its own.
-enum class Synchronization { Time, Phase, StraightLine, None };
+// Continuous: the trajectory takes the time it needs. Discrete: the synchronized duration is
+// rounded up to a multiple of the control cycle (Generator's cycle time), to the first
+// multiple at which every synchronized axis can arrive (none in an axis' blocked interval).
+enum class DurationDiscretization : std::uint8_t { Continuous, Discrete };
 
 // The number of axes is a template argument (compile time), or kDynamicDOFs: then it is
 // chosen at run time (InputParameter's constructor), up to kMaxSynchronizedAxes, with the
@@ -61,10 +69,22 @@ struct InputParameter : AxisCount<DOFs> {
 
   std::array<State, kCapacity> current{};
   std::array<State, kCapacity> target{};
+  // Unset (NaN) by default: every enabled axis must be given its limits (a velocity axis
+  // needs no vmax and vmin), otherwise ErrorMissingLimit.
   std::array<Limits, kCapacity> limits{};
   std::array<bool, kCapacity> enabled = filled(true);  // Kröger's selection vector
   Synchronization synchronization = Synchronization::Time;
+  // false: the axis is left out of the synchronization and takes its own time-optimal
+  // profile (Ruckig's per-DoF Synchronization::None). The synchronized axes still end no
+  // earlier than it.
+  std::array<bool, kCapacity> synchronized = filled(true);
   std::array<Interface, kCapacity> interface = filled_with(Interface::Position);  // per axis
+  // The synchronized axes take at least this long (seconds; 0: no minimum). With
+  // Synchronization::None, or no synchronized axis, each axis does on its own.
+  double minimum_duration = 0.0;
+  // Discrete: the duration a multiple of the cycle time (synchronized axes, or each axis on
+  // its own as for minimum_duration).
+  DurationDiscretization duration_discretization = DurationDiscretization::Continuous;
 
  private:
   static constexpr std::array<bool, kCapacity> filled(bool value) { return filled_with(value); }
@@ -87,12 +107,14 @@ class Trajectory {
   const std::array<double, kCapacity>& independent_min_durations() const noexcept {
     return min_durations_;
   }
-  // The synchronization applied: None (Synchronization::None), Time, Phase or StraightLine;
-  // Time also when a requested phase synchronization fell back (see phase_fallback()).
-  // With at most one enabled axis the requested synchronization holds trivially.
-  SyncApplied synchronization_applied() const noexcept { return sync_applied_; }
+  // The synchronization applied: None, Time, Phase or StraightLine; Time also when a
+  // requested phase synchronization fell back (see phase_fallback()), and for
+  // TimeIfNecessary when some axis was synchronized (None when no axis needed it). With at
+  // most one enabled axis the requested synchronization holds trivially.
+  Synchronization synchronization_applied() const noexcept { return sync_applied_; }
   // With Synchronization::Phase or StraightLine: None when applied, otherwise the condition
-  // that failed (Collinearity, ScaledLimits, Duration) or Unsupported (position and
+  // that failed (Collinearity, ScaledLimits, Duration: also when the phase-synchronized
+  // duration misses minimum_duration or the cycle multiple) or Unsupported (position and
   // velocity axes together, or a start outside the limits); the trajectory is then
   // time-synchronized.
   PhaseFallback phase_fallback() const noexcept { return phase_fallback_; }
@@ -100,6 +122,17 @@ class Trajectory {
   void at_time(double time, std::array<State, kCapacity>& states) const noexcept {
     for (std::size_t k = 0; k < size_; ++k) states[k] = profiles_[k].at_time(time);
   }
+  // Axis `dof`'s smallest and largest position over [0, duration()] and when it first has them.
+  PositionExtrema position_extrema(std::size_t dof) const noexcept {
+    return otgen::position_extrema(profiles_[dof], duration_);
+  }
+  // The first time in [after, duration()] at which axis `dof` is at `position`, if it is.
+  std::optional<double> first_time_at_position(std::size_t dof, double position,
+                                               double after = 0.0) const noexcept {
+    return otgen::first_time_at_position(profiles_[dof], position, after, duration_);
+  }
+  // How long the calculation of this trajectory took, in microseconds (steady_clock).
+  double calculation_duration() const noexcept { return calculation_duration_; }
 
  private:
   template <std::size_t>
@@ -108,7 +141,8 @@ class Trajectory {
   std::array<double, kCapacity> min_durations_{};
   std::size_t size_ = AxisCount<DOFs>::capacity == DOFs ? DOFs : 0;
   double duration_ = 0.0;
-  SyncApplied sync_applied_ = SyncApplied::None;
+  double calculation_duration_ = 0.0;
+  Synchronization sync_applied_ = Synchronization::None;
   PhaseFallback phase_fallback_ = PhaseFallback::None;
 };
 
@@ -116,124 +150,260 @@ template <std::size_t DOFs>
 struct OutputParameter {
   std::array<State, AxisCount<DOFs>::capacity> new_state{};  // one cycle ahead: the command
   Trajectory<DOFs> trajectory;
-  double time = 0.0;             // of new_state along the trajectory, from its calculation
-  bool new_calculation = false;  // this update planned anew (its input had changed)
-  // Feeds the commanded state back as the next cycle's current state: then the next update
-  // follows the trajectory instead of planning again.
+  double time = 0.0;                  // of new_state along the trajectory, from its calculation
+  bool new_calculation = false;       // this update planned anew (its input had changed)
+  double calculation_duration = 0.0;  // microseconds this update spent planning (0: followed)
+  // Feeds the commanded state back as the next cycle's current state (the trajectory is
+  // followed, as it is when the input is left unchanged).
   void pass_to_input(InputParameter<DOFs>& input) const noexcept {
     for (std::size_t k = 0; k < trajectory.size(); ++k) input.current[k] = new_state[k];
   }
 };
 
-// Two inputs that plan the same trajectory: every field of every axis, bit for bit.
+// Every field but the current states the same, bit for bit, in two inputs of as many axes.
 template <std::size_t DOFs>
-bool same_input(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) noexcept {
-  if (a.size() != b.size() || a.synchronization != b.synchronization) return false;
+bool same_request(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) noexcept {
+  if (a.size() != b.size() || a.synchronization != b.synchronization ||
+      a.minimum_duration != b.minimum_duration ||
+      a.duration_discretization != b.duration_discretization) {
+    return false;
+  }
   const auto same_state = [](const State& x, const State& y) {
     return x.p == y.p && x.v == y.v && x.a == y.a;
+  };
+  // Unset limits (NaN) compare as equal to themselves.
+  const auto same_limit = [](double x, double y) {
+    return x == y || (std::isnan(x) && std::isnan(y));
   };
   for (std::size_t k = 0; k < a.size() && k < InputParameter<DOFs>::kCapacity; ++k) {
     const Limits& x = a.limits[k];
     const Limits& y = b.limits[k];
-    if (!same_state(a.current[k], b.current[k]) || !same_state(a.target[k], b.target[k]) ||
-        a.enabled[k] != b.enabled[k] || a.interface[k] != b.interface[k] || x.vmax != y.vmax ||
-        x.vmin != y.vmin || x.amax != y.amax || x.amin != y.amin || x.jmax != y.jmax) {
+    if (!same_state(a.target[k], b.target[k]) || a.enabled[k] != b.enabled[k] ||
+        a.synchronized[k] != b.synchronized[k] || a.interface[k] != b.interface[k] ||
+        !same_limit(x.vmax, y.vmax) || !same_limit(x.vmin, y.vmin) || !same_limit(x.amax, y.amax) ||
+        !same_limit(x.amin, y.amin) || !same_limit(x.jmax, y.jmax)) {
       return false;
     }
   }
   return true;
 }
 
+// The current states of the first `count` axes the same, bit for bit.
+template <std::size_t N>
+bool same_states(const std::array<State, N>& a, const std::array<State, N>& b,
+                 std::size_t count) noexcept {
+  for (std::size_t k = 0; k < count && k < N; ++k) {
+    if (a[k].p != b[k].p || a[k].v != b[k].v || a[k].a != b[k].a) return false;
+  }
+  return true;
+}
+
+// Two inputs that plan the same trajectory: every field of every axis, bit for bit.
+template <std::size_t DOFs>
+bool same_input(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) noexcept {
+  return same_request(a, b) && same_states(a.current, b.current, a.size());
+}
+
 template <std::size_t DOFs>
 class Generator {
  public:
   explicit Generator(double cycle_time) noexcept : cycle_time_(cycle_time) {}
+  double cycle_time() const noexcept { return cycle_time_; }
 
   // Plans from input.current to input.target. Every profile of an ok trajectory is finite.
+  // The trajectory records how long this took (calculation_duration, steady_clock).
   Result calculate(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
-    const Result r = plan(input, trajectory);
-    if (is_error(r)) return r;
-    for (std::size_t k = 0; k < trajectory.size(); ++k) {
-      if (!trajectory.profiles_[k].finite()) return Result::ErrorNoProfile;
+    using Clock = std::chrono::steady_clock;
+    const Clock::time_point begin = Clock::now();
+    Result r = plan(input, trajectory);
+    for (std::size_t k = 0; !is_error(r) && k < trajectory.size(); ++k) {
+      if (!trajectory.profiles_[k].finite()) r = Result::ErrorNoProfile;
     }
+    trajectory.calculation_duration_ =
+        std::chrono::duration<double, std::micro>(Clock::now() - begin).count();
     return r;
   }
 
-  // One control cycle: the state one cycle ahead, in output.new_state. When the input is the
-  // one of the last update with its current state replaced by the state that update commanded
-  // (output.pass_to_input, or new_state copied into input.current), the trajectory in `output`
-  // is followed: time advances by a cycle, nothing is planned. Any other input (a measured
-  // state, a new target, other limits) is planned anew from input.current. Pass the same
-  // `output` every cycle. Finished once the trajectory ends within this cycle.
+  // One control cycle: the state one cycle ahead, in output.new_state. The trajectory in
+  // `output` is followed (time advances by a cycle, nothing is planned) when the input has
+  // not changed since the last update: either left as it was, or with its current state
+  // replaced by the state that update commanded (output.pass_to_input, or new_state copied
+  // into input.current). Any other input (a measured state, a new target, other limits or
+  // options) is planned anew from input.current. Pass the same `output` every cycle.
+  // Finished once the trajectory ends within this cycle.
   Result update(const InputParameter<DOFs>& input, OutputParameter<DOFs>& output) noexcept {
-    output.new_calculation = !following_ || &output != last_output_ || !same_input(input, last_);
+    const std::size_t n = std::min(input.size(), kCapacity);
+    output.new_calculation =
+        !following_ || &output != last_output_ || !same_request(input, last_) ||
+        !(same_states(input.current, last_.current, n) || same_states(input.current, given_, n));
+    output.calculation_duration = 0.0;
     if (output.new_calculation) {
       following_ = false;
       const Result r = calculate(input, output.trajectory);
+      output.calculation_duration = output.trajectory.calculation_duration();
       if (is_error(r)) return r;
-      output.time = 0.0;
+      cycles_ = 0;
       last_ = input;
       last_output_ = &output;
       following_ = true;
     }
-    const double start = output.time;
-    output.time = start + cycle_time_;
+    // Time as a count of cycles, not a sum: a duration of whole cycles (Discrete) ends
+    // exactly on its last cycle.
+    ++cycles_;
+    output.time = static_cast<double>(cycles_) * cycle_time_;
     output.trajectory.at_time(output.time, output.new_state);
-    for (std::size_t k = 0; k < output.trajectory.size(); ++k)
+    for (std::size_t k = 0; k < output.trajectory.size(); ++k) {
+      given_[k] = input.current[k];
       last_.current[k] = output.new_state[k];
-    return output.trajectory.duration() - start <= cycle_time_ ? Result::Finished : Result::Working;
+    }
+    return output.time >= output.trajectory.duration() ? Result::Finished : Result::Working;
   }
 
  private:
+  // The limits each interface needs: all five for a position axis; a velocity axis is not
+  // constrained by vmax and vmin, so unset ones get the widest values the arithmetic takes.
+  static Result complete_limits(AxisProblem& problem) noexcept {
+    Limits& l = problem.limits;
+    if (std::isnan(l.amax) || std::isnan(l.amin) || std::isnan(l.jmax)) {
+      return Result::ErrorMissingLimit;
+    }
+    if (problem.interface == Interface::Velocity) {
+      if (std::isnan(l.vmax)) l.vmax = kMaxMagnitude;
+      if (std::isnan(l.vmin)) l.vmin = -kMaxMagnitude;
+    } else if (std::isnan(l.vmax) || std::isnan(l.vmin)) {
+      return Result::ErrorMissingLimit;
+    }
+    return Result::Working;
+  }
+
+  // Whether a duration meets the request (phase synchronization does not take one).
+  static bool meets(double duration, const DurationRequest& request) noexcept {
+    return duration >= request.minimum &&
+           (request.step <= 0.0 || std::fmod(duration, request.step) == 0.0);
+  }
+
   Result plan(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
     static_assert(kCapacity <= kMaxSynchronizedAxes);
     const std::size_t n = input.size();
     if (n > kCapacity) return Result::ErrorInvalidInput;
     trajectory.size_ = n;
-    std::size_t active = 0;
-    for (std::size_t k = 0; k < n; ++k) active += input.enabled[k] ? 1 : 0;
-    const Synchronization sync = input.synchronization;
-    trajectory.phase_fallback_ = PhaseFallback::None;
-    trajectory.sync_applied_ =
-        sync == Synchronization::None ? SyncApplied::None : SyncApplied::Time;
-    if (sync == Synchronization::Phase || sync == Synchronization::StraightLine ||
-        (active > 1 && sync == Synchronization::Time)) {
-      std::array<AxisProblem, kCapacity> problems;
-      for (std::size_t k = 0; k < n; ++k) {
-        problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
-      }
-      if (sync == Synchronization::Time) {
-        return synchronize_time(problems.data(), input.enabled.data(), n, solutions_.data(),
-                                orders_.data(), trajectory.profiles_.data(),
-                                trajectory.min_durations_.data(), trajectory.duration_);
-      }
-      PhaseOutcome outcome;
-      const Result r = synchronize_phase(
-          problems.data(), input.enabled.data(), n,
-          sync == Synchronization::Phase ? PhaseMode::Homothetic : PhaseMode::StraightLine,
-          solutions_.data(), orders_.data(), trajectory.profiles_.data(),
-          trajectory.min_durations_.data(), trajectory.duration_, outcome);
-      trajectory.sync_applied_ = outcome.applied;
-      trajectory.phase_fallback_ = outcome.fallback;
-      return r;
-    }
     trajectory.duration_ = 0.0;
+    trajectory.phase_fallback_ = PhaseFallback::None;
+    trajectory.sync_applied_ = Synchronization::None;
+    if (!std::isfinite(input.minimum_duration)) return Result::ErrorNonFiniteInput;
+    if (input.minimum_duration < 0.0) return Result::ErrorInvalidInput;
+    const bool discrete = input.duration_discretization == DurationDiscretization::Discrete;
+    if (discrete && !(std::isfinite(cycle_time_) && cycle_time_ > 0.0)) {
+      return Result::ErrorInvalidInput;
+    }
+    const Synchronization sync = input.synchronization;
+    const bool phase = sync == Synchronization::Phase || sync == Synchronization::StraightLine;
+
+    // Which axes are synchronized; the others (free) take their own optimum.
+    std::array<AxisProblem, kCapacity> problems;
+    std::array<bool, kCapacity> synchronized{};
+    std::size_t synchronized_count = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
+      if (!input.enabled[k]) continue;
+      const Result r = complete_limits(problems[k]);
+      if (is_error(r)) return r;
+      const bool target_at_rest = input.target[k].v == 0.0 && input.target[k].a == 0.0;
+      synchronized[k] = sync != Synchronization::None && input.synchronized[k] &&
+                        !(sync == Synchronization::TimeIfNecessary && target_at_rest);
+      synchronized_count += synchronized[k] ? 1 : 0;
+    }
+    double free_longest = 0.0;
     for (std::size_t k = 0; k < n; ++k) {
       Profile& p = trajectory.profiles_[k];
+      trajectory.min_durations_[k] = 0.0;
       if (!input.enabled[k]) {
         p = hold(input.current[k]);
-        trajectory.min_durations_[k] = 0.0;
-        continue;
+      } else if (!synchronized[k]) {
+        const Result r = solve_axis(problems[k], solutions_[k], &orders_[k]);
+        if (is_error(r)) return r;
+        p = solutions_[k].optimal;
+        trajectory.min_durations_[k] = p.duration;
+        free_longest = std::max(free_longest, p.duration);
       }
-      const AxisProblem problem{input.current[k], input.target[k], input.limits[k],
-                                input.interface[k]};
-      const Result r = solve_axis(problem, solutions_[k], &orders_[k]);
-      if (is_error(r)) return r;
-      p = solutions_[k].optimal;
-      trajectory.min_durations_[k] = p.duration;
-      trajectory.duration_ = std::max(trajectory.duration_, p.duration);
     }
-    return Result::Working;
+    const double step = discrete ? cycle_time_ : 0.0;
+    // The synchronized axes end no earlier than the free ones.
+    const DurationRequest request{std::max(input.minimum_duration, free_longest), step};
+    const bool trivial_request = request.minimum == 0.0 && step == 0.0;
+    Result r = Result::Working;
+    if (synchronized_count == 1 && !phase && trivial_request) {
+      // One axis to time-synchronize with nothing: its own optimum.
+      trajectory.sync_applied_ = Synchronization::Time;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!synchronized[k]) continue;
+        r = solve_axis(problems[k], solutions_[k], &orders_[k]);
+        if (is_error(r)) return r;
+        trajectory.profiles_[k] = solutions_[k].optimal;
+        trajectory.min_durations_[k] = solutions_[k].optimal.duration;
+        trajectory.duration_ = solutions_[k].optimal.duration;
+      }
+    } else if (synchronized_count > 0) {
+      r = synchronize(problems, synchronized, n, phase, sync, request, trajectory);
+      if (is_error(r)) return r;
+    } else if (input.minimum_duration > 0.0 || discrete) {
+      // Nothing synchronized: each axis takes the minimum duration and the cycle on its own.
+      const DurationRequest own{input.minimum_duration, step};
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!input.enabled[k] || meets(trajectory.profiles_[k].duration, own)) continue;
+        double unused = 0.0;
+        r = synchronize_time_solved(axes_of(problems, kAxisEnabled, k, 1, trajectory), own, unused);
+        if (is_error(r)) return r;
+      }
+    }
+    // Free axes: their own optima (the synchronization held them still).
+    for (std::size_t k = 0; k < n; ++k) {
+      if (input.enabled[k] && !synchronized[k]) {
+        if (synchronized_count > 0) trajectory.profiles_[k] = solutions_[k].optimal;
+        trajectory.min_durations_[k] = solutions_[k].optimal.duration;
+      }
+      trajectory.duration_ = std::max(trajectory.duration_, trajectory.profiles_[k].duration);
+    }
+    return r;
+  }
+
+  // Time or phase synchronization of the axes marked in `synchronized`, with the request.
+  Result synchronize(const std::array<AxisProblem, AxisCount<DOFs>::capacity>& problems,
+                     const std::array<bool, AxisCount<DOFs>::capacity>& synchronized, std::size_t n,
+                     bool phase, Synchronization sync, const DurationRequest& request,
+                     Trajectory<DOFs>& trajectory) noexcept {
+    const SynchronizationAxes axes = axes_of(problems, synchronized.data(), 0, n, trajectory);
+    trajectory.sync_applied_ = Synchronization::Time;
+    if (!phase) return synchronize_time(axes, request, trajectory.duration_);
+    PhaseOutcome outcome;
+    const Result r = synchronize_phase(
+        axes, sync == Synchronization::Phase ? PhaseMode::Homothetic : PhaseMode::StraightLine,
+        trajectory.duration_, outcome);
+    if (is_error(r)) return r;
+    trajectory.sync_applied_ = outcome.applied;
+    trajectory.phase_fallback_ = outcome.fallback;
+    const bool phase_kept = outcome.applied != Synchronization::Time;
+    if (phase_kept ? meets(trajectory.duration_, request)
+                   : request.minimum == 0.0 && request.step == 0.0) {
+      return r;
+    }
+    // The phase-synchronized duration (or the fallback's) misses the request: time
+    // synchronization with it (Step 1 again: a straight line overwrote the reference's).
+    trajectory.sync_applied_ = Synchronization::Time;
+    if (phase_kept) trajectory.phase_fallback_ = PhaseFallback::Duration;
+    return synchronize_time(axes, request, trajectory.duration_);
+  }
+
+  // Axes [first, first + count) of the input, with `enabled` for the first of them.
+  SynchronizationAxes axes_of(const std::array<AxisProblem, AxisCount<DOFs>::capacity>& problems,
+                              const bool* enabled, std::size_t first, std::size_t count,
+                              Trajectory<DOFs>& trajectory) noexcept {
+    return {std::span<const AxisProblem>(problems.data() + first, count),
+            std::span<const bool>(enabled, count),
+            std::span<AxisSolution>(solutions_.data() + first, count),
+            std::span<CaseOrder>(orders_.data() + first, count),
+            std::span<Profile>(trajectory.profiles_.data() + first, count),
+            std::span<double>(trajectory.min_durations_.data() + first, count)};
   }
 
   static Profile hold(const State& s) noexcept {
@@ -244,12 +414,16 @@ class Generator {
   }
 
   static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
+  static constexpr bool kAxisEnabled[1] = {true};
   double cycle_time_;
   // What the trajectory being followed was planned for, its current state advanced to the
-  // last commanded one; and the output that holds the trajectory.
+  // last commanded one; the current states the last update was given; and the output that
+  // holds the trajectory.
   InputParameter<DOFs> last_{};
+  std::array<State, kCapacity> given_{};
   const OutputParameter<DOFs>* last_output_ = nullptr;
   bool following_ = false;
+  std::uint64_t cycles_ = 0;  // along the trajectory being followed
   std::array<CaseOrder, kCapacity> orders_{};
   std::array<AxisSolution, kCapacity> solutions_{};
 };

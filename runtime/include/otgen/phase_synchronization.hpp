@@ -67,15 +67,11 @@
 
 namespace otgen {
 
-// The synchronization a multi-axis trajectory got.
-enum class SyncApplied : std::uint8_t { None, Time, Phase, StraightLine };
-
 // Why a requested phase-synchronized (or straight-line) motion was replaced by a
 // time-synchronized one: the condition that failed (Unsupported: position and velocity axes
 // mixed, or a start outside the limits).
 enum class PhaseFallback : std::uint8_t { None, Collinearity, ScaledLimits, Duration, Unsupported };
 
-const char* sync_applied_name(SyncApplied s) noexcept;  // "none", "time", "phase", "straight_line"
 const char* phase_fallback_name(PhaseFallback f) noexcept;  // "condition 1: collinearity", ...
 
 enum class PhaseMode : std::uint8_t {
@@ -116,22 +112,22 @@ void scale_profile(const Profile& reference, double reference_target_p, double r
 bool profile_within_limits(const Profile& profile, const Limits& limits) noexcept;
 
 struct PhaseOutcome {
-  SyncApplied applied = SyncApplied::None;            // Phase / StraightLine, or Time on fallback
+  Synchronization applied = Synchronization::None;    // Phase / StraightLine, or Time on fallback
   PhaseFallback fallback = PhaseFallback::None;       // the failed condition when applied == Time
   std::size_t reference = 0;                          // the reference axis kappa
   std::array<double, kMaxSynchronizedAxes> ratios{};  // lambda (valid when not a fallback)
 };
 
-// Phase synchronization of `count` axes (<= kMaxSynchronizedAxes; disabled ones hold still),
-// in the mode asked for: Step 1 per axis (min_durations[k]: each axis' own minimum), the three
-// conditions, the scaled profiles or the time-synchronized fallback. Input errors of an axis
-// are returned as they are; a fallback returns what synchronize_time_solved returns
-// (ErrorSynchronization where no fixed-duration case fits an axis). With at most one enabled
-// axis the request is met trivially (each axis' own optimum). solutions[] is scratch: after a
-// straight line at tightened limits, solutions[reference] holds the line problem's solution.
-Result synchronize_phase(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                         PhaseMode mode, AxisSolution* solutions, CaseOrder* orders,
-                         Profile* profiles, double* min_durations, double& duration,
+// Phase synchronization of the axes (disabled ones hold still), in the mode asked for: Step 1
+// per axis (min_durations[k]: each axis' own minimum), the three conditions, the scaled
+// profiles or the time-synchronized fallback. Input errors of an axis are returned as they
+// are; a fallback returns what synchronize_time_solved returns (ErrorSynchronization where no
+// fixed-duration case fits an axis). With at most one enabled axis the request is met
+// trivially (each axis' own optimum). The solutions are scratch: after a straight line at
+// tightened limits, solutions[reference] holds the line problem's solution. (A DurationRequest
+// is time synchronization's: Generator falls back to it when the phase-synchronized duration
+// does not meet the request.)
+Result synchronize_phase(const SynchronizationAxes& axes, PhaseMode mode, double& duration,
                          PhaseOutcome& outcome) noexcept;
 
 }  // namespace otgen

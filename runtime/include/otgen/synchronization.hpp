@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include "otgen/axis.hpp"
 
@@ -29,26 +31,66 @@ struct AxisDurations {
   std::array<Interval, kMaxInoperativeIntervals> inoperative{};
 };
 
+// What is requested of a multi-axis trajectory (InputParameter::synchronization) and what it
+// got (Trajectory::synchronization_applied): one enum for both. Time: all axes end together
+// (Step 1-2). TimeIfNecessary: only the axes whose target velocity or acceleration is
+// non-zero are time-synchronized (they must arrive together with the rest: they end with the
+// slowest axis); axes whose target is at rest keep their own time-optimal profiles. Phase:
+// homothetic (a straight line in the space of the axes) when Kröger's Conditions 1-3 hold,
+// else time synchronization. StraightLine: the straight line whenever the states are
+// collinear (Condition 1), at the limits every axis keeps, possibly slower than time
+// synchronization; else time synchronization. None: each axis on its own.
+// As applied: None, Time, Phase or StraightLine (never TimeIfNecessary).
+enum class Synchronization : std::uint8_t { None, Time, TimeIfNecessary, Phase, StraightLine };
+
+// "none", "time", "time_if_necessary", "phase", "straight_line".
+const char* synchronization_name(Synchronization s) noexcept;
+
 // The reachable durations of a solved axis (its valid profiles are sorted by duration).
 AxisDurations reachable_durations(const AxisSolution& solution) noexcept;
 
-// The smallest duration, at least every axis' minimum, in no axis' inoperative interval.
-double synchronization_time(const AxisDurations* axes, std::size_t count) noexcept;
+// What the synchronized duration must meet besides every axis' reachable durations.
+struct DurationRequest {
+  double minimum = 0.0;  // the duration is at least this (InputParameter::minimum_duration)
+  double step = 0.0;     // > 0: the duration is a multiple of it (the control cycle)
+};
+
+// The smallest duration, at least every axis' minimum and request.minimum, a multiple of
+// request.step when that is positive, in no axis' inoperative interval. A multiple that falls
+// into an interval is replaced by the first multiple at or after the interval's end.
+// Bounded: one pass over the intervals per interval passed.
+double synchronization_time(std::span<const AxisDurations> axes,
+                            const DurationRequest& request = {}) noexcept;
 
 constexpr std::size_t kMaxSynchronizedAxes = 32;
 
-// Time synchronization of `count` axes (<= kMaxSynchronizedAxes; disabled ones hold still):
-// Step 1 per axis, the synchronization time, then per axis a valid Step-1 profile of that
-// duration or a Step-2 one. Writes profiles[k] and each axis' own minimum.
-Result synchronize_time(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                        AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
-                        double* min_durations, double& duration) noexcept;
+// The axes of a synchronization, one entry per axis in every span (the axis count is
+// problems.size(), at most kMaxSynchronizedAxes; spans of other sizes are ErrorInvalidInput).
+struct SynchronizationAxes {
+  std::span<const AxisProblem> problems;
+  std::span<const bool> enabled;      // a disabled axis holds still
+  std::span<AxisSolution> solutions;  // scratch: each enabled axis' Step 1 (solve_axis)
+  std::span<CaseOrder> orders;        // empty: the cold case order; else kept per axis
+  std::span<Profile> profiles;        // out: each axis' profile
+  std::span<double> min_durations;    // out: each axis' own minimum (0 when disabled)
+  bool consistent() const noexcept {
+    const std::size_t n = problems.size();
+    return n <= kMaxSynchronizedAxes && enabled.size() == n && solutions.size() == n &&
+           (orders.empty() || orders.size() == n) && profiles.size() == n &&
+           min_durations.size() == n;
+  }
+};
+
+// Time synchronization (disabled axes hold still): Step 1 per axis, the synchronization time
+// (with `request`), then per axis a valid Step-1 profile of that duration or a Step-2 one.
+// Writes the profiles, each axis' own minimum and the common duration.
+Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& request,
+                        double& duration) noexcept;
 
 // The same after Step 1: solutions[k] of every enabled axis is solve_axis' answer for
-// problems[k]. (Phase synchronization falls back to this without solving Step 1 again.)
-// orders (may be null) keep each axis' last Step-2 case.
-Result synchronize_time_solved(const AxisProblem* problems, const bool* enabled, std::size_t count,
-                               const AxisSolution* solutions, CaseOrder* orders, Profile* profiles,
+// problems[k] (min_durations are not written). Phase synchronization falls back to this
+// without solving Step 1 again. The orders keep each axis' last Step-2 case.
+Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRequest& request,
                                double& duration) noexcept;
 
 }  // namespace otgen

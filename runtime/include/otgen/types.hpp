@@ -5,23 +5,28 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace otgen {
 
-// Result of a calculation. Values >= 0 are success, negative values are errors.
+// Result of a calculation. Values >= 0 are success, negative values are errors. Working and
+// Finished mean what they mean in Ruckig; the errors are otgen's own, numbered from -201 so
+// that no value means something else there (Ruckig's -101 is ErrorTrajectoryDuration, say).
+// Compare by name (result_name gives it), not by number.
 enum class Result : int {
-  Working = 0,   // trajectory calculated (online use: target not reached yet)
-  Finished = 1,  // online use: the target has been reached
-  ErrorInvalidInput = -100,
-  ErrorNonFiniteInput = -101,     // NaN or infinite value
-  ErrorVelocityLimit = -102,      // vmax <= 0 or vmin >= 0
-  ErrorAccelerationLimit = -103,  // amax <= 0 or amin >= 0
-  ErrorJerkLimit = -104,          // jmax <= 0
-  ErrorUnreachableTarget = -105,  // target state needs a velocity-limit crossing
-  ErrorOutOfRange = -106,         // a value beyond the supported magnitudes (kMaxMagnitude)
-  ErrorNoProfile = -110,          // no valid profile found (internal failure)
-  ErrorSynchronization = -111,    // no profile of the synchronization duration found
-  ErrorUnsupported = -120,        // not returned any more (every synchronization exists)
+  Working = 0,                    // trajectory calculated (online use: target not reached yet)
+  Finished = 1,                   // online use: the target has been reached
+  ErrorInvalidInput = -201,       // axis count, minimum_duration < 0, no cycle for Discrete
+  ErrorNonFiniteInput = -202,     // NaN or infinite value
+  ErrorMissingLimit = -203,       // an enabled axis' limit left unset (NaN, see Limits)
+  ErrorVelocityLimit = -204,      // vmax <= 0 or vmin >= 0
+  ErrorAccelerationLimit = -205,  // amax <= 0 or amin >= 0
+  ErrorJerkLimit = -206,          // jmax <= 0
+  ErrorUnreachableTarget = -207,  // target state needs a velocity-limit crossing
+  ErrorOutOfRange = -208,         // a value beyond the supported magnitudes (kMaxMagnitude)
+  ErrorNoProfile = -209,          // no valid profile found (internal failure)
+  ErrorSynchronization = -210,    // no profile of the synchronization duration found
+  ErrorUnsupported = -211,        // not returned any more (every synchronization exists)
 };
 
 // The magnitudes the arithmetic supports: states up to kMaxMagnitude (denormal residuals
@@ -40,13 +45,17 @@ struct State {
   double a = 0.0;
 };
 
-// Limits of one axis: vmin < 0 < vmax, amin < 0 < amax, |j| <= jmax.
+// Limits of one axis: vmin < 0 < vmax, amin < 0 < amax, |j| <= jmax. No silent defaults:
+// a limit left unset is NaN, which Generator answers with ErrorMissingLimit (a position axis
+// needs all five, a velocity axis only amax, amin and jmax) and validate_axis_problem with
+// ErrorNonFiniteInput.
 struct Limits {
-  double vmax = 1.0;
-  double vmin = -1.0;
-  double amax = 1.0;
-  double amin = -1.0;
-  double jmax = 1.0;
+  static constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+  double vmax = kUnset;
+  double vmin = kUnset;
+  double amax = kUnset;
+  double amin = kUnset;
+  double jmax = kUnset;
 };
 
 // Control-sign pattern of a 7-phase profile (jerk signs of phases 1, 3, 5, 7).
