@@ -427,6 +427,54 @@ TEST(Api, DiscreteDurationSkipsBlockedIntervals) {
   expect_verified(input, trajectory, true);
 }
 
+// On the multi-axis reference sets: a minimum duration beyond the synchronized one and
+// whole cycles, every profile verified (Step 2 at durations the problem did not choose).
+template <std::size_t N>
+void expect_requested_duration(const ReferenceProblem& problem, Synchronization sync,
+                               int& failures) {
+  const double cycle = 0.001;
+  Generator<N> generator(cycle);
+  InputParameter<N> input;
+  input.synchronization = sync;
+  for (std::size_t k = 0; k < N; ++k) {
+    input.current[k] = problem.axes[k].start;
+    input.target[k] = problem.axes[k].target;
+    input.limits[k] = problem.axes[k].limits;
+  }
+  Trajectory<N> trajectory;
+  if (generator.calculate(input, trajectory) != Result::Working) return;  // not this test's
+  const double t_sync = trajectory.duration();
+  input.duration_discretization = DurationDiscretization::Discrete;
+  for (double factor : {1.0, 1.5, 4.0}) {
+    input.minimum_duration = factor * t_sync;
+    const Result r = generator.calculate(input, trajectory);
+    bool good = r == Result::Working && whole_cycles(trajectory.duration(), cycle) &&
+                trajectory.duration() >= input.minimum_duration;
+    for (std::size_t k = 0; good && k < N; ++k) {
+      good = ok(verify_segments(trajectory.profile(k), input.target[k], input.limits[k]));
+    }
+    if (!good) {
+      ++failures;
+      ADD_FAILURE() << problem.id << " x" << factor << ": " << result_name(r);
+    }
+  }
+}
+
+TEST(Api, RequestedDurationsOnReferenceSets) {
+  const ReferenceSet& three = reference_set("pos3_time");
+  const ReferenceSet& seven = reference_set("pos7_time");
+  const ReferenceSet& phase = reference_set("pos3_phase");
+  int failures = 0;
+  for (std::size_t i = 0; i < 200; ++i) {
+    const Synchronization time = Synchronization::Time;
+    expect_requested_duration<3>(three.problems[i * 5 % three.size()], time, failures);
+    expect_requested_duration<7>(seven.problems[i * 5 % seven.size()], time, failures);
+    expect_requested_duration<3>(phase.problems[i * 5 % phase.size()], Synchronization::Phase,
+                                 failures);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 // ---------------------------------------------------------------------------------------
 // Synchronization only where necessary, per axis
 
