@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,6 @@
 #include "atomic_file.hpp"
 #include "beul_table.hpp"
 #include "cli_error.hpp"
-#include "json_reader.hpp"
 #include "op_count_report.hpp"
 #include "op_counts.hpp"
 #include "profile_check.hpp"
@@ -417,6 +417,135 @@ TEST_F(CliTest, CommitTogetherWritesEveryFile) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Never losing data: the input is not an output, interrupts leave nothing, and a missing
+// output directory is found before the work.
+
+TEST_F(CliTest, BatchRefusesToOverwriteItsInputHoweverSpelled) {
+  write("problems.csv", good_rows());
+  fs::create_directory(dir_ / "sub");
+  fs::create_symlink("problems.csv", dir_ / "link.csv");
+  fs::create_hard_link(dir_ / "problems.csv", dir_ / "hard.csv");
+  const std::set<std::string> before = files();
+  for (const std::vector<std::string>& outputs :
+       std::vector<std::vector<std::string>>{{"-o", "problems.csv"},
+                                             {"-o", "./sub/../problems.csv"},
+                                             {"-o", "link.csv"},
+                                             {"-o", "hard.csv"},
+                                             {"-o", "r.csv", "--segments", "problems.csv"}}) {
+    std::vector<std::string> args = {"batch", "problems.csv"};
+    args.insert(args.end(), outputs.begin(), outputs.end());
+    const RunResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << outputs[1];
+    EXPECT_NE(r.err.find("is the input 'problems.csv'"), std::string::npos) << r.err;
+    EXPECT_EQ(read_text(dir_ / "problems.csv"), good_rows()) << outputs[1];
+    EXPECT_EQ(files(), before) << outputs[1];
+  }
+}
+
+// Checked before the input is even read: the error is the directory's, and names the
+// user's path (no temporary file name).
+TEST_F(CliTest, MissingOutputDirectoryIsReportedBeforeSolving) {
+  write("problems.csv", good_rows() + "b,time,position,0,0,0,0,5,0,0,abc,-1,0.5,-0.5,1\n");
+  const RunResult r = run({"batch", "problems.csv", "-o", "nowhere/results.csv"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("nowhere/results.csv: cannot write: directory 'nowhere' does not exist"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find(".tmp."), std::string::npos) << r.err;
+  EXPECT_EQ(files(), std::set<std::string>{"problems.csv"});
+
+  const RunResult plan = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--limits",
+                              "1,-1,0.5,-0.5,1", "--samples", "nowhere/s.csv"});
+  EXPECT_EQ(plan.exit_code, 1);
+  EXPECT_NE(plan.err.find("nowhere/s.csv: cannot write: directory 'nowhere' does not exist"),
+            std::string::npos)
+      << plan.err;
+  EXPECT_EQ(plan.out, "") << "nothing solved";
+}
+
+TEST_F(CliTest, Utf8ByteOrderMarkIsAccepted) {
+  write("problems.csv", "\xEF\xBB\xBF" + good_rows());
+  const RunResult r = run({"batch", "problems.csv", "-o", "results.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0][0], "fig2");
+  EXPECT_EQ(rows[0][2], "7.5");
+}
+
+// A signal while outputs are staged (here: while a fake gnuplot is "plotting") removes the
+// temporary files, and the process still dies of that signal.
+class InterruptTest : public CliTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(InterruptTest, RemovesTemporaryFilesAndDiesOfTheSignal) {
+  const int signal_number = GetParam();
+  const fs::path fake_bin = dir_ / "bin";
+  fs::create_directories(fake_bin);
+  write("bin/gnuplot", "#!/bin/sh\nexec sleep 5\n");
+  fs::permissions(fake_bin / "gnuplot", fs::perms::owner_all);
+  write("s.csv", "earlier samples\n");
+  const std::string path = fake_bin.string() + ":/usr/bin:/bin";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    // The child: default dispositions (a test runner may ignore SIGINT), then otgen.
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (chdir(dir_.c_str()) != 0) _exit(127);
+    setenv("PATH", path.c_str(), 1);
+    execl(OTGEN_CLI_PATH, "otgen", "plan", "--start", "0,0,0", "--target", "5,0,0", "--limits",
+          "1,-1,0.5,-0.5,1", "--samples", "s.csv", "--plot", "p.svg", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the plot is being made: its script and the staged files exist.
+  bool staged = false;
+  for (int i = 0; i < 200 && !staged; ++i) {
+    for (const std::string& name : files())
+      staged = staged || name.ends_with(".gp.tmp." + std::to_string(pid));
+    if (!staged) usleep(20000);
+  }
+  EXPECT_TRUE(staged) << "otgen never staged its outputs";
+  kill(pid, signal_number);
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << "status " << status;
+  EXPECT_EQ(files(), (std::set<std::string>{"bin/gnuplot", "s.csv"})) << "no temporary file left";
+  EXPECT_EQ(read_text(dir_ / "s.csv"), "earlier samples\n");
+}
+
+INSTANTIATE_TEST_SUITE_P(CliSignals, InterruptTest, ::testing::Values(SIGINT, SIGTERM),
+                         [](const auto& info) {
+                           return info.param == SIGINT ? "SIGINT" : "SIGTERM";
+                         });
+
+// --threads splits the problems into chunks; the files are the same as with one thread, in
+// the same order (calc_us, a time, aside).
+TEST_F(CliTest, ThreadsGiveTheSameResultsInInputOrder) {
+  fs::copy_file(fs::path(OTGEN_TEST_DATA_DIR) / "pos3_time.problems.csv", dir_ / "problems.csv");
+  const auto without_times = [&](const std::string& name) {
+    std::string text;
+    for (std::vector<std::string> row : result_rows(name)) {
+      row[3] = "";  // calc_us
+      for (const std::string& field : row) text += field + ",";
+      text += "\n";
+    }
+    return text;
+  };
+  ASSERT_EQ(run({"batch", "problems.csv", "-o", "r1.csv", "--segments", "s1.csv"}).exit_code, 0);
+  for (const std::string threads : {"2", "3", "0"}) {
+    const RunResult r = run(
+        {"batch", "problems.csv", "-o", "rn.csv", "--segments", "sn.csv", "--threads", threads});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // EXPECT_TRUE, not EXPECT_EQ: gtest's diff of two large files runs out of memory.
+    EXPECT_TRUE(without_times("rn.csv") == without_times("r1.csv")) << threads << " threads";
+    EXPECT_TRUE(read_text(dir_ / "sn.csv") == read_text(dir_ / "s1.csv")) << threads << " threads";
+  }
+  const RunResult bad = run({"batch", "problems.csv", "-o", "rx.csv", "--threads", "-1"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("'--threads'"), std::string::npos) << bad.err;
+}
+
+// ---------------------------------------------------------------------------------------
 // Problem-level errors: the problem's row gets the error status, the run goes on.
 
 TEST_F(CliTest, HeaderOnlyFileGivesHeaderOnlyResults) {
@@ -767,7 +896,15 @@ TEST_F(CliTest, PlanPlotsSvg) {
   args.insert(args.end(), {"--plot", "plan.svg"});
   const RunResult r = run(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(read_text(dir_ / "plan.svg").find("<svg"), std::string::npos);
+  const std::string svg = read_text(dir_ / "plan.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  // Units on every axis, the limits drawn, a title in words.
+  for (const char* text :
+       {"time t [s]", "position p [u]", "velocity v [u/s]", "acceleration a [u/s^2]",
+        "jerk j [u/s^3]", "length unit of the input", "limits vmax, vmin", "limits amax, amin",
+        "limit +-jmax", "Time-optimal move from p = 0 to p = 5, T = 7.5 s"}) {
+    EXPECT_NE(svg.find(text), std::string::npos) << "missing '" << text << "'";
+  }
   EXPECT_EQ(files(), std::set<std::string>{"plan.svg"}) << "temporary files must be removed";
 }
 
@@ -1327,10 +1464,12 @@ TEST(OpCountsReader, ReadsTheDocumentedFormat) {
   EXPECT_EQ(solvers[0].per_switching_time[3], 12);
 }
 
-TEST(OpCountsReader, RejectsSchemaErrorsWithPositions) {
+// Schema errors name the entry and the key; syntax errors the line and column.
+TEST(OpCountsReader, RejectsSchemaErrorsNamingWhere) {
   std::string json = kOpCountsJson;
   json.replace(json.find("\"degree\": 0"), 11, "\"degree\": -1");
-  EXPECT_NE(error_of(json).find("op_counts.json:3:"), std::string::npos) << error_of(json);
+  EXPECT_NE(error_of(json).find("entry 0 ('position_step1_uddu_acc0_acc1_vel')"), std::string::npos)
+      << error_of(json);
   EXPECT_NE(error_of(json).find("'degree'"), std::string::npos) << error_of(json);
 
   json = kOpCountsJson;
@@ -1339,19 +1478,9 @@ TEST(OpCountsReader, RejectsSchemaErrorsWithPositions) {
 
   EXPECT_NE(error_of("{}").find("expected an array"), std::string::npos);
   EXPECT_NE(error_of("[1,]").find("op_counts.json:1:4:"), std::string::npos) << error_of("[1,]");
-  EXPECT_NE(error_of("[] x").find("after the JSON value"), std::string::npos);
-}
-
-TEST(JsonReader, ParsesStringsNumbersAndLiterals) {
-  const auto v =
-      otgen::cli::parse_json(R"({"a": "x\"\u00e9\n", "b": -1.5e2, "c": [true, null]})", "test");
-  ASSERT_EQ(v.kind, otgen::cli::JsonValue::Kind::Object);
-  EXPECT_EQ(v.find("a")->string, "x\"\xc3\xa9\n");
-  EXPECT_EQ(v.find("b")->number, -150.0);
-  EXPECT_EQ(v.find("c")->array.size(), 2u);
-  EXPECT_THROW(otgen::cli::parse_json("01", "test"), CliError);
-  EXPECT_THROW(otgen::cli::parse_json(R"({"a": 1, "a": 2})", "test"), CliError);
-  EXPECT_THROW(otgen::cli::parse_json("\"unterminated", "test"), CliError);
+  EXPECT_NE(error_of("[] x").find("op_counts.json:1:"), std::string::npos) << error_of("[] x");
+  EXPECT_NE(error_of(R"([{"solver": "a", "solver": "b"}])").find("'solver' appears twice"),
+            std::string::npos);
 }
 
 }  // namespace

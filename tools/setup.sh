@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make pkg-config libginac-dev libcln-dev libeigen3-dev libfmt-dev
-          libgtest-dev libbenchmark-dev gnuplot-nox clang)
+          libgtest-dev libbenchmark-dev gnuplot-nox clang nlohmann-json3-dev)
 # The Python module (python/): pybind11, and Debian's interpreter's NumPy, pytest, matplotlib.
 packages+=(python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib)
 missing=()

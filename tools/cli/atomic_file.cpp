@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli_error.hpp"
+#include "interrupt_cleanup.hpp"
 
 namespace otgen::cli {
 
@@ -36,12 +37,18 @@ std::optional<fs::path> keep_earlier(const fs::path& target) {
 
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   check_target();
+  check_output_directory(target_);
   // Same directory as the target, so that the final rename cannot cross file systems.
   temp_ = target_;
   temp_ += fmt::format(".tmp.{}", ::getpid());
+  // Registered before it exists: a signal from here on removes it.
+  cleanup_slot_ = register_temp_file(temp_);
   stream_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!stream_) {
-    throw CliError(fmt::format("{}: cannot create: {}", temp_.string(), std::strerror(errno)));
+    const int error = errno;
+    unregister_temp_file(cleanup_slot_);
+    // The user's name: the temporary file is an implementation detail.
+    throw CliError(fmt::format("{}: cannot write: {}", target_.string(), std::strerror(error)));
   }
 }
 
@@ -50,6 +57,7 @@ AtomicFile::~AtomicFile() {
   stream_.close();
   std::error_code ignored;
   fs::remove(temp_, ignored);
+  unregister_temp_file(cleanup_slot_);
 }
 
 void AtomicFile::check_target() const {
@@ -64,22 +72,26 @@ void AtomicFile::close_stream() {
   stream_.flush();
   const bool ok = static_cast<bool>(stream_);
   stream_.close();
-  if (!ok || stream_.fail()) throw CliError(fmt::format("{}: write error", temp_.string()));
+  if (!ok || stream_.fail()) throw CliError(fmt::format("{}: write error", target_.string()));
 }
 
 void AtomicFile::commit() {
   close_stream();
+  const SignalsDeferred deferred;  // renamed and unregistered as one step
   std::error_code error;
   fs::rename(temp_, target_, error);
   if (error) {
-    throw CliError(fmt::format("{}: cannot rename to '{}': {}", temp_.string(), target_.string(),
-                               error.message()));
+    throw CliError(fmt::format("{}: cannot write (moving the finished file into place failed: {})",
+                               target_.string(), error.message()));
   }
   committed_ = true;
+  unregister_temp_file(cleanup_slot_);
 }
 
 void commit_together(std::span<AtomicFile* const> files) {
   for (AtomicFile* file : files) file->close_stream();
+  // A signal during the renames would leave some targets new and some old.
+  const SignalsDeferred deferred;
   for (const AtomicFile* file : files) file->check_target();
   // The last rename needs no copy: when it fails, its target has not changed.
   std::vector<std::optional<fs::path>> earlier(files.size());
@@ -109,6 +121,12 @@ void commit_together(std::span<AtomicFile* const> files) {
 }
 
 bool same_file(const fs::path& a, const fs::path& b) {
+  // Two existing names: the file system knows (hard links and symlinks included).
+  std::error_code error;
+  if (fs::exists(a, error) && fs::exists(b, error)) {
+    const bool same = fs::equivalent(a, b, error);
+    if (!error) return same;
+  }
   // Absolute first: weakly_canonical leaves a relative path that does not exist as it is.
   const auto canonical = [](const fs::path& p) {
     std::error_code error;
@@ -118,6 +136,40 @@ bool same_file(const fs::path& a, const fs::path& b) {
     return error ? absolute.lexically_normal() : result;
   };
   return canonical(a) == canonical(b);
+}
+
+void check_output_directory(const fs::path& target) {
+  std::error_code ignored;
+  if (fs::is_directory(target, ignored)) {
+    throw CliError(fmt::format("{}: cannot write: is a directory", target.string()));
+  }
+  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code error;
+  const fs::file_status status = fs::status(parent, error);
+  if (!fs::exists(status)) {
+    throw CliError(fmt::format("{}: cannot write: directory '{}' does not exist", target.string(),
+                               parent.string()));
+  }
+  if (!fs::is_directory(status)) {
+    throw CliError(
+        fmt::format("{}: cannot write: '{}' is not a directory", target.string(), parent.string()));
+  }
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    throw CliError(fmt::format("{}: cannot write: directory '{}': {}", target.string(),
+                               parent.string(), std::strerror(errno)));
+  }
+}
+
+void check_not_an_input(const fs::path& output, std::span<const fs::path> inputs,
+                        std::string_view command) {
+  for (const fs::path& input : inputs) {
+    if (same_file(output, input)) {
+      throw CliError(fmt::format("otgen {}: output '{}' is the input '{}': refusing to overwrite "
+                                 "it (name another output file)",
+                                 command, output.string(), input.string()),
+                     kExitUsage);
+    }
+  }
 }
 
 }  // namespace otgen::cli

@@ -8,13 +8,15 @@
 #include <filesystem>
 #include <fstream>
 #include <span>
+#include <string_view>
 
 namespace otgen::cli {
 
 class AtomicFile {
  public:
-  // Creates the temporary file. Throws CliError if it cannot be created or if the target
-  // is a directory.
+  // Creates the temporary file (removed on SIGINT/SIGTERM/SIGHUP, interrupt_cleanup.hpp).
+  // Throws CliError naming the target if it cannot be created, if the target is a directory
+  // or if its directory is missing or not writable.
   explicit AtomicFile(std::filesystem::path target);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -34,15 +36,13 @@ class AtomicFile {
  private:
   friend void commit_together(std::span<AtomicFile* const> files);
 
-  // Whether two output names mean the same file ("r.csv", "./r.csv", "d/../r.csv"): two
-  // AtomicFiles of one target would share a temporary file.
-  bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
   // Throws CliError if the target is a directory (a rename over it would fail).
   void check_target() const;
 
   std::filesystem::path target_;
   std::filesystem::path temp_;
   std::ofstream stream_;
+  int cleanup_slot_ = -1;  // temp_ in the interrupt cleanup's registry
   bool committed_ = false;
 };
 
@@ -51,8 +51,18 @@ class AtomicFile {
 // earlier content back (or are removed if they did not exist). Throws CliError.
 void commit_together(std::span<AtomicFile* const> files);
 
-// Whether two output names mean the same file ("r.csv", "./r.csv", "d/../r.csv"): two
-// AtomicFiles of one target would share a temporary file.
+// Whether two names mean the same file: for existing files std::filesystem::equivalent
+// (hard links, symlinks); otherwise the weakly canonical absolute paths ("r.csv", "./r.csv",
+// "d/../r.csv").
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+
+// Throws CliError "TARGET: cannot write: ..." if `target` is a directory or the directory
+// that would hold it is missing or not writable: for a check before the work, not after it.
+void check_output_directory(const std::filesystem::path& target);
+
+// Throws CliError (usage, exit code 2) if `output` names one of `inputs`, however spelled:
+// writing it would destroy the data it is computed from.
+void check_not_an_input(const std::filesystem::path& output,
+                        std::span<const std::filesystem::path> inputs, std::string_view command);
 
 }  // namespace otgen::cli

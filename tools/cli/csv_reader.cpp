@@ -68,7 +68,15 @@ std::string printable(std::string_view text) {
 }
 
 CsvReader::CsvReader(std::string name, std::string text, bool skip_comments)
-    : name_(std::move(name)), text_(std::move(text)), skip_comments_(skip_comments) {}
+    : name_(std::move(name)), text_(std::move(text)), skip_comments_(skip_comments) {
+  skip_byte_order_mark();
+}
+
+void CsvReader::skip_byte_order_mark() {
+  // Spreadsheet programs write UTF-8 files with a BOM: it is not part of the first field.
+  constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
+  if (std::string_view(text_).starts_with(kUtf8Bom)) pos_ = kUtf8Bom.size();
+}
 
 CsvReader CsvReader::from_text(std::string name, std::string text, bool skip_comments) {
   return CsvReader(std::move(name), std::move(text), skip_comments);
@@ -86,6 +94,7 @@ CsvReader::CsvReader(const std::filesystem::path& path, bool skip_comments)
   buffer << in.rdbuf();
   if (in.bad()) throw CliError(fmt::format("{}: read error", name_));
   text_ = std::move(buffer).str();
+  skip_byte_order_mark();
 }
 
 bool CsvReader::next_row(std::vector<std::string_view>& fields) {

@@ -13,7 +13,8 @@ namespace otgen::cli {
 
 class CsvReader {
  public:
-  // Reads the whole file. Throws CliError if it cannot be opened or read.
+  // Reads the whole file. Throws CliError if it cannot be opened or read. A UTF-8 byte
+  // order mark at its start is skipped.
   // With `skip_comments`, lines starting with '#' are ignored. Blank lines are ignored.
   explicit CsvReader(const std::filesystem::path& path, bool skip_comments = false);
   // Reads `text` as if it were the file `name` (for the fuzz target and unit tests).
@@ -54,6 +55,8 @@ class CsvReader {
 
  private:
   CsvReader(std::string name, std::string text, bool skip_comments);
+  // Starts reading after a UTF-8 byte order mark, if the text begins with one.
+  void skip_byte_order_mark();
 
   std::string name_;  // the path as the user gave it
   std::string text_;

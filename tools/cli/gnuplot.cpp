@@ -68,8 +68,41 @@ std::optional<std::filesystem::path> find_gnuplot() {
   return std::nullopt;
 }
 
+namespace {
+
+struct Panel {
+  std::string_view ylabel;
+  bool steps;  // jerk is piecewise constant
+};
+
+// The limit lines of one panel (row 0: position, none), as plot items after the curves.
+std::vector<std::string> limit_lines(std::size_t row, const PlotLabels& labels) {
+  std::vector<std::string> items;
+  bool titled = false;
+  for (std::size_t k = 0; k < labels.limits.size(); ++k) {
+    const Limits& lim = labels.limits[k];
+    std::vector<double> lines;
+    if (row == 1 && labels.velocity_limited[k]) lines = {lim.vmax, lim.vmin};
+    if (row == 2) lines = {lim.amax, lim.amin};
+    if (row == 3) lines = {lim.jmax, -lim.jmax};
+    for (const double value : lines) {
+      // One legend entry per panel is enough: the dash says what the line is.
+      const std::string title =
+          titled ? "notitle"
+                 : fmt::format("title {}", gnuplot_string(row == 1   ? "limits vmax, vmin"
+                                                          : row == 2 ? "limits amax, amin"
+                                                                     : "limit +-jmax"));
+      titled = true;
+      items.push_back(fmt::format("{:.17g} with lines dt 2 lw 1 lc {} {}", value, k + 1, title));
+    }
+  }
+  return items;
+}
+
+}  // namespace
+
 void plot_samples_svg(const std::filesystem::path& samples, AtomicFile& output,
-                      std::string_view title, std::size_t axes) {
+                      const PlotLabels& labels) {
   const std::filesystem::path& svg = output.target();
   const std::optional<std::filesystem::path> gnuplot = find_gnuplot();
   if (!gnuplot) {
@@ -77,32 +110,41 @@ void plot_samples_svg(const std::filesystem::path& samples, AtomicFile& output,
                                svg.string()));
   }
   output.close_stream();  // gnuplot writes the temporary file itself
+  const std::size_t axes = labels.limits.size();
 
   AtomicFile script(std::filesystem::path(svg).concat(".gp"));
   std::ostream& gp = script.stream();
   // noenhanced: the case names contain underscores, which would become subscripts.
-  fmt::print(gp, "set terminal svg size 900,1000 dynamic noenhanced font 'sans,11'\n");
+  fmt::print(gp, "set terminal svg size 1000,1000 dynamic noenhanced font 'sans,11'\n");
   fmt::print(gp, "set output {}\n", gnuplot_string(output.temp_path().string()));
-  fmt::print(gp, "set datafile separator ','\nset grid\nset lmargin 12\nset autoscale xfix\n");
-  fmt::print(gp, "set multiplot layout 4,1 title {}\n", gnuplot_string(title));
-  const std::array<std::string_view, 4> rows = {"p", "v", "a", "j"};
-  for (std::size_t row = 0; row < rows.size(); ++row) {
-    const bool jerk = row + 1 == rows.size();
-    if (jerk) fmt::print(gp, "set xlabel 't [s]'\n");
-    // Jerk is piecewise constant: draw it as steps.
-    const std::string_view style = jerk ? "steps" : "lines";
-    if (axes <= 1) {
-      fmt::print(gp, "set ylabel '{}'\nplot {} skip 1 using 1:{} with {} lw 2 notitle\n", rows[row],
-                 gnuplot_string(samples.string()), row + 2, style);
-      continue;
-    }
+  fmt::print(gp, "set datafile separator ','\nset grid\nset autoscale xfix\n");
+  // Fixed margins: the time axes of all panels line up whatever the legends' widths.
+  fmt::print(gp, "set lmargin at screen 0.1\nset rmargin at screen 0.78\n");
+  // Outside the panels, on the right: a legend there never hides a curve.
+  fmt::print(gp, "set key outside right top vertical Left reverse\n");
+  // Limit lines must be visible even when the motion stays far from them.
+  fmt::print(gp, "set offsets 0, 0, graph 0.05, graph 0.05\n");
+  fmt::print(gp, "set multiplot layout 4,1 title {}\n",
+             gnuplot_string(labels.title + " (u: the length unit of the input)"));
+  const std::array<Panel, 4> panels = {{{"position p [u]", false},
+                                        {"velocity v [u/s]", false},
+                                        {"acceleration a [u/s^2]", false},
+                                        {"jerk j [u/s^3]", true}}};
+  for (std::size_t row = 0; row < panels.size(); ++row) {
+    fmt::print(gp, "set xlabel 'time t [s]' offset 0,0.5\n");
+    const std::string_view style = panels[row].steps ? "steps" : "lines";
+    std::vector<std::string> items;
     // Axis k's columns are 2 + 4k (p) .. 5 + 4k (j): one curve per axis.
-    std::vector<std::string> curves;
     for (std::size_t k = 0; k < axes; ++k) {
-      curves.push_back(fmt::format("{} skip 1 using 1:{} with {} lw 2 title 'axis {}'",
-                                   gnuplot_string(samples.string()), row + 2 + 4 * k, style, k));
+      items.push_back(fmt::format(
+          "{} skip 1 using 1:{} with {} lw 2 lc {} title {}", gnuplot_string(samples.string()),
+          row + 2 + 4 * k, style, k + 1,
+          gnuplot_string(axes == 1 ? std::string(1, "pvaj"[row]) : fmt::format("axis {}", k))));
     }
-    fmt::print(gp, "set ylabel '{}'\nplot {}\n", rows[row], fmt::join(curves, ", "));
+    const std::vector<std::string> limits = limit_lines(row, labels);
+    items.insert(items.end(), limits.begin(), limits.end());
+    fmt::print(gp, "set ylabel {}\nplot {}\n", gnuplot_string(panels[row].ylabel),
+               fmt::join(items, ", "));
   }
   fmt::print(gp, "unset multiplot\nset output\n");
   script.close_stream();

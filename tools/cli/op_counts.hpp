@@ -37,9 +37,10 @@ struct SolverOpCounts {
   std::array<std::int64_t, 7> per_switching_time{};  // t1..t7
 };
 
-// Parses the JSON text. Throws CliError "SOURCE:LINE:COLUMN: ..." on a syntax error or
-// when the document does not have exactly the shape above (a missing or unknown key, a
-// value that is not a non-negative integer, ...).
+// Parses the JSON text (with nlohmann-json). Throws CliError "SOURCE:LINE:COLUMN: ..." on a
+// syntax error, "SOURCE: key 'x' appears twice ..." for a duplicate key, and
+// "SOURCE: entry N ('solver'): ..." when the document does not have exactly the shape above
+// (a missing or unknown key, a value that is not a non-negative integer, ...).
 std::vector<SolverOpCounts> parse_op_counts(std::string_view json, std::string_view source);
 
 // Reads and parses a file. Throws CliError if it cannot be read.

@@ -212,12 +212,15 @@ std::optional<Plan> plan_one_axis(const AxisProblem& problem, std::ostream& out,
   Plan plan;
   plan.profiles = {profile};
   plan.duration = profile.duration;
-  plan.title =
-      fmt::format("{}{} {} {}{}, T = {:.6g} s",
-                  problem.interface == Interface::Velocity ? "velocity interface: " : "",
-                  control_signs_name(profile.signs), reached_limits_name(profile.limits),
-                  direction_name(profile.direction),
-                  profile.brake_duration() > 0.0 ? " after a brake" : "", profile.duration);
+  // What was asked and what came out, in words first; the case names for who knows them.
+  plan.title = fmt::format(
+      "Time-optimal {} from p = {:.6g} to {}, T = {:.6g} s{} (case {} {} {})",
+      problem.interface == Interface::Velocity ? "velocity change" : "move", problem.start.p,
+      problem.interface == Interface::Velocity ? fmt::format("v = {:.6g}", problem.target.v)
+                                               : fmt::format("p = {:.6g}", problem.target.p),
+      profile.duration, profile.brake_duration() > 0.0 ? " after braking into the limits" : "",
+      control_signs_name(profile.signs), reached_limits_name(profile.limits),
+      direction_name(profile.direction));
   return plan;
 }
 
@@ -272,7 +275,8 @@ std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems, Synchron
     plan.profiles.push_back(trajectory->profile(k));
   }
   plan.duration = trajectory->duration();
-  plan.title = fmt::format("{} axes, sync {}, T = {:.6g} s", axes, sync_text, plan.duration);
+  plan.title =
+      fmt::format("{} axes, {} synchronization, T = {:.6g} s", axes, sync_text, plan.duration);
   return plan;
 }
 
@@ -297,7 +301,9 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
   if (samples_path && plot_path && same_file(*samples_path, *plot_path)) {
     throw CliError("otgen plan: --samples and --plot name the same file", kExitUsage);
   }
-  // Fail before solving if the plot cannot be made at all.
+  // Fail before solving if an output cannot be written or the plot cannot be made at all.
+  if (samples_path) check_output_directory(*samples_path);
+  if (plot_path) check_output_directory(*plot_path);
   if (plot_path && !find_gnuplot()) {
     throw CliError(fmt::format("{}: cannot plot: gnuplot not found in PATH (install gnuplot-nox)",
                                *plot_path));
@@ -323,7 +329,14 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
     }
     samples->close_stream();
   }
-  if (plot) plot_samples_svg(samples->temp_path(), *plot, plan->title, problems.size());
+  if (plot) {
+    PlotLabels labels{plan->title, {}, {}};
+    for (const AxisProblem& axis : problems) {
+      labels.limits.push_back(axis.limits);
+      labels.velocity_limited.push_back(axis.interface == Interface::Position);
+    }
+    plot_samples_svg(samples->temp_path(), *plot, labels);
+  }
   std::vector<AtomicFile*> outputs;
   if (samples_path) outputs.push_back(&*samples);
   if (plot) outputs.push_back(&*plot);

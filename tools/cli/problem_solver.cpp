@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <thread>
 
 namespace otgen::cli {
 
@@ -10,6 +12,10 @@ ProblemSolver::ProblemSolver() : scratch_(std::make_unique<AxisSolution>()) {}
 void ProblemSolver::prepare(const Problem& problem, ProblemResult& result) {
   result.axis_durations.assign(problem.axes.size(), 0.0);
   result.profiles.assign(problem.axes.size(), Profile{});
+}
+
+void ProblemSolver::forget_case_orders() noexcept {
+  for (CaseOrder& order : orders_) order.reset();
 }
 
 void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
@@ -56,30 +62,67 @@ void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
   result.duration = duration;
 }
 
-std::vector<ProblemResult> solve_all(const std::vector<Problem>& problems) {
-  std::vector<ProblemResult> results(problems.size());
-  ProblemSolver solver;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    ProblemSolver::prepare(problems[i], results[i]);
-    solver.solve(problems[i], results[i]);
+namespace {
+
+// Runs `solve_range(begin, end)` over `count` items split into `threads` contiguous chunks,
+// one std::thread each (the calling thread takes the first). Each chunk writes only its
+// own results, so the output is the same, in input order, for any thread count.
+template <typename SolveRange>
+void run_in_chunks(std::size_t count, std::size_t threads, const SolveRange& solve_range) {
+  threads = std::clamp<std::size_t>(threads, 1, std::max<std::size_t>(count, 1));
+  std::vector<std::exception_ptr> errors(threads);
+  const auto chunk = [&](std::size_t t) {
+    try {
+      solve_range(count * t / threads, count * (t + 1) / threads);
+    } catch (...) {
+      errors[t] = std::current_exception();  // e.g. std::bad_alloc; rethrown after the join
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(chunk, t);
+  chunk(0);
+  for (std::thread& worker : workers) worker.join();
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
   }
+}
+
+}  // namespace
+
+std::vector<ProblemResult> solve_all(const std::vector<Problem>& problems, std::size_t threads) {
+  std::vector<ProblemResult> results(problems.size());
+  run_in_chunks(problems.size(), threads, [&](std::size_t begin, std::size_t end) {
+    ProblemSolver solver;  // one per thread
+    for (std::size_t i = begin; i < end; ++i) {
+      ProblemSolver::prepare(problems[i], results[i]);
+      // Each problem as if alone: the Step-2 slot a previous problem preferred can pick
+      // another of several valid synchronized profiles, and chunks have other previous ones.
+      solver.forget_case_orders();
+      solver.solve(problems[i], results[i]);
+    }
+  });
   return results;
 }
 
-std::vector<ProblemResult> solve_all_timed(const std::vector<Problem>& problems) {
-  std::vector<ProblemResult> results(problems.size());
-  ProblemSolver solver;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    ProblemSolver::prepare(problems[i], results[i]);
-    solver.solve(problems[i], results[i]);  // warm-up: caches, branch predictors, case order
-  }
-  using Clock = std::chrono::steady_clock;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    const Clock::time_point begin = Clock::now();
-    solver.solve(problems[i], results[i]);
-    const Clock::time_point end = Clock::now();
-    results[i].calc_us = std::chrono::duration<double, std::micro>(end - begin).count();
-  }
+std::vector<ProblemResult> solve_all_timed(const std::vector<Problem>& problems,
+                                           std::size_t threads) {
+  std::vector<ProblemResult> results = solve_all(problems, threads);
+  // The timing pass, after solve_all's warm-up of caches and branch predictors: back to back
+  // with the case orders carried from problem to problem as in a control loop, into scratch
+  // results (prepared outside the timed region), so that what is written never depends on
+  // the chunks.
+  run_in_chunks(problems.size(), threads, [&](std::size_t begin, std::size_t end) {
+    ProblemSolver solver;
+    ProblemResult scratch;
+    using Clock = std::chrono::steady_clock;
+    for (std::size_t i = begin; i < end; ++i) {
+      ProblemSolver::prepare(problems[i], scratch);
+      const Clock::time_point start = Clock::now();
+      solver.solve(problems[i], scratch);
+      const Clock::time_point stop = Clock::now();
+      results[i].calc_us = std::chrono::duration<double, std::micro>(stop - start).count();
+    }
+  });
   return results;
 }
 

@@ -30,6 +30,10 @@ class ProblemSolver {
   // Sizes `result` for `problem` so that solve() does not allocate.
   static void prepare(const Problem& problem, ProblemResult& result);
 
+  // Back to the cold case orders (CaseOrder::reset): the next solve is that of a problem
+  // alone, whatever was solved before.
+  void forget_case_orders() noexcept;
+
   // One axis; several axes without synchronization (each axis on its own, duration = the
   // longest) or time-synchronized (synchronize_time: ErrorSynchronization where the derived
   // fixed-duration cases give no profile), for either interface (the status is the
@@ -44,11 +48,16 @@ class ProblemSolver {
   std::unique_ptr<AxisSolution> scratch_;  // large: on the heap, reused
 };
 
-// Solves all problems: one untimed warm-up pass, then every problem timed back to back
-// with std::chrono::steady_clock (calc_us). The results are those of the timed pass.
-std::vector<ProblemResult> solve_all_timed(const std::vector<Problem>& problems);
+// Solves all problems (solve_all: each as if alone), then solves every one again, timed back
+// to back with std::chrono::steady_clock and the case orders carried along as in a control
+// loop (calc_us). The results written are solve_all's. With `threads` > 1 the problems are
+// split into that many contiguous chunks, each solved by its own thread and solver; the
+// results, in input order, do not depend on the thread count, only calc_us does (a time).
+std::vector<ProblemResult> solve_all_timed(const std::vector<Problem>& problems,
+                                           std::size_t threads = 1);
 
-// Solves all problems once, untimed.
-std::vector<ProblemResult> solve_all(const std::vector<Problem>& problems);
+// Solves all problems once, untimed, each with the cold case orders (so the result of a
+// problem does not depend on the problems before it), chunked over `threads` as above.
+std::vector<ProblemResult> solve_all(const std::vector<Problem>& problems, std::size_t threads = 1);
 
 }  // namespace otgen::cli

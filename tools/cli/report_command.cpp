@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 #include <vector>
@@ -21,10 +24,6 @@
 #include "problem_file.hpp"
 #include "reference_file.hpp"
 
-#ifndef OTGEN_SOURCE_DIR
-#error "OTGEN_SOURCE_DIR must name the source tree (set by cli/CMakeLists.txt)"
-#endif
-
 namespace otgen::cli {
 
 namespace {
@@ -34,11 +33,15 @@ namespace fs = std::filesystem;
 constexpr std::string_view kUsage =
     "usage: otgen report [--out DIR] [--generated DIR] [--data DIR]\n"
     "\n"
-    "Writes DIR/op_counts.md and DIR/accuracy.md (DIR defaults to 'report'):\n"
-    "  --generated DIR  where op_counts.json is (default: the source tree's generated/)\n"
+    "A developer's tool: compares the generated solvers' operation counts with Beul &\n"
+    "Behnke's Table III and otgen's results with the reference sets. Run it from the\n"
+    "repository root (the defaults are relative to the current directory), or name the\n"
+    "directories. Writes DIR/op_counts.md and DIR/accuracy.md:\n"
+    "  --out DIR        where the tables go (default: report; created if missing)\n"
+    "  --generated DIR  where op_counts.json is (default: generated)\n"
     "  --data DIR       reference sets NAME.problems.csv + NAME.reference.csv,\n"
     "                   beul_table3.csv and the exact references exact/NAME.exact.csv\n"
-    "                   (default: the source tree's tests/data/)\n";
+    "                   (default: tests/data)\n";
 
 constexpr std::array<OptionSpec, 3> kOptions = {{
     {"out", "--out", "", true},
@@ -65,6 +68,25 @@ std::vector<std::string> find_reference_sets(const fs::path& dir) {
   }
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// The output directory need not exist yet, but the nearest part of it that does must be a
+// writable directory: checked before the minutes of solving, not after.
+void check_output_tree(const fs::path& out_dir) {
+  std::error_code error;
+  fs::path existing = fs::absolute(out_dir, error);
+  while (!fs::exists(existing, error) && existing.has_parent_path() &&
+         existing != existing.parent_path()) {
+    existing = existing.parent_path();
+  }
+  if (!fs::is_directory(existing, error)) {
+    throw CliError(fmt::format("{}: cannot create the output directory: '{}' is not a directory",
+                               out_dir.string(), existing.string()));
+  }
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) {
+    throw CliError(fmt::format("{}: cannot create the output directory: '{}': {}", out_dir.string(),
+                               existing.string(), std::strerror(errno)));
+  }
 }
 
 void print_set_summary(std::ostream& out, const SetAccuracy& s) {
@@ -103,10 +125,17 @@ int run_report(std::span<const std::string> args, std::ostream& out) {
                    kExitUsage);
   }
   const fs::path out_dir = parsed.value("out").value_or("report");
-  const fs::path generated_dir =
-      parsed.value("generated").value_or(fs::path(OTGEN_SOURCE_DIR) / "generated");
-  const fs::path data_dir =
-      parsed.value("data").value_or(fs::path(OTGEN_SOURCE_DIR) / "tests" / "data");
+  // Relative to the current directory: the installed tool knows no source tree.
+  const fs::path generated_dir = parsed.value("generated").value_or("generated");
+  const fs::path data_dir = parsed.value("data").value_or(fs::path("tests") / "data");
+  if (!fs::is_directory(generated_dir) || !fs::is_directory(data_dir)) {
+    throw CliError(
+        fmt::format("otgen report: {}: no such directory (run it from the repository "
+                    "root, or give --generated and --data)",
+                    (!fs::is_directory(generated_dir) ? generated_dir : data_dir).string()));
+  }
+
+  check_output_tree(out_dir);
 
   // Read and compute everything before writing anything.
   const fs::path op_counts_path = generated_dir / "op_counts.json";
@@ -144,8 +173,8 @@ int run_report(std::span<const std::string> args, std::ostream& out) {
   AtomicFile accuracy_md(out_dir / "accuracy.md");
   write_accuracy_markdown(accuracy_md.stream(), sets, data_dir.string());
   write_exact_accuracy_markdown(accuracy_md.stream(), exact_sets, exact_dir.string());
-  op_counts_md.commit();
-  accuracy_md.commit();
+  const std::array<AtomicFile*, 2> tables = {&op_counts_md, &accuracy_md};
+  commit_together(tables);
 
   std::size_t matched = 0;
   std::int64_t total_ops = 0;
