@@ -1,14 +1,16 @@
 // The Python module `otgen`: a thin pybind11 layer over the multi-axis API of
-// otgen/otgen.hpp with the axis count chosen at run time (Generator<kDynamicDOFs>). Per-axis
-// values cross as Python lists (of State, Limits, bool, Interface), sampled trajectories as
-// NumPy arrays; an error result raises otgen.Error, whose `result` holds the code.
+// otgen/otgen.hpp with the axis count chosen at run time
+// (Generator<kDynamicDOFs>). Per-axis values cross as Python lists (of State,
+// Limits, bool, Interface), sampled trajectories as NumPy arrays; an error
+// result raises otgen.Error, whose `result` holds the code.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
+#include <pybind11/stl.h>  // lists, and std::optional as None
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,10 +26,12 @@ using Trajectory = otgen::Trajectory<kDyn>;
 using Output = otgen::OutputParameter<kDyn>;
 using Generator = otgen::Generator<kDyn>;
 
-// otgen.Error (a RuntimeError), created at import; a new reference kept for the module's life.
+// otgen.Error (a RuntimeError), created at import; a new reference kept for the
+// module's life.
 PyObject* error_type = nullptr;
 
-// Success results pass through, errors raise otgen.Error with the code as `result`.
+// Success results pass through, errors raise otgen.Error with the code as
+// `result`.
 otgen::Result checked(otgen::Result r) {
   if (!otgen::is_error(r)) return r;
   py::object error = py::reinterpret_borrow<py::object>(error_type)(std::string("otgen: ") +
@@ -37,8 +41,8 @@ otgen::Result checked(otgen::Result r) {
   throw py::error_already_set();
 }
 
-// The axes' values of one field as a list, and a list (one value per axis) into the field;
-// a wrong length is the caller's error, not a silent truncation.
+// The axes' values of one field as a list, and a list (one value per axis) into
+// the field; a wrong length is the caller's error, not a silent truncation.
 template <typename T>
 std::vector<T> axes(const std::array<T, Input::kCapacity>& field, std::size_t n) {
   return std::vector<T>(field.begin(), field.begin() + static_cast<std::ptrdiff_t>(n));
@@ -54,7 +58,8 @@ void set_axes(std::array<T, Input::kCapacity>& field, std::size_t n, const std::
   std::copy(v.begin(), v.end(), field.begin());
 }
 
-// A state from a State or any (p, v, a) sequence, so that lists of tuples work as input.
+// A state from a State or any (p, v, a) sequence, so that lists of tuples work
+// as input.
 otgen::State to_state(py::handle h) {
   if (py::isinstance<otgen::State>(h)) return h.cast<otgen::State>();
   const auto values = h.cast<std::vector<double>>();
@@ -68,7 +73,8 @@ std::vector<otgen::State> to_states(const py::sequence& seq) {
   return states;
 }
 
-// Samples every axis at each of `times`: arrays p, v, a, j of shape (len(times), axes).
+// Samples every axis at each of `times`: arrays p, v, a, j of shape
+// (len(times), axes).
 py::tuple sample(const Trajectory& trajectory,
                  const py::array_t<double, py::array::c_style | py::array::forcecast>& times) {
   if (times.ndim() != 1) throw py::value_error("times: a one-dimensional array");
@@ -121,13 +127,15 @@ void bind_enums(py::module_& m) {
   py::enum_<otgen::Interface>(m, "Interface")
       .value("Position", otgen::Interface::Position)
       .value("Velocity", otgen::Interface::Velocity);
-  // What is requested and what a trajectory got (synchronization_applied): one enum.
-  py::enum_<otgen::Synchronization>(m, "Synchronization")
+  py::enum_<otgen::Synchronization>(m, "Synchronization", "requested, and what was applied")
+      .value("None_", otgen::Synchronization::None)
       .value("Time", otgen::Synchronization::Time)
       .value("TimeIfNecessary", otgen::Synchronization::TimeIfNecessary)
       .value("Phase", otgen::Synchronization::Phase)
-      .value("StraightLine", otgen::Synchronization::StraightLine)
-      .value("None_", otgen::Synchronization::None);
+      .value("StraightLine", otgen::Synchronization::StraightLine);
+  py::enum_<otgen::DurationDiscretization>(m, "DurationDiscretization")
+      .value("Continuous", otgen::DurationDiscretization::Continuous)
+      .value("Discrete", otgen::DurationDiscretization::Discrete);
   py::enum_<otgen::PhaseFallback>(m, "PhaseFallback")
       .value("None_", otgen::PhaseFallback::None)
       .value("Collinearity", otgen::PhaseFallback::Collinearity)
@@ -161,6 +169,12 @@ void bind_values(py::module_& m) {
       .def_readwrite("amin", &otgen::Limits::amin)
       .def_readwrite("jmax", &otgen::Limits::jmax)
       .def("__repr__", &limits_repr);
+
+  py::class_<otgen::PositionExtrema>(m, "PositionExtrema")
+      .def_readonly("min", &otgen::PositionExtrema::min)
+      .def_readonly("max", &otgen::PositionExtrema::max)
+      .def_readonly("time_min", &otgen::PositionExtrema::time_min)
+      .def_readonly("time_max", &otgen::PositionExtrema::time_max);
 
   py::class_<otgen::Profile>(m, "Profile", "One axis' constant-jerk profile")
       .def_readonly("duration", &otgen::Profile::duration)
@@ -222,6 +236,11 @@ void bind_input(py::module_& m) {
             set_axes(in.enabled, in.size(), v, "enabled");
           })
       .def_property(
+          "synchronized", [](const Input& in) { return axes(in.synchronized, in.size()); },
+          [](Input& in, const std::vector<bool>& v) {
+            set_axes(in.synchronized, in.size(), v, "synchronized");
+          })
+      .def_property(
           "interface", [](const Input& in) { return axes(in.interface, in.size()); },
           [](Input& in, const py::object& value) {
             // One interface for every axis, or a list of them.
@@ -232,7 +251,13 @@ void bind_input(py::module_& m) {
             set_axes(in.interface, in.size(), value.cast<std::vector<otgen::Interface>>(),
                      "interface");
           })
-      .def_readwrite("synchronization", &Input::synchronization);
+      .def_readwrite("synchronization", &Input::synchronization)
+      .def_readwrite("minimum_duration", &Input::minimum_duration)
+      .def_readwrite("duration_discretization", &Input::duration_discretization);
+}
+
+void check_axis(const Trajectory& t, std::size_t dof) {
+  if (dof >= t.size()) throw py::index_error("no axis " + std::to_string(dof));
 }
 
 void bind_trajectory(py::module_& m) {
@@ -245,13 +270,29 @@ void bind_trajectory(py::module_& m) {
           [](const Trajectory& t) { return axes(t.independent_min_durations(), t.size()); })
       .def_property_readonly("synchronization_applied", &Trajectory::synchronization_applied)
       .def_property_readonly("phase_fallback", &Trajectory::phase_fallback)
+      .def_property_readonly("calculation_duration", &Trajectory::calculation_duration,
+                             "microseconds")
       .def(
           "profile",
           [](const Trajectory& t, std::size_t dof) {
-            if (dof >= t.size()) throw py::index_error("no axis " + std::to_string(dof));
+            check_axis(t, dof);
             return t.profile(dof);
           },
           py::arg("dof"))
+      .def(
+          "position_extrema",
+          [](const Trajectory& t, std::size_t dof) {
+            check_axis(t, dof);
+            return t.position_extrema(dof);
+          },
+          py::arg("dof"))
+      .def(
+          "first_time_at_position",
+          [](const Trajectory& t, std::size_t dof, double position, double after) {
+            check_axis(t, dof);
+            return t.first_time_at_position(dof, position, after);
+          },
+          py::arg("dof"), py::arg("position"), py::arg("after") = 0.0, "a time, or None")
       .def(
           "at_time",
           [](const Trajectory& t, double time) {
@@ -272,12 +313,14 @@ void bind_trajectory(py::module_& m) {
       .def_readonly("trajectory", &Output::trajectory)
       .def_readonly("time", &Output::time)
       .def_readonly("new_calculation", &Output::new_calculation)
+      .def_readonly("calculation_duration", &Output::calculation_duration, "microseconds")
       .def("pass_to_input", &Output::pass_to_input, py::arg("input"));
 }
 
 void bind_generator(py::module_& m) {
   py::class_<Generator>(m, "Generator")
       .def(py::init<double>(), py::arg("cycle_time"))
+      .def_property_readonly("cycle_time", &Generator::cycle_time)
       .def(
           "calculate",
           [](Generator& g, const Input& in) {
@@ -299,7 +342,9 @@ void bind_generator(py::module_& m) {
 }  // namespace
 
 PYBIND11_MODULE(otgen, m) {
-  m.doc() = "otgen: time-optimal jerk-limited trajectories (multi-axis, axis count at run time)";
+  m.doc() =
+      "otgen: time-optimal jerk-limited trajectories (multi-axis, axis "
+      "count at run time)";
   m.attr("__version__") = OTGEN_VERSION;
   m.attr("MAX_DOFS") = Input::kCapacity;
   error_type = PyErr_NewExceptionWithDoc("otgen.Error", "An error result; its code is `result`",

@@ -140,3 +140,64 @@ def test_phase_synchronization_reports_what_was_applied():
     assert trajectory.phase_fallback == otgen.PhaseFallback.None_
     p, _, _, _ = trajectory.sample(np.linspace(0.0, trajectory.duration, 50))
     assert p[:, 1] == pytest.approx(p[:, 0] / 2.0, abs=1e-12)  # on the straight line
+
+
+def test_limits_have_no_silent_defaults():
+    assert math.isnan(otgen.Limits().jmax)
+    inp = two_axis_input()
+    inp.limits = [LIMITS, otgen.Limits(vmax=1.0, vmin=-1.0, amax=1.0, amin=-1.0)]  # no jmax
+    with pytest.raises(otgen.Error) as info:
+        otgen.Generator(0.001).calculate(inp)
+    assert info.value.result == otgen.Result.ErrorMissingLimit
+    # A velocity axis needs no velocity limits.
+    inp = otgen.InputParameter(1)
+    inp.current = [otgen.State()]
+    inp.target = [otgen.State(0.0, 0.5)]
+    inp.limits = otgen.Limits(amax=1.0, amin=-1.0, jmax=1.0)
+    inp.interface = otgen.Interface.Velocity
+    assert otgen.Generator(0.001).calculate(inp).at_time(10.0)[0].v == pytest.approx(0.5)
+
+
+def test_minimum_duration_and_discrete_duration():
+    inp = two_axis_input()
+    inp.minimum_duration = 13.0
+    assert otgen.Generator(0.001).calculate(inp).duration == pytest.approx(13.0)
+    inp = otgen.InputParameter(1)
+    inp.current = [otgen.State()]
+    inp.target = [otgen.State(1.0)]
+    inp.limits = LIMITS
+    inp.duration_discretization = otgen.DurationDiscretization.Discrete
+    generator = otgen.Generator(0.3)
+    assert generator.cycle_time == 0.3
+    duration = generator.calculate(inp).duration
+    assert duration / 0.3 == pytest.approx(round(duration / 0.3), abs=1e-9)
+    inp.minimum_duration = -1.0
+    with pytest.raises(otgen.Error) as info:
+        generator.calculate(inp)
+    assert info.value.result == otgen.Result.ErrorInvalidInput
+
+
+def test_unsynchronized_axis_takes_its_own_time():
+    inp = two_axis_input()
+    inp.synchronized = [True, False]
+    assert inp.synchronized == [True, False]
+    trajectory = otgen.Generator(0.001).calculate(inp)
+    assert trajectory.profile(1).duration < trajectory.duration == pytest.approx(12.0)
+
+
+def test_position_extrema_and_first_time_at_position():
+    inp = otgen.InputParameter(1)
+    inp.current = [otgen.State(0.0, 1.0)]  # moving away from the target first
+    inp.target = [otgen.State(-1.0)]
+    inp.limits = LIMITS
+    trajectory = otgen.Generator(0.001).calculate(inp)
+    extrema = trajectory.position_extrema(0)
+    assert extrema.max > 0.0 and extrema.min == pytest.approx(-1.0)
+    p, v, _, _ = trajectory.sample([extrema.time_max])
+    assert p[0, 0] == pytest.approx(extrema.max) and v[0, 0] == pytest.approx(0.0, abs=1e-9)
+    time = trajectory.first_time_at_position(0, -0.5)
+    assert trajectory.at_time(time)[0].p == pytest.approx(-0.5)
+    assert trajectory.first_time_at_position(0, 5.0) is None
+    assert trajectory.calculation_duration >= 0.0
+    with pytest.raises(IndexError):
+        trajectory.position_extrema(1)

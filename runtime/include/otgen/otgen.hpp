@@ -276,10 +276,11 @@ class Generator {
     return Result::Working;
   }
 
-  // Whether a duration meets the request (phase synchronization does not take one).
+  // Whether a duration meets the request (phase synchronization does not take one): at
+  // least the minimum, and k * step as synchronization_time computes its multiples.
   static bool meets(double duration, const DurationRequest& request) noexcept {
     return duration >= request.minimum &&
-           (request.step <= 0.0 || std::fmod(duration, request.step) == 0.0);
+           (request.step <= 0.0 || duration == std::round(duration / request.step) * request.step);
   }
 
   Result plan(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
