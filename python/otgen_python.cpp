@@ -1,8 +1,7 @@
 // The Python module `otgen`: a thin pybind11 layer over the multi-axis API of
-// otgen/otgen.hpp with the axis count chosen at run time
-// (Generator<kDynamicDOFs>). Per-axis values cross as Python lists (of State,
-// Limits, bool, Interface), sampled trajectories as NumPy arrays; an error
-// result raises otgen.Error, whose `result` holds the code.
+// otgen/otgen.hpp with the axis count chosen at run time (Generator<kDynamicDOFs>). Per-axis
+// values cross as Python lists (of State, Limits, bool, Interface), sampled trajectories as
+// NumPy arrays; an error result raises otgen.Error, whose `result` holds the code.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>  // lists, and std::optional as None
@@ -26,12 +25,10 @@ using Trajectory = otgen::Trajectory<kDyn>;
 using Output = otgen::OutputParameter<kDyn>;
 using Generator = otgen::Generator<kDyn>;
 
-// otgen.Error (a RuntimeError), created at import; a new reference kept for the
-// module's life.
+// otgen.Error (a RuntimeError), created at import; a new reference kept for the module's life.
 PyObject* error_type = nullptr;
 
-// Success results pass through, errors raise otgen.Error with the code as
-// `result`.
+// Success results pass through, errors raise otgen.Error with the code as `result`.
 otgen::Result checked(otgen::Result r) {
   if (!otgen::is_error(r)) return r;
   py::object error = py::reinterpret_borrow<py::object>(error_type)(std::string("otgen: ") +
@@ -41,8 +38,8 @@ otgen::Result checked(otgen::Result r) {
   throw py::error_already_set();
 }
 
-// The axes' values of one field as a list, and a list (one value per axis) into
-// the field; a wrong length is the caller's error, not a silent truncation.
+// The axes' values of one field as a list, and a list (one value per axis) into the field;
+// a wrong length is the caller's error, not a silent truncation.
 template <typename T>
 std::vector<T> axes(const std::array<T, Input::kCapacity>& field, std::size_t n) {
   return std::vector<T>(field.begin(), field.begin() + static_cast<std::ptrdiff_t>(n));
@@ -58,8 +55,7 @@ void set_axes(std::array<T, Input::kCapacity>& field, std::size_t n, const std::
   std::copy(v.begin(), v.end(), field.begin());
 }
 
-// A state from a State or any (p, v, a) sequence, so that lists of tuples work
-// as input.
+// A state from a State or any (p, v, a) sequence, so that lists of tuples work as input.
 otgen::State to_state(py::handle h) {
   if (py::isinstance<otgen::State>(h)) return h.cast<otgen::State>();
   const auto values = h.cast<std::vector<double>>();
@@ -73,8 +69,7 @@ std::vector<otgen::State> to_states(const py::sequence& seq) {
   return states;
 }
 
-// Samples every axis at each of `times`: arrays p, v, a, j of shape
-// (len(times), axes).
+// Samples every axis at each of `times`: arrays p, v, a, j of shape (len(times), axes).
 py::tuple sample(const Trajectory& trajectory,
                  const py::array_t<double, py::array::c_style | py::array::forcecast>& times) {
   if (times.ndim() != 1) throw py::value_error("times: a one-dimensional array");
@@ -127,7 +122,8 @@ void bind_enums(py::module_& m) {
   py::enum_<otgen::Interface>(m, "Interface")
       .value("Position", otgen::Interface::Position)
       .value("Velocity", otgen::Interface::Velocity);
-  py::enum_<otgen::Synchronization>(m, "Synchronization", "requested, and what was applied")
+  // What is requested and what a trajectory got (synchronization_applied): one enum.
+  py::enum_<otgen::Synchronization>(m, "Synchronization")
       .value("None_", otgen::Synchronization::None)
       .value("Time", otgen::Synchronization::Time)
       .value("TimeIfNecessary", otgen::Synchronization::TimeIfNecessary)
