@@ -17,10 +17,9 @@ endif()
 
 # Diagnostic program, not a test: census of the time-synchronization failures over random
 # problems (tools/sync_failure_census.cpp).
-add_executable(otgen_sync_census tools/sync_failure_census.cpp support/sync_property.cpp
-               support/verifier.cpp)
+add_executable(otgen_sync_census tools/sync_failure_census.cpp support/sync_property.cpp)
 target_include_directories(otgen_sync_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(otgen_sync_census PRIVATE otgen_runtime)
+target_link_libraries(otgen_sync_census PRIVATE otgen_runtime otgen_verifier)
 if(OTGEN_REGENERATE)
   target_compile_definitions(otgen_tests PRIVATE
     OTGEN_FRESH_GENERATED_DIR="${PROJECT_BINARY_DIR}/generated_root/generated")
@@ -32,9 +31,9 @@ gtest_discover_tests(otgen_tests DISCOVERY_TIMEOUT 60)
 
 # Diagnostic program, not a test: census of the closed-loop failures (tools/closed_loop_census.cpp).
 add_executable(otgen_closed_loop_census tools/closed_loop_census.cpp support/closed_loop.cpp
-               support/sync_property.cpp support/verifier.cpp)
+               support/sync_property.cpp)
 target_include_directories(otgen_closed_loop_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(otgen_closed_loop_census PRIVATE otgen_runtime)
+target_link_libraries(otgen_closed_loop_census PRIVATE otgen_runtime otgen_verifier)
 
 # libFuzzer target of the problem-file path (clang only; see tests/fuzz/CMakeLists.txt).
 option(OTGEN_BUILD_FUZZ "Build the libFuzzer target in tests/fuzz (needs clang)" OFF)

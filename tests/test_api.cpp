@@ -9,13 +9,13 @@
 
 #include "otgen/otgen.hpp"
 #include "support/reference_sets.hpp"
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
 
 using namespace otgen;
 using otgen::testing::reference_set;
 using otgen::testing::ReferenceProblem;
 using otgen::testing::ReferenceSet;
-using otgen::testing::verify_segments;
+using otgen::verify::verify_segments;
 
 TEST(Api, SingleAxisBeulBehnkeFigure2) {
   Generator<1> generator(0.001);
@@ -281,7 +281,7 @@ void expect_verified(const InputParameter<N>& input, const Trajectory<N>& trajec
   for (std::size_t k = 0; k < N; ++k) {
     if (!input.enabled[k]) continue;
     const auto report = verify_segments(trajectory.profile(k), input.target[k], input.limits[k]);
-    EXPECT_TRUE(ok(report)) << "axis " << k << ": " << otgen::testing::failures(report);
+    EXPECT_TRUE(ok(report)) << "axis " << k << ": " << otgen::verify::failures(report);
     if (synchronized) {
       EXPECT_NEAR(static_cast<double>(report.duration), trajectory.duration(),
                   1e-12 * trajectory.duration())

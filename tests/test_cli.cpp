@@ -23,7 +23,7 @@
 #include "cli_error.hpp"
 #include "op_count_report.hpp"
 #include "op_counts.hpp"
-#include "profile_check.hpp"
+#include "verifier/verifier.hpp"
 
 #ifndef OTGEN_CLI_PATH
 #error "OTGEN_CLI_PATH must name the otgen executable"
@@ -32,6 +32,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using namespace otgen::verify;
 
 constexpr const char* kHeader = "id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax";
 // Beul & Behnke Fig. 2: rest to rest over 5 with vmax 1, amax 0.5, jmax 1 (T = 7.5 s).
@@ -1351,37 +1352,46 @@ otgen::Profile braked_profile(otgen::AxisProblem& problem) {
   return profile;
 }
 
-TEST(ProfileCheck, IntegratesTheBrakeFirstAndSeparatesTheStartExcess) {
+// What otgen report takes from the verifier: from the problem's start, the brake first, the
+// profile's duration against its segments, the excess beyond the start's own.
+TEST(ReportProfileCheck, IntegratesTheBrakeFirstAndSeparatesTheStartExcess) {
   otgen::AxisProblem problem = degenerated_problem();
   const otgen::Profile profile = braked_profile(problem);
   EXPECT_EQ(problem.target.v, 0.875);
-  const otgen::cli::ProfileCheck c = otgen::cli::check_profile(problem, profile);
-  EXPECT_FALSE(c.malformed);
-  EXPECT_LT(c.final_p_error, 1e-12L);
-  EXPECT_LT(c.final_v_error, 1e-12L);
-  EXPECT_LT(c.final_a_error, 1e-12L);
-  EXPECT_EQ(c.start_excess, 1.0L);     // (2 - 1) / 1
-  EXPECT_EQ(c.limit_violation, 0.0L);  // v only falls from its start value
+  const VerifyReport c = verify_profile(problem, profile);
+  EXPECT_FALSE(c.duration_mismatch);
+  EXPECT_LT(c.error_p, 1e-12);
+  EXPECT_LT(c.error_v, 1e-12);
+  EXPECT_LT(c.error_a, 1e-12);
+  EXPECT_EQ(c.start_violation, 1.0);       // (2 - 1) / 1
+  EXPECT_EQ(excess_beyond_start(c), 0.0);  // v only falls from its start value
+  EXPECT_TRUE(ok(c, tolerances_for(problem))) << failures(c, tolerances_for(problem));
 
   // Without the brake segments the durations no longer sum to T and the target is missed.
   otgen::Profile no_brake = profile;
   no_brake.brake_t = {0, 0};
-  const otgen::cli::ProfileCheck d = otgen::cli::check_profile(problem, no_brake);
-  EXPECT_TRUE(d.malformed);
-  EXPECT_GT(d.final_v_error, 0.1L);
+  const VerifyReport d = verify_profile(problem, no_brake);
+  EXPECT_TRUE(d.duration_mismatch);
+  EXPECT_GT(d.error_v, 0.1);
+  EXPECT_NE(failures(d, tolerances_for(problem)).find("the profile says 3.75"), std::string::npos);
+
+  // The problem's start counts, not the one the profile carries.
+  otgen::Profile moved = profile;
+  moved.start.v = 0;
+  EXPECT_EQ(verify_profile(problem, moved).error_v, c.error_v);
 }
 
-TEST(ProfileCheck, ReportsExcessBeyondTheStartsOwn) {
+TEST(ReportProfileCheck, ReportsExcessBeyondTheStartsOwn) {
   otgen::AxisProblem problem = degenerated_problem();
   otgen::Profile profile;
-  profile.brake_t = {0.5, 0};  // accelerates first: v rises from 2 to 2.125
+  profile.brake_t = {0.5, 0};  // accelerates first: v rises from 2 to 2.125, then to 2.25
   profile.brake_j = {1, 0};
   profile.t = {0.5, 0, 0, 0, 0, 0, 0};
   profile.j = {-1, 0, 0, 0, 0, 0, 0};
   profile.duration = 1.0;
-  const otgen::cli::ProfileCheck c = otgen::cli::check_profile(problem, profile);
-  EXPECT_FALSE(c.malformed);
-  EXPECT_NEAR(static_cast<double>(c.limit_violation), 0.25, 1e-15);  // (2.25 - 2) / vmax
+  const VerifyReport c = verify_profile(problem, profile);
+  EXPECT_FALSE(c.duration_mismatch);
+  EXPECT_NEAR(excess_beyond_start(c), 0.25, 1e-15);  // (2.25 - 2) / vmax
 
   // Inside the limits but a0 carries v over vmax: v0 + a0^2 / (2 jmax) is unavoidable.
   problem.start = {0, 0.9, 0.5};
@@ -1389,12 +1399,13 @@ TEST(ProfileCheck, ReportsExcessBeyondTheStartsOwn) {
   profile.t = {0.5, 0, 0, 0, 0, 0, 0};
   profile.j = {-1, 0, 0, 0, 0, 0, 0};
   profile.duration = 0.5;
-  const otgen::cli::ProfileCheck d = otgen::cli::check_profile(problem, profile);
-  EXPECT_NEAR(static_cast<double>(d.start_excess), 0.025, 1e-15);
-  EXPECT_EQ(d.limit_violation, 0.0L);
+  const VerifyReport d = verify_profile(problem, profile);
+  ASSERT_FALSE(d.checkpoints.empty());
+  EXPECT_NEAR(d.checkpoints.front().committed[0], 0.025, 1e-15);
+  EXPECT_NEAR(excess_beyond_start(d), 0.0, 1e-15);
 }
 
-TEST(ProfileCheck, VelocityInterfaceIgnoresPositionAndVelocityLimits) {
+TEST(ReportProfileCheck, VelocityInterfaceIgnoresPositionAndVelocityLimits) {
   otgen::AxisProblem problem;
   problem.start = {0, 0, 0};
   problem.target = {123, 3, 0};  // the position is free; v = 3 is beyond vmax = 1
@@ -1404,22 +1415,20 @@ TEST(ProfileCheck, VelocityInterfaceIgnoresPositionAndVelocityLimits) {
   profile.t = {1, 2, 1, 0, 0, 0, 0};
   profile.j = {1, 0, -1, 0, 0, 0, 0};
   profile.duration = 4;
-  const otgen::cli::ProfileCheck c = otgen::cli::check_profile(problem, profile);
-  EXPECT_FALSE(c.position_checked);
-  EXPECT_EQ(c.final_p_error, 0.0L);
-  EXPECT_LT(c.final_v_error, 1e-15L);
-  EXPECT_EQ(c.limit_violation, 0.0L);
+  const VerifyReport c = verify_profile(problem, profile);
+  EXPECT_TRUE(ok(c, tolerances_for(problem))) << failures(c, tolerances_for(problem));
+  EXPECT_LT(c.error_v, 1e-15);
+  EXPECT_EQ(excess_beyond_start(c, /*check_velocity_limits=*/false), 0.0);
   // The acceleration limit still counts.
   problem.limits.amax = 0.5;
-  EXPECT_NEAR(static_cast<double>(otgen::cli::check_profile(problem, profile).limit_violation), 1.0,
-              1e-15);
+  EXPECT_NEAR(excess_beyond_start(verify_profile(problem, profile), false), 1.0, 1e-15);
   // The same profile with the position interface misses p and exceeds vmax.
   problem.interface = otgen::Interface::Position;
   problem.limits.amax = 1;
-  const otgen::cli::ProfileCheck d = otgen::cli::check_profile(problem, profile);
-  EXPECT_TRUE(d.position_checked);
-  EXPECT_GT(d.final_p_error, 100.0L);
-  EXPECT_NEAR(static_cast<double>(d.limit_violation), 2.0, 1e-15);
+  const VerifyReport d = verify_profile(problem, profile);
+  EXPECT_FALSE(ok(d, tolerances_for(problem)));
+  EXPECT_GT(d.error_p, 100.0);
+  EXPECT_NEAR(excess_beyond_start(d), 2.0, 1e-12);  // less the rounding the verifier allows
 }
 
 TEST(OpCountReport, NewFamiliesNeverMatchABeulRow) {

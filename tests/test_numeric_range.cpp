@@ -20,8 +20,8 @@
 //
 // Degenerated starts over the same range (v0, a0 or the committed velocity v0 + a0|a0|/(2 jmax)
 // up to three times beyond a limit): solved and verified with the verifier's degenerated-start
-// rule (support/verifier.hpp), mirror and scale checks (no time reversal: the reversed problem
-// would have an unreachable target).
+// rule (tools/cli/verifier/verifier.hpp), mirror and scale checks (no time reversal: the reversed
+// problem would have an unreachable target).
 //
 // What the tests define at exact zeros and exactly reached limits:
 // - Zero displacement at rest (start == target, v = a = 0): a success (not an error) with
@@ -58,7 +58,9 @@
 #include "otgen/types.hpp"
 #include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen::testing {
 namespace {

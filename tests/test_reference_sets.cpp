@@ -16,13 +16,13 @@
 #include "otgen/types.hpp"
 #include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen::testing {
 namespace {
 
-// Durations agree with the reference when |T - T_ref| <= kDurationTolerance * max(1, T_ref).
-constexpr double kDurationTolerance = 1e-9;
 // A profile's reported duration must equal the sum of its phases to this relative precision.
 constexpr double kDurationConsistency = 1e-12;
 // Failures (and informational cases) printed in full; the rest are only counted.
@@ -43,7 +43,7 @@ std::string context(const ReferenceSet& set, const ReferenceProblem& problem) {
 struct Summary {
   std::size_t problems = 0;
   std::size_t compared = 0;       // reference ok, otgen ok
-  std::size_t matched = 0;        // within kDurationTolerance
+  std::size_t matched = 0;        // durations_agree
   std::size_t shorter = 0;        // otgen shorter than the reference (beyond the tolerance)
   std::size_t longer = 0;         // otgen longer than the reference (failure)
   std::size_t ruckig_failed = 0;  // reference status is a Ruckig failure
@@ -108,8 +108,8 @@ void check_single_axis_set(const std::string& name) {
     if (verified) {
       ++sum.verified;
     } else {
-      failures.add(
-          where, "profile not verified: " + testing::failures(report) + "\n  " + describe(report));
+      failures.add(where,
+                   "profile not verified: " + verify::failures(report) + "\n  " + describe(report));
     }
     sum.max_scaled_error_p = std::max(sum.max_scaled_error_p, report.scaled_error_p);
     sum.max_scaled_error_v = std::max(sum.max_scaled_error_v, report.scaled_error_v);
@@ -124,12 +124,11 @@ void check_single_axis_set(const std::string& name) {
 
     if (!ref_ok) continue;
     ++sum.compared;
-    const double tol = kDurationTolerance * std::max(1.0, ref.duration);
     const double diff = T - ref.duration;
-    if (std::fabs(diff) <= tol) {
+    if (durations_agree(T, ref.duration)) {
       ++sum.matched;
       sum.max_duration_deviation =
-          std::max(sum.max_duration_deviation, std::fabs(diff) / std::max(1.0, ref.duration));
+          std::max(sum.max_duration_deviation, duration_disagreement(T, ref.duration));
     } else if (diff < 0.0) {
       ++sum.shorter;
       const std::string line =

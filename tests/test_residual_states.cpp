@@ -7,7 +7,9 @@
 
 #include "otgen/axis.hpp"
 #include "otgen/otgen.hpp"
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen {
 namespace {
@@ -17,12 +19,12 @@ void expect_solved(const AxisProblem& problem) {
   const Result r = solve_axis(problem, solution);
   ASSERT_EQ(r, Result::Working) << "v0 " << problem.start.v << " a0 " << problem.start.a;
   ASSERT_TRUE(solution.optimal.finite());
-  testing::Tolerances tol;
+  verify::Tolerances tol;
   tol.allow_start_excess = true;
-  const testing::VerifyReport report =
-      testing::verify_segments(solution.optimal, problem.target, problem.limits);
-  EXPECT_TRUE(testing::ok(report, tol)) << "v0 " << problem.start.v << " a0 " << problem.start.a
-                                        << ": " << testing::failures(report, tol);
+  const verify::VerifyReport report =
+      verify::verify_segments(solution.optimal, problem.target, problem.limits);
+  EXPECT_TRUE(verify::ok(report, tol)) << "v0 " << problem.start.v << " a0 " << problem.start.a
+                                       << ": " << verify::failures(report, tol);
 }
 
 TEST(ResidualStates, EveryMagnitudeAtTheTargetIsSolved) {

@@ -17,7 +17,9 @@
 #include "otgen/phase_synchronization.hpp"
 #include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen::testing {
 namespace {
@@ -105,7 +107,7 @@ std::string verify_all(const std::vector<AxisProblem>& axes, const std::vector<P
   for (std::size_t k = 0; k < axes.size(); ++k) {
     const VerifyReport report = verify_segments(profiles[k], axes[k].target, axes[k].limits);
     const double got = static_cast<double>(report.duration);
-    if (!ok(report) || !(std::abs(got - duration) <= 1e-9 * std::max(1.0, duration))) {
+    if (!ok(report) || !durations_agree(got, duration)) {
       message += "axis " + std::to_string(k) + ": " + failures(report) +
                  format(" (duration %.17g of %.17g) ", got, duration);
     }
@@ -155,7 +157,7 @@ std::string homothetic_excess(const std::vector<AxisProblem>& axes) {
   return message;
 }
 
-bool same_duration(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, b); }
+bool same_duration(double a, double b) { return durations_agree(a, b); }
 
 // Kröger's literal Condition 2 (eq. 21): lambda_k times the reference's limits within axis k's
 // limits, lower and upper swapped for a negative ratio. Sufficient, not necessary.
@@ -825,7 +827,7 @@ std::string verify_all_velocity(const std::vector<AxisProblem>& axes,
   for (std::size_t k = 0; k < axes.size(); ++k) {
     const VerifyReport report = verify_segments(profiles[k], axes[k].target, axes[k].limits);
     const double got = static_cast<double>(report.duration);
-    if (!ok(report, tol) || !(std::abs(got - duration) <= 1e-9 * std::max(1.0, duration))) {
+    if (!ok(report, tol) || !durations_agree(got, duration)) {
       message += "axis " + std::to_string(k) + ": " + failures(report, tol) +
                  format(" (duration %.17g of %.17g) ", got, duration);
     }

@@ -9,7 +9,9 @@
 #include "otgen/synchronization.hpp"
 #include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen::testing {
 namespace {
@@ -28,7 +30,7 @@ TEST(SynchronizationTime, IntervalsAreOpenAndSkipped) {
   EXPECT_DOUBLE_EQ(synchronization_time(chained), 7.0);
 }
 
-// Durations agree with the reference when |T - T_ref| <= 1e-9 * max(1, T_ref).
+// Durations agree with the reference as durations_agree says (1e-9 * max(1, T_ref)).
 // Every problem the reference solved, and every valid one it failed on (its duration cap,
 // its synchronization failures), must synchronize: all axes verified at the same duration.
 void check_set(const std::string& name) {
@@ -56,7 +58,7 @@ void check_set(const std::string& name) {
       if (reference_ok && k < ref.per_dof_min_durations.size()) {
         const double want = ref.per_dof_min_durations[k];
         const double got = axes.back().t_min;
-        if (std::abs(got - want) <= 1e-9 * std::max(1.0, want)) continue;
+        if (durations_agree(got, want)) continue;
         // A shorter minimum counts only when independently verified (the reference misses
         // some profiles on the envelope's edge, as in edge1); the reference's
         // synchronization time then does not apply.
@@ -75,7 +77,7 @@ void check_set(const std::string& name) {
     if (reference_slower) ++shorter_axis;
     if (reference_ok && !reference_slower) {
       ++compared;
-      if (!(std::abs(t_sync - ref.duration) <= 1e-9 * std::max(1.0, ref.duration))) {
+      if (!durations_agree(t_sync, ref.duration)) {
         failures.add(problem.id,
                      format("synchronization time %.17g, reference %.17g", t_sync, ref.duration));
       }
@@ -107,8 +109,8 @@ void check_set(const std::string& name) {
       const VerifyReport report =
           verify_segments(profiles[k], problem.axes[k].target, problem.axes[k].limits);
       const double got = static_cast<double>(report.duration);
-      if (!ok(report) || !(std::abs(got - duration) <= 1e-9 * std::max(1.0, duration))) {
-        failures.add(problem.id, "axis " + std::to_string(k) + ": " + testing::failures(report) +
+      if (!ok(report) || !durations_agree(got, duration)) {
+        failures.add(problem.id, "axis " + std::to_string(k) + ": " + verify::failures(report) +
                                      format(" (duration %.17g of %.17g)", got, duration));
       }
     }

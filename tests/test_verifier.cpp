@@ -6,7 +6,9 @@
 #include <limits>
 #include <vector>
 
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen::testing {
 namespace {
@@ -205,13 +207,15 @@ TEST(Verifier, ProfileOverloadReadsPhasesAndStart) {
     p.j[k] = segs[k].j;
   }
   p.start = {10.0, 0.0, 0.0};
-  p.duration = 123.0;  // not read
-  p.limits = ReachedLimits::NONE;
+  p.duration = 7.5;                // compared with the segments' sum
+  p.limits = ReachedLimits::NONE;  // not read
   const VerifyReport r = verify_segments(p, {15.0, 0.0, 0.0}, kFig2Limits);
   EXPECT_TRUE(ok(r)) << failures(r) << "\n" << describe(r);
   EXPECT_EQ(r.duration, 7.5L);
   EXPECT_NEAR(r.scale_p, 15.0, 1e-14);
   EXPECT_FALSE(ok(verify_segments(p, kFig2Target, kFig2Limits)));
+  p.duration = 123.0;
+  EXPECT_FALSE(ok(verify_segments(p, {15.0, 0.0, 0.0}, kFig2Limits))) << "a wrong duration";
 }
 
 }  // namespace

@@ -14,10 +14,9 @@ target_link_libraries(otgen_exact PRIVATE otgen_exact_reference)
 # otgen against the exact reference on random problems and the checked-in files.
 find_package(GTest REQUIRED)
 add_executable(otgen_exact_tests test_exact_reference.cpp random_axis_problems.cpp runtime_profile_check.cpp
-                                 ${CMAKE_CURRENT_SOURCE_DIR}/../support/sync_property.cpp
-                                 ${CMAKE_CURRENT_SOURCE_DIR}/../support/verifier.cpp)
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/../support/sync_property.cpp)
 target_include_directories(otgen_exact_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(otgen_exact_tests PRIVATE otgen_exact_reference otgen_runtime GTest::gtest
+target_link_libraries(otgen_exact_tests PRIVATE otgen_exact_reference otgen_runtime otgen_verifier GTest::gtest
                                                 GTest::gtest_main)
 target_compile_definitions(otgen_exact_tests PRIVATE
   OTGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"

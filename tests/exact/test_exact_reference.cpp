@@ -38,6 +38,7 @@
 #include "real_roots.hpp"
 #include "reference_file.hpp"
 #include "runtime_profile_check.hpp"
+#include "verifier/verifier.hpp"
 
 #ifndef OTGEN_TEST_DATA_DIR
 #error "OTGEN_TEST_DATA_DIR must name tests/data (set by tests/exact/CMakeLists.txt)"
@@ -360,7 +361,7 @@ TEST(ExactReference, CheckedInFilesAreCurrent) {
         // Ruckig's profile is valid (tests/data/README.md), so the exact minimum is at most
         // its duration: a longer one would be a profile the reference missed.
         const double T = row.duration_hi + row.duration_lo;
-        EXPECT_LE(T, ruckig[i].duration * (1 + 1e-9) + 1e-12)
+        EXPECT_TRUE(T <= ruckig[i].duration || verify::durations_agree(T, ruckig[i].duration))
             << name << " " << row.id << ": exact " << T << ", Ruckig " << ruckig[i].duration;
       }
       if (i % stride != 0) continue;

@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <memory>
 
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen::testing::closed_loop {
 

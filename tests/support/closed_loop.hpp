@@ -11,7 +11,8 @@
 //
 // Checks, every cycle:
 // - no error result;
-// - every plan passes the independent verifier (support/verifier.hpp) on every axis, from the
+// - every plan passes the independent verifier (tools/cli/verifier/verifier.hpp) on every axis,
+// from the
 //   state it starts at: it ends at its target and keeps the limits (a degenerated start's
 //   shrinking excess allowed); with Feedback::Follow only the first cycle plans;
 // - Bellman: the plan from a state of the previous plan ends when the previous plan did

@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <limits>
 
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
+
+using namespace otgen::verify;  // the independent verifier
 
 namespace otgen::testing::sync_property {
 

@@ -23,7 +23,8 @@
 // - Synchronization::None: every axis' profile is its own minimum, the trajectory's duration
 //   the largest of them;
 // - the reported independent minimum durations are those of solve_axis;
-// - every profile passes the independent verifier (support/verifier.hpp): final state, limits
+// - every profile passes the independent verifier (tools/cli/verifier/verifier.hpp): final state,
+// limits
 //   (with the degenerated-start rule for the starts drawn outside), jerk; a start inside the
 //   limits gets no brake; the velocity interface ignores position and velocity limits.
 #pragma once

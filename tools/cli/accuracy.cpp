@@ -8,7 +8,7 @@
 
 #include "cli_error.hpp"
 #include "problem_solver.hpp"
-#include "profile_check.hpp"
+#include "verifier/verifier.hpp"
 
 namespace otgen::cli {
 
@@ -16,13 +16,12 @@ namespace {
 
 void compare_duration(SetAccuracy& set, const std::string& id, double duration, double reference) {
   ++set.compared;
-  const double scale = std::max(1.0, std::fabs(reference));
-  const double error = std::fabs(duration - reference) / scale;
+  const double error = verify::duration_disagreement(duration, reference);
   if (!(error <= set.max_duration_error)) {  // also catches NaN
     set.max_duration_error = std::isnan(error) ? INFINITY : error;
     set.worst_duration_id = id;
   }
-  if (error <= kDurationTolerance) {
+  if (verify::durations_agree(duration, reference)) {
     ++set.match;
   } else if (duration < reference) {
     ++set.shorter;
@@ -33,22 +32,27 @@ void compare_duration(SetAccuracy& set, const std::string& id, double duration, 
 
 void check_profiles(SetAccuracy& set, const Problem& problem, const ProblemResult& result) {
   for (std::size_t k = 0; k < problem.axes.size(); ++k) {
-    const ProfileCheck c = check_profile(problem.axes[k], result.profiles[k]);
+    // The tests' verifier (docs/method.md section 9), from the problem's own start.
+    const AxisProblem& axis = problem.axes[k];
+    const verify::VerifyReport r = verify::verify_profile(axis, result.profiles[k]);
+    const bool position_checked = axis.interface == Interface::Position;
+    const long double p_error = position_checked ? r.error_p : 0.0;
     const long double worst_final = std::max({set.max_p_error, set.max_v_error, set.max_a_error});
-    if (c.position_checked) {
+    if (position_checked) {
       ++set.position_checked;
-      set.max_p_error = std::max(set.max_p_error, c.final_p_error);
+      set.max_p_error = std::max(set.max_p_error, p_error);
     }
-    set.max_v_error = std::max(set.max_v_error, c.final_v_error);
-    set.max_a_error = std::max(set.max_a_error, c.final_a_error);
-    if (std::max({c.final_p_error, c.final_v_error, c.final_a_error}) > worst_final) {
+    set.max_v_error = std::max<long double>(set.max_v_error, r.error_v);
+    set.max_a_error = std::max<long double>(set.max_a_error, r.error_a);
+    if (std::max<long double>({p_error, r.error_v, r.error_a}) > worst_final) {
       set.worst_final_id = problem.id;
     }
-    if (c.limit_violation > set.max_limit_violation) {
-      set.max_limit_violation = c.limit_violation;
+    const long double excess = verify::excess_beyond_start(r, position_checked);
+    if (excess > set.max_limit_violation) {
+      set.max_limit_violation = excess;
       set.worst_limit_id = problem.id;
     }
-    if (c.malformed) ++set.malformed;
+    if (r.negative_durations > 0 || r.non_finite > 0 || r.duration_mismatch) ++set.malformed;
   }
 }
 
@@ -120,16 +124,17 @@ void write_accuracy_markdown(std::ostream& os, std::span<const SetAccuracy> sets
              "velocity extrema inside segments). A degenerated start (outside the limits, or "
              "inside but with an acceleration that carries the velocity over a limit) "
              "exceeds a limit whatever the profile does: the excess reported is only the "
-             "part beyond the start's own unavoidable excess, i.e. beyond max(vmax, v0, "
-             "v0 + a0|a0|/(2 jmax)) and max(amax, a0) (likewise below vmin, amin), so 0 "
+             "part beyond what the start commits the motion to (the verifier's rule, "
+             "docs/method.md section 9: while outside a limit, any growth of v + a|a|/(2 jmax) "
+             "beyond the limit, or of a; once inside, the plain excess), so 0 "
              "means the profile never goes further out than its start forces. "
              "Integrating segments (t, j) carries each plateau acceleration to a few ulps "
              "only, so over a plateau of length T the velocity drifts by up to about "
              "4 eps |a|max T: that is what the edge sets' cruises of 1e4 to 1e6 s show here "
-             "(the test verifier judges excess beyond that drift). "
+             "(the verifier judges excess beyond that drift). "
              "*malformed*: axis profiles with a negative or non-finite segment duration or "
              "durations (brake and phases) that do not sum to T.\n\n",
-             data_source, kDurationTolerance);
+             data_source, verify::kDurationAgreement);
   if (sets.empty()) {
     fmt::print(os, "No reference sets (NAME.problems.csv with NAME.reference.csv) found.\n");
     return;

@@ -14,9 +14,6 @@
 
 namespace otgen::cli {
 
-// Durations agree when |T - Tref| <= kDurationTolerance * max(1, Tref).
-inline constexpr double kDurationTolerance = 1e-9;
-
 struct SetAccuracy {
   std::string name;
   std::size_t problems = 0;

@@ -1,4 +1,4 @@
-#include "support/verifier.hpp"
+#include "verifier/verifier.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-namespace otgen::testing {
+namespace otgen::verify {
 
 namespace {
 
@@ -307,7 +307,53 @@ VerifyReport verify_segments(const Profile& profile, const State& target, const 
   for (std::size_t k = 0; k < kPhases; ++k) {
     segs[kBrakePhases + k] = Segment{profile.t[k], profile.j[k]};
   }
-  return verify_segments(profile.start, target, limits, segs.data(), segs.size());
+  VerifyReport report = verify_segments(profile.start, target, limits, segs.data(), segs.size());
+  // The profile's own duration must be what its segments add up to (a caller samples and
+  // synchronizes with it).
+  report.declared_duration = profile.duration;
+  const long double declared = profile.duration;
+  report.duration_mismatch =
+      !finite(profile.duration) || !(std::fabs(report.duration - declared) <=
+                                     kDurationSum * std::max(1.0L, std::fabs(declared)));
+  return report;
+}
+
+VerifyReport verify_profile(const AxisProblem& problem, const Profile& profile) {
+  Profile from_problem = profile;
+  from_problem.start = problem.start;
+  return verify_segments(from_problem, problem.target, problem.limits);
+}
+
+Tolerances tolerances_for(const AxisProblem& problem) {
+  Tolerances tol;
+  tol.allow_start_excess = true;
+  const bool velocity = problem.interface == Interface::Velocity;
+  tol.compare_position = !velocity;
+  tol.check_velocity_limits = !velocity;
+  return tol;
+}
+
+double excess_beyond_start(const VerifyReport& r, bool check_velocity_limits) {
+  double worst = std::max(0.0, r.jerk_violation);
+  if (r.checkpoints.empty()) return worst;
+  const CheckPoint& start = r.checkpoints.front();
+  // The walk of the degenerated-start rule, measuring instead of judging: while a limit's
+  // committed excess is positive (only a start beyond it can be), any growth of it; from
+  // the first check point inside on, the plain excess.
+  for (std::size_t L = check_velocity_limits ? 0 : 2; L < 4; ++L) {
+    bool outside = start.committed[L] > 0.0;
+    double allowed = start.committed[L];
+    for (std::size_t k = 0; k < r.checkpoints.size(); ++k) {
+      const CheckPoint& cp = r.checkpoints[k];
+      if (outside && k > 0) {
+        worst = std::max(worst, cp.committed[L] - allowed);
+        allowed = std::min(allowed, cp.committed[L]);
+        outside = cp.committed[L] > 0.0;
+      }
+      if (!outside) worst = std::max(worst, cp.excess[L]);
+    }
+  }
+  return worst;
 }
 
 bool ok(const VerifyReport& report, const Tolerances& tol) { return failures(report, tol).empty(); }
@@ -415,6 +461,11 @@ std::string failures(const VerifyReport& r, const Tolerances& tol) {
     std::snprintf(buf, sizeof buf, "%zu negative durations", r.negative_durations);
     add(buf);
   }
+  if (r.duration_mismatch) {
+    std::snprintf(buf, sizeof buf, "the segments last %.17Lg, the profile says %.17g", r.duration,
+                  r.declared_duration);
+    add(buf);
+  }
   // Written as !(x <= tol) so that NaN errors fail.
   if (tol.compare_position && !(r.scaled_error_p <= tol.p)) {
     std::snprintf(buf, sizeof buf, "position error %.3g (scaled %.3g > %.3g)", r.error_p,
@@ -444,4 +495,4 @@ std::string failures(const VerifyReport& r, const Tolerances& tol) {
   return out;
 }
 
-}  // namespace otgen::testing
+}  // namespace otgen::verify

@@ -1,4 +1,5 @@
-// Independent trajectory verifier for tests.
+// Independent trajectory verifier: the one check of a trajectory that the tests and
+// `otgen report` share (library otgen_verifier; docs/method.md section 9).
 //
 // Integrates a list of constant-jerk segments exactly (in long double) from a start state and
 // compares the result with the target state and the limits. It deliberately shares no code
@@ -78,15 +79,18 @@
 // constrain a velocity-interface trajectory).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "otgen/axis.hpp"
 #include "otgen/types.hpp"
 
-namespace otgen::testing {
+namespace otgen::verify {
 
 // One constant-jerk segment: duration t (must be >= 0), jerk j.
 struct Segment {
@@ -164,7 +168,14 @@ struct VerifyReport {
   // Input defects.
   std::size_t negative_durations = 0;
   std::size_t non_finite = 0;  // NaN or infinite values among start, target, limits, segments
+  // verify_segments(Profile, ...) only: the profile's duration field, and whether it differs
+  // from the sum of its segments by more than kDurationSum * max(1, T) (or is not finite).
+  double declared_duration = 0.0;
+  bool duration_mismatch = false;
 };
+
+// How far a profile's stated duration may differ from the sum of its segments, relative.
+inline constexpr double kDurationSum = 1e-9;
 
 struct Tolerances {
   double p = 1e-9;        // scaled final position error
@@ -184,16 +195,45 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
                              const Segment* segs, std::size_t n);
 
 // Verifies a runtime profile: its brake pre-trajectory (p.brake_t, p.brake_j), then its 7 phases
-// (p.t, p.j), from p.start. Reads nothing else.
+// (p.t, p.j), from p.start, and compares p.duration with the segments' sum. Reads nothing else.
 VerifyReport verify_segments(const Profile& profile, const State& target, const Limits& limits);
 
-// True when no duration is negative, every value is finite, the scaled final-state errors are
-// within the tolerances and no limit is exceeded by more than tol.limits (relative), or, with
-// tol.allow_start_excess, the limits are kept by the degenerated-start rule above.
+// A runtime profile against its problem: as above, but from problem.start (the profile's own
+// start is not trusted), to problem.target within problem.limits.
+VerifyReport verify_profile(const AxisProblem& problem, const Profile& profile);
+// The tolerances for `problem`: the defaults, with a degenerated start allowed its own excess
+// and, for the velocity interface, the final position free and the velocity limits ignored.
+Tolerances tolerances_for(const AxisProblem& problem);
+
+// The largest relative limit excess beyond what the start commits the motion to, as one
+// number for tables (otgen report): jerk excess; for each limit (velocity limits only with
+// `check_velocity_limits`) the growth of its committed excess while the state is outside it,
+// then its plain excess from the first check point inside on. 0 when every limit holds by
+// the degenerated-start rule with zero tolerances; for a start inside the limits it is the
+// largest plain excess.
+double excess_beyond_start(const VerifyReport& report, bool check_velocity_limits = true);
+
+// True when no duration is negative, the profile's duration is its segments' sum, every value is
+// finite, the scaled final-state errors are within the tolerances and no limit is exceeded by more
+// than tol.limits (relative), or, with tol.allow_start_excess, the limits are kept by the
+// degenerated-start rule above.
 bool ok(const VerifyReport& report, const Tolerances& tol = Tolerances{});
 
 // Human-readable summary (one line), and the list of failed checks ("" when ok).
 std::string describe(const VerifyReport& report);
 std::string failures(const VerifyReport& report, const Tolerances& tol = Tolerances{});
 
-}  // namespace otgen::testing
+// The duration policy against a reference (Ruckig's durations in tests/data, or any other
+// yardstick): two durations agree when they differ by at most kDurationAgreement *
+// max(1, T_reference). A longer duration than that is a failure; a shorter one is accepted
+// only with a trajectory that this verifier accepts.
+inline constexpr double kDurationAgreement = 1e-9;
+// |t - reference| / max(1, |reference|): what kDurationAgreement bounds.
+inline double duration_disagreement(double t, double reference) {
+  return std::fabs(t - reference) / std::max(1.0, std::fabs(reference));
+}
+inline bool durations_agree(double t, double reference) {
+  return duration_disagreement(t, reference) <= kDurationAgreement;
+}
+
+}  // namespace otgen::verify
