@@ -1,6 +1,7 @@
 // Tests of the otgen command line tool: the binary is run as a user would run it (through
 // the shell, in a fresh temporary directory), plus a few unit tests of its JSON reader.
 // Tests marked "needs the solver" pass once the runtime's validate/solve are implemented.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -482,7 +483,7 @@ TEST_P(InterruptTest, RemovesTemporaryFilesAndDiesOfTheSignal) {
   const int signal_number = GetParam();
   const fs::path fake_bin = dir_ / "bin";
   fs::create_directories(fake_bin);
-  write("bin/gnuplot", "#!/bin/sh\nexec sleep 5\n");
+  write("bin/gnuplot", "#!/bin/sh\nexec sleep 10\n");
   fs::permissions(fake_bin / "gnuplot", fs::perms::owner_all);
   write("s.csv", "earlier samples\n");
   const std::string path = fake_bin.string() + ":/usr/bin:/bin";
@@ -493,6 +494,9 @@ TEST_P(InterruptTest, RemovesTemporaryFilesAndDiesOfTheSignal) {
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     if (chdir(dir_.c_str()) != 0) _exit(127);
+    // Not the test's output: the fake gnuplot outlives otgen and would hold ctest's pipe.
+    const int null_fd = open("/dev/null", O_WRONLY);
+    if (null_fd < 0 || dup2(null_fd, 1) < 0 || dup2(null_fd, 2) < 0) _exit(127);
     setenv("PATH", path.c_str(), 1);
     execl(OTGEN_CLI_PATH, "otgen", "plan", "--start", "0,0,0", "--target", "5,0,0", "--limits",
           "1,-1,0.5,-0.5,1", "--samples", "s.csv", "--plot", "p.svg", static_cast<char*>(nullptr));
@@ -500,9 +504,10 @@ TEST_P(InterruptTest, RemovesTemporaryFilesAndDiesOfTheSignal) {
   }
   // Wait until the plot is being made: its script and the staged files exist.
   bool staged = false;
-  for (int i = 0; i < 200 && !staged; ++i) {
-    for (const std::string& name : files())
-      staged = staged || name.ends_with(".gp.tmp." + std::to_string(pid));
+  const fs::path script = dir_ / ("p.svg.gp.tmp." + std::to_string(pid));
+  for (int i = 0; i < 1500 && !staged; ++i) {  // up to 30 s (a loaded sanitizer build)
+    std::error_code ignored;
+    staged = fs::exists(script, ignored);
     if (!staged) usleep(20000);
   }
   EXPECT_TRUE(staged) << "otgen never staged its outputs";
