@@ -21,12 +21,14 @@
 #include "generated/position_step1_udud_acc1.hpp"
 #include "generated/position_step1_udud_acc0.hpp"
 #include "generated/position_step1_udud_none.hpp"
+#include "generated/position_step1_uddu_ramp.hpp"
+#include "generated/position_step1_uddu_hold.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep1CaseCount = 16;
+inline constexpr int kPositionStep1CaseCount = 18;
 
-inline constexpr std::array<CaseInfo, 16> kPositionStep1Cases = {{
+inline constexpr std::array<CaseInfo, 18> kPositionStep1Cases = {{
     {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
     {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}, ""},
     {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
@@ -43,6 +45,8 @@ inline constexpr std::array<CaseInfo, 16> kPositionStep1Cases = {{
     {"position_step1_udud_acc1", "UDUD", "ACC1", 4, {1, 0, -1, 0, 1, 0, -1}, ""},
     {"position_step1_udud_acc0", "UDUD", "ACC0", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
     {"position_step1_udud_none", "UDUD", "NONE", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
+    {"position_step1_uddu_ramp", "UDDU", "RAMP", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_hold", "UDDU", "HOLD", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -106,6 +110,10 @@ inline bool position_step1_durations(int index, const CaseInput& in, double u, D
       return position_step1_udud_acc0_durations(in, u, t);
     case 15:
       return position_step1_udud_none_durations(in, u, t);
+    case 16:
+      return position_step1_uddu_ramp_durations(in, u, t);
+    case 17:
+      return position_step1_uddu_hold_durations(in, u, t);
     default:
       return false;
   }

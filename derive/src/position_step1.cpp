@@ -169,6 +169,48 @@ CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, boo
   return c;
 }
 
+// A lone ramp onto the target acceleration, every other phase of zero duration: the
+// remainder of a profile replanned inside its last ramp (a sub-cycle remainder). Its
+// duration comes from the acceleration alone; the final velocity and position hold only
+// where the start lies on that ramp, which the validation judges. The templates above reach
+// it only where they are ill-conditioned: UDDU NONE at its singular point (zero swing),
+// UDUD NONE through a peak acceleration that is the square root of a difference of nearly
+// equal velocities (a velocity's rounding of 1e-16 becomes 1e-8 there).
+CaseDerivation derive_final_ramp(const Symbols& s) {
+  CaseDerivation c;
+  c.signs = "UDDU";
+  c.limits = "RAMP";
+  c.jerk_signs = control_jerk_signs(false);
+  const std::array<ex, 7> t = {0, 0, 0, 0, 0, 0, s.t7};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  c.durations = t;
+  c.durations[6] = solve_linear(states[6].a - s.af, s.t7);
+  using GiNaC::numeric;
+  c.known = CaseDerivation::KnownProfile{
+      {0, 0, 0, 0, 0, 0, numeric(1, 2)}, numeric(1, 3), numeric(-1, 4), 1, -1, 0};
+  return c;
+}
+
+// A lone hold at the start's acceleration (zero jerk throughout): the remainder of a
+// profile replanned inside a final hold, as synchronized profiles end (a hold at a free
+// level). Its duration comes from the velocity alone, valid where the acceleration already is
+// the target's and the position follows (validation judges); a time-optimal template reaches
+// it only as the limit of vanishing ramps, far below their numerical resolution.
+CaseDerivation derive_final_hold(const Symbols& s) {
+  CaseDerivation c;
+  c.signs = "UDDU";
+  c.limits = "HOLD";
+  c.jerk_signs = control_jerk_signs(false);
+  const std::array<ex, 7> t = {0, s.t2, 0, 0, 0, 0, 0};
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  c.durations = t;
+  c.durations[1] = solve_linear(states[6].v - s.vf, s.t2);
+  using GiNaC::numeric;
+  c.known = CaseDerivation::KnownProfile{
+      {0, numeric(1, 2), 0, 0, 0, 0, 0}, numeric(1, 3), numeric(1, 4), 1, -1, 0};
+  return c;
+}
+
 }  // namespace
 
 std::vector<CaseDerivation> derive_position_step1(const Symbols& s) {
@@ -179,6 +221,8 @@ std::vector<CaseDerivation> derive_position_step1(const Symbols& s) {
                                : derive_ramp_family(s, spec, udud));
     }
   }
+  cases.push_back(derive_final_ramp(s));
+  cases.push_back(derive_final_hold(s));
   return cases;
 }
 

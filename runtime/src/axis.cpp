@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "brake.hpp"
 #include "candidate.hpp"
@@ -26,12 +27,24 @@ namespace {
 // Slots of the velocity interface: its two cases in both directions (all evaluated).
 constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
+// Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
+// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp and the lone hold, each up and
+// down (the remainders near an end, see derive/src/position_step1.cpp).
+constexpr int kFinalRampCase = 2 * kStep1Cases;
+constexpr int kFinalCases = 2;
+static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
+static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase].limits) == "RAMP");
+static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase + 1].limits) ==
+              "HOLD");
+constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
+
 struct Search {
   const AxisProblem& problem;
   const detail::Scale& scale;
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
-  bool touching = false;  // roots are the polynomials' touching points (second pass)
+  double position_resolution = 0.0;  // see validate_candidate
+  bool touching = false;             // roots are the polynomials' touching points (second pass)
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
@@ -50,9 +63,15 @@ struct Search {
       target = &solution.valid[solution.valid_count++];
     }
     Profile& p = *target;
+    const bool final_case = problem.interface == Interface::Position && slot >= kFinalRampSlot;
     const std::size_t base = slot % kCaseSlots;  // (UDUD slots follow the UDDU ones)
-    const std::size_t case_index = base % cases_per_direction;
-    const Direction direction = base < cases_per_direction ? Direction::Up : Direction::Down;
+    // (The lone ramp and hold reach no limit.)
+    const std::size_t case_index =
+        final_case ? static_cast<std::size_t>(ReachedLimits::NONE) : base % cases_per_direction;
+    const Direction direction =
+        final_case ? (slot - kFinalRampSlot) % 2 == 0 ? Direction::Up : Direction::Down
+        : base < cases_per_direction ? Direction::Up
+                                     : Direction::Down;
     const auto& info = problem.interface == Interface::Position
                            ? generated::kPositionStep1Cases[generated_case(slot)]
                            : generated::kVelocityStep1Cases[case_index];
@@ -76,12 +95,13 @@ struct Search {
       const double h = tolerance::kPolishDifference * std::max(1.0, std::abs(u));
       detail::Candidate shifted;
       if (!generated::position_step1_durations(case_index, in, u + h, t)) return false;
-      detail::validate_candidate(in, jerk, t, shifted);
+      detail::validate_candidate(in, jerk, t, shifted, Interface::Position, position_resolution);
       const double slope = (shifted.position_error - candidate.position_error) / h;
       if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) return false;
       u -= candidate.position_error / slope;
       if (!generated::position_step1_durations(case_index, in, u, t)) return false;
-      if (detail::validate_candidate(in, jerk, t, candidate)) {
+      if (detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
+                                     position_resolution)) {
         return true;
       }
     }
@@ -101,7 +121,8 @@ struct Search {
     }
     generated::Durations t = candidate.t;
     t[3] -= candidate.position_error / v;
-    return detail::validate_candidate(in, jerk, t, candidate);
+    return detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
+                                      position_resolution);
   }
 
   // The velocity interface: explicit cases only.
@@ -117,8 +138,10 @@ struct Search {
     }
   }
 
-  // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above.
+  // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above, then
+  // the lone ramp.
   static int generated_case(std::uint8_t slot) noexcept {
+    if (slot >= kFinalRampSlot) return kFinalRampCase + (slot - kFinalRampSlot) / 2;
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
   }
 
@@ -132,7 +155,8 @@ struct Search {
     const int degree = generated::position_step1_polynomial(case_index, in, poly);
     if (degree == 0) {
       if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
-      if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
+      if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
+                                     position_resolution) ||
           refine_cruise(in, info.jerk_signs, candidate)) {
         add(candidate, slot);
       }
@@ -174,7 +198,8 @@ struct Search {
     generated::Durations t;
     detail::Candidate candidate;
     if (!generated::position_step1_durations(case_index, in, root, t)) return;
-    if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
+    if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
+                                   position_resolution) ||
         polish(case_index, in, root, candidate)) {
       add(candidate, slot);
     }
@@ -194,6 +219,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};
+  search.position_resolution = detail::position_resolution(problem, scale);
   static const CaseOrder kCold;
 
   if (problem.interface == Interface::Velocity) {
@@ -228,6 +254,11 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
     }
+    // The lone final ramp and hold: the remainders of profiles replanned inside their last
+    // phase, which the templates reach only where they are ill-conditioned (see derive/).
+    for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {
+      search.evaluate(kFinalRampSlot + k, inputs[k % 2]);
+    }
   }
   if (solution.valid_count == 0 && problem.interface == Interface::Position) {
     // On a case boundary rounding may have lifted the root off the axis: try the
@@ -245,6 +276,12 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
 
   std::sort(solution.valid.begin(), solution.valid.begin() + solution.valid_count,
             [](const Profile& a, const Profile& b) { return a.duration < b.duration; });
+  // A target at rest has one valid profile and no inoperative durations: a slower candidate
+  // that passed the validation by its tolerance would block durations the axis can take.
+  if (problem.interface == Interface::Position && problem.target.v == 0.0 &&
+      problem.target.a == 0.0) {
+    solution.valid_count = 1;
+  }
   solution.optimal = solution.valid[0];
   if (order && problem.interface == Interface::Position)
     order->move_to_front(solution.optimal.slot);

@@ -24,8 +24,8 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 }  // namespace
 
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                        const generated::Durations& durations, Candidate& out,
-                        Interface interface) noexcept {
+                        const generated::Durations& durations, Candidate& out, Interface interface,
+                        double position_resolution) noexcept {
   const bool position = interface == Interface::Position;
   out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
   double total = 0.0, lowest = 0.0;
@@ -71,6 +71,7 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
   // acceleration swings integrated over the profile.
   double path = std::abs(in.dp), v_swing = std::max(std::abs(in.v0), std::abs(in.vf));
   double a_swing = std::max(std::abs(in.a0), std::abs(in.af));
+  double v_peak = v_swing, a_peak = a_swing;
   out.duration = 0.0;
   for (std::size_t k = 0; k < 7; ++k) {
     out.boundary[k] = s;
@@ -103,13 +104,34 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     path += h * (std::max(std::abs(v_start), std::abs(s.v)) +
                  tolerance::kVelocityRoundingInPath * v_swing);
     v_swing += h * std::max(std::abs(a_start), std::abs(s.a));
+    v_peak = std::max(v_peak, std::abs(s.v));
+    a_peak = std::max(a_peak, std::abs(s.a));
     a_swing += h * std::abs(j);
   }
   out.boundary[7] = s;
   out.position_error = s.p - in.dp;
-  return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path) &&
-         std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing &&
-         std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing;
+  // A ramp's duration is the difference of the accelerations at its ends over the jerk (1
+  // here), so it is known to their rounding, and the axis moves at its velocity meanwhile: a
+  // short ramp at a velocity far above the acceleration's scale (a remainder replanned inside
+  // its last ramp) ends no closer to the target position than that.
+  // Below its rounding a tiny swing's tolerance underflows: the last denormals are rounding.
+  constexpr double kResidual =
+      tolerance::kResidualDenormals * std::numeric_limits<double>::denorm_min();
+  const double ramp_timing = tolerance::kAccelerationUlpsInPosition *
+                             std::numeric_limits<double>::epsilon() * a_peak * v_peak;
+  // (A profile that does not move is no motion to a target a few ulps away: the resolution
+  // allows for the rounding of a motion's end, not for standing still.)
+  const double resolution = out.duration > 0.0 ? position_resolution + ramp_timing : 0.0;
+  return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path + resolution) &&
+         std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing + kResidual &&
+         std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing + kResidual;
+}
+
+double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept {
+  if (problem.interface != Interface::Position) return 0.0;
+  const double magnitude = std::max(std::abs(problem.start.p), std::abs(problem.target.p));
+  return scale.per_unit(
+      tolerance::kPositionUlps * std::numeric_limits<double>::epsilon() * magnitude, 3);
 }
 
 }  // namespace otgen::detail

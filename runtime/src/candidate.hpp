@@ -6,6 +6,7 @@
 #include <array>
 
 #include "generated/case_types.hpp"
+#include "normalization.hpp"
 #include "otgen/types.hpp"
 
 namespace otgen::detail {
@@ -20,8 +21,15 @@ struct Candidate {
 // Clamps rounding-level negative durations to zero. Returns false when the candidate is
 // not a valid profile; on success fills `out`.
 // With the velocity interface the position is free and velocity limits do not apply.
+// `position_resolution` (normalized) is what the start and target positions themselves
+// resolve (a few ulps of their magnitude): a final position within it is on the target even
+// where the profile's own path is shorter (a sub-cycle remainder far from the origin).
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
                         const generated::Durations& t, Candidate& out,
-                        Interface interface = Interface::Position) noexcept;
+                        Interface interface = Interface::Position,
+                        double position_resolution = 0.0) noexcept;
+
+// The position_resolution of a problem in normalized units.
+double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept;
 
 }  // namespace otgen::detail

@@ -57,9 +57,11 @@ inline Scale scale_of(const AxisProblem& p) noexcept {
   const Limits& l = p.limits;
   const double limit_time =
       std::min(std::max(l.amax, -l.amin) / l.jmax, std::sqrt(std::max(l.vmax, -l.vmin) / l.jmax));
+  // (Roots taken before the division: a residual velocity of 1e-319 over a jerk of 1e5
+  // underflows to zero, its square root over the jerk's does not.)
   const double state_time =
-      std::max({std::cbrt(std::abs(p.target.p - p.start.p) / l.jmax),
-                std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v)) / l.jmax),
+      std::max({std::cbrt(std::abs(p.target.p - p.start.p)) / std::cbrt(l.jmax),
+                std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v))) / std::sqrt(l.jmax),
                 std::max(std::abs(p.start.a), std::abs(p.target.a)) / l.jmax});
   const double time = state_time > 0.0 ? std::min(limit_time, state_time) : limit_time;
   // (A residual acceleration of a few denormals gives a time below the smallest normal.)

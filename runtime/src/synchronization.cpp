@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tolerances.hpp"
+
 namespace otgen {
 
 AxisDurations reachable_durations(const AxisSolution& solution) noexcept {
@@ -39,12 +41,16 @@ const char* synchronization_name(Synchronization s) noexcept {
 
 namespace {
 
-// The inoperative interval of any axis that holds t, or null.
+// The inoperative interval of any axis that holds t beyond the rounding of its ends, or null:
+// a duration that agrees with an end to that rounding is the end's own profile (two axes
+// whose minima agree but for their last bits, the slower one's minimum a few ulps past the
+// faster one's, whose loops begin there).
 const Interval* blocking(double t, std::span<const AxisDurations> axes) noexcept {
+  const double rounding = tolerance::kSynchronizationRounding * std::max(1.0, t);
   for (const AxisDurations& a : axes) {
     for (std::size_t i = 0; i < a.interval_count; ++i) {
       const Interval& z = a.inoperative[i];
-      if (t > z.begin && t < z.end) return &z;
+      if (t > z.begin + rounding && t < z.end - rounding) return &z;
     }
   }
   return nullptr;
@@ -102,21 +108,15 @@ Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& 
   return synchronize_time_solved(axes, request, duration);
 }
 
-Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRequest& request,
-                               double& duration) noexcept {
-  if (!axes.consistent()) return Result::ErrorInvalidInput;
-  const std::size_t count = axes.problems.size();
+namespace {
+
+// Every enabled axis' profile of exactly `duration`: a valid Step-1 profile of that duration
+// as it is, otherwise Step 2.
+Result profiles_of_duration(const SynchronizationAxes& axes, double duration) noexcept {
   const std::span<const AxisProblem> problems = axes.problems;
   const std::span<const AxisSolution> solutions = axes.solutions;
-  std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
-  std::size_t active = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    if (axes.enabled[k]) reachable[active++] = reachable_durations(solutions[k]);
-  }
-  duration = synchronization_time({reachable.data(), active}, request);
-  if (duration < 0.0) return Result::ErrorSynchronization;
   int unused_slot = -1;
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t k = 0; k < problems.size(); ++k) {
     Profile& p = axes.profiles[k];
     if (!axes.enabled[k]) {
       p = Profile{};
@@ -129,7 +129,8 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     const AxisSolution& s = solutions[k];
     bool found = false;
     for (std::size_t i = 0; i < s.valid_count && !found; ++i) {
-      if (std::abs(s.valid[i].duration - duration) <= 1e-12 * std::max(1.0, duration)) {
+      if (std::abs(s.valid[i].duration - duration) <=
+          tolerance::kSynchronizationRounding * std::max(1.0, duration)) {
         p = s.valid[i];
         found = true;
       }
@@ -144,6 +145,37 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     last = p.slot;
   }
   return Result::Working;
+}
+
+}  // namespace
+
+Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRequest& request,
+                               double& duration) noexcept {
+  if (!axes.consistent()) return Result::ErrorInvalidInput;
+  const std::size_t count = axes.problems.size();
+  const std::span<const AxisSolution> solutions = axes.solutions;
+  std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
+  std::size_t active = 0;
+  double slowest = request.minimum > 0.0 ? request.minimum : 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    if (!axes.enabled[k]) continue;
+    reachable[active++] = reachable_durations(solutions[k]);
+    slowest = std::max(slowest, solutions[k].optimal.duration);
+  }
+  duration = synchronization_time({reachable.data(), active}, request);
+  if (!(request.step > 0.0) && (duration < 0.0 || duration > slowest)) {
+    // The slowest axis' minimum lies in another axis' inoperative interval, or so its valid
+    // profiles say: a tangent root (the remainder of a synchronized profile replanned near
+    // its end is one) splits by rounding into two valid profiles around the true duration,
+    // and the sliver between them is no real interval. Where every axis has a validated
+    // profile of that minimum, it is the synchronization time.
+    if (!is_error(profiles_of_duration(axes, slowest))) {
+      duration = slowest;
+      return Result::Working;
+    }
+  }
+  if (duration < 0.0) return Result::ErrorSynchronization;
+  return profiles_of_duration(axes, duration);
 }
 
 }  // namespace otgen

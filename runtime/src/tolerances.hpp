@@ -17,6 +17,17 @@ inline constexpr double kSnapVelocity = 1e-14;
 inline constexpr double kFinalPosition = 1e-10;
 inline constexpr double kFinalVelocity = 1e-10;
 inline constexpr double kFinalAcceleration = 1e-11;
+// ... and a final velocity or acceleration off by this many of the smallest denormals is on
+// the target (a residual of 1e-320 whose relative tolerance underflows to zero).
+inline constexpr double kResidualDenormals = 4.0;
+// A final position within this many ulps of the start's and target's magnitude is on the
+// target: the target stands for half an ulp around it, and the sum p0 + dp rounds by another
+// half (the distance travelled can be far smaller: a sub-cycle remainder far from zero).
+inline constexpr double kPositionUlps = 2.0;
+// The end position is also known only to the timing of a ramp, whose duration is a difference
+// of accelerations: this many ulps of the largest acceleration (over the jerk), times the
+// largest velocity (see validate_candidate).
+inline constexpr double kAccelerationUlpsInPosition = 4.0;
 // The velocity itself is only known to the rounding of its swing: over a long hold at a
 // velocity near zero that uncertainty, not the distance travelled, dominates the position's
 // error. The path that scales kFinalPosition counts this fraction of the swing per unit of
@@ -59,6 +70,12 @@ inline constexpr double kRootAtEnd = 1e-8;
 inline constexpr double kPolishPosition = 1e-13;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
+// The minimum durations of axes replanned from the states of one synchronized trajectory
+// agree to this, relative (each is rounded at the magnitudes of its own long trajectory; 4e-12
+// seen): an inoperative interval begins only this far after its first duration, and a
+// Step-1 profile this close to the synchronization time is taken as it is (within the 1e-9
+// to which a synchronized profile must last the trajectory's duration).
+inline constexpr double kSynchronizationRounding = 1e-10;
 // Phase synchronization, Condition 1: a component of the vectors pf - p0, v0, vf, a0, af is on
 // the line when its distance from it, weighed by its contribution to the path (1, T, T^2/2),
 // is at most this times the largest contribution; pf - p0 may in addition be off by

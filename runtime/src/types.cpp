@@ -93,7 +93,11 @@ State Profile::at_time(double time, double* jerk) const noexcept {
     const double end = begin + t[k];
     if (time < end || (k + 1 == kPhases && time <= duration - brake_duration())) {
       if (jerk) *jerk = j[k];
-      return advance(boundary[k], std::min(time - begin, t[k]), j[k]);
+      // From the phase's nearer end (the boundaries after the middle of a profile are
+      // integrated back from its target, see fill_profile).
+      const double into = std::min(time - begin, t[k]);
+      return into <= t[k] / 2 ? advance(boundary[k], into, j[k])
+                              : advance(boundary[k + 1], into - t[k], j[k]);
     }
     begin = end;
   }
