@@ -40,8 +40,11 @@
 //   still be within the jerk limit (the verifier checks every segment's jerk whatever its
 //   duration). Negative durations are never allowed.
 //
+// One problem in five has states a few ulps off (limits, targets, denormal residuals after an
+// arrival).
+//
 // Default run: a few thousand random problems (seeded, reproducible). OTGEN_LONG_TESTS=1
-// runs a hundred times as many.
+// runs a hundred times as many (10^6 random problems inside the limits).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -250,6 +253,35 @@ void random_velocity_state(Rng& rng, const Limits& l, bool arrival, State& s) {
   }
 }
 
+// Moves x by `ulps` units in the last place, up or down.
+double nudge(double x, int ulps, bool up) {
+  for (int i = 0; i < ulps; ++i) x = std::nextafter(x, up ? INFINITY : -INFINITY);
+  return x;
+}
+
+// States a few ulps off where they were drawn: a component of the start or the target (on a
+// limit: just inside or just beyond it, within the limits' rounding), or the residual an
+// arrival leaves: a start on a target at rest but for a denormal velocity and acceleration.
+// (Not a start a few ulps off a moving target: the minimum duration is discontinuous there,
+// see above, and which side of it the ulps fall on decides.)
+void nudge_by_ulps(Rng& rng, AxisProblem& p) {
+  const double kind = rng.uniform();
+  if (kind < 0.6) {
+    State& s = rng.chance(0.5) ? p.start : p.target;
+    double* components[] = {&s.p, &s.v, &s.a};
+    double& x = *components[rng.integer(0, 2)];
+    x = nudge(x, rng.integer(1, 4), rng.chance(0.5));
+  } else {
+    p.target.v = p.target.a = 0.0;
+    p.start = p.target;
+    const auto denormal = [&] {
+      return rng.sign() * std::ldexp(static_cast<double>(rng.integer(1, 1 << 20)), -1074);
+    };
+    p.start.v = denormal();
+    p.start.a = rng.chance(0.5) ? denormal() : 0.0;
+  }
+}
+
 AxisProblem random_problem(Rng& rng) {
   for (;;) {
     AxisProblem p;
@@ -267,12 +299,23 @@ AxisProblem random_problem(Rng& rng) {
       p.start.p = rng.sign() * rng.log_uniform(kDistanceLow, kDistanceHigh);
     }
     p.target.p = p.start.p + d;
+    if (rng.chance(0.2)) nudge_by_ulps(rng, p);
     if (duration_estimate(p) <= kMaxDuration) return p;
   }
 }
 
-// Scale factors (s_t, s_l) that keep the scaled problem in range; false when none was found.
+bool has_subnormal(const AxisProblem& p) {
+  for (const double x : {p.start.p, p.start.v, p.start.a, p.target.p, p.target.v, p.target.a}) {
+    if (x != 0.0 && std::fpclassify(x) == FP_SUBNORMAL) return true;
+  }
+  return false;
+}
+
+// Scale factors (s_t, s_l) that keep the scaled problem in range; false when none was found,
+// and for a problem with a subnormal state (a residual of 1e-320 has a few significant bits:
+// no factor scales it exactly, and its duration goes with its square root).
 bool random_scale(Rng& rng, const AxisProblem& p, double* st, double* sl) {
+  if (has_subnormal(p)) return false;
   const double d = std::fabs(p.target.p - p.start.p);
   const bool exact_only = std::fabs(p.start.p) > 10 * d;  // rounding of p0 * s_l would dominate
   for (int attempt = 0; attempt < 20; ++attempt) {
@@ -430,8 +473,9 @@ double check_problem(const AxisProblem& p, const std::string& where, FailureLog&
   return T;
 }
 
+// 10^6 problems with OTGEN_LONG_TESTS=1.
 TEST(NumericRange, RandomProblemsSolveVerifyAndAreInvariant) {
-  const std::size_t n = count(4000);
+  const std::size_t n = long_tests() ? 1000000 : 4000;
   Rng rng(0x07A6E4u);
   FailureLog failures("numeric range");
   RangeSummary sum;

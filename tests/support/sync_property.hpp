@@ -110,6 +110,9 @@ struct Check {
   // duplicated (counted, not failed). A start equal to its target is even legitimately: the
   // isolated zero duration, then the durations from the shortest loop on.
   std::size_t even_valid_axes = 0;
+  // Time synchronization took the slowest axis' minimum although the valid Step-1 profiles
+  // put it in an inoperative interval (every axis had a validated profile of it).
+  bool slowest_in_interval = false;
   bool passed() const { return !is_error(result) && failures.empty(); }
 };
 
@@ -155,7 +158,7 @@ class Census {
   std::map<std::string, std::size_t> failing_fixed_results_;
   std::size_t failing_axes_ = 0;
   std::size_t undiagnosed_ = 0;  // ErrorSynchronization with every axis solvable alone
-  std::size_t axes_ = 0, even_valid_axes_ = 0;
+  std::size_t axes_ = 0, even_valid_axes_ = 0, slowest_in_interval_ = 0;
   std::map<std::string, std::size_t> failing_valid_counts_;
   std::vector<std::string> examples_;
   std::array<std::size_t, 3> example_counts_{};

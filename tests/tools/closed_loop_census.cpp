@@ -22,6 +22,7 @@ namespace {
 int bellman_census(std::size_t problems, std::uint64_t seed) {
   using namespace otgen;
   std::size_t shown = 0, tried = 0, within_1e9 = 0, within_1e6 = 0, within_1e3 = 0, errors = 0;
+  std::size_t end_tried = 0, end_within_1e9 = 0;
   AxisSolution first, again;
   for (std::size_t i = 0; i < problems; ++i) {
     const auto problem = testing::sync_property::random_problem(seed, 1, i);
@@ -30,7 +31,8 @@ int bellman_census(std::size_t problems, std::uint64_t seed) {
     const double T = first.optimal.duration;
     if (!(T > 0.0)) continue;
     testing::sync_property::Rng rng(seed + i);
-    for (const double t : {rng.uniform(0.0, T), T * (1.0 - 1e-4)}) {
+    const double near_end = T * (1.0 - 1e-4);
+    for (const double t : {rng.uniform(0.0, T), near_end}) {
       AxisProblem replan = p;
       replan.start = first.optimal.at_time(t);
       ++tried;
@@ -40,9 +42,11 @@ int bellman_census(std::size_t problems, std::uint64_t seed) {
       }
       const double deviation = std::abs(again.optimal.duration - (T - t)) / T;
       within_1e9 += deviation <= 1e-9;
+      end_tried += t == near_end;
+      end_within_1e9 += t == near_end && deviation <= 1e-9;
       within_1e6 += deviation <= 1e-6;
       within_1e3 += deviation <= 1e-3;
-      if (deviation > 1e-3 && ++shown <= 3) {
+      if (deviation > 1e-9 && ++shown <= 6) {
         std::printf(
             "T %.17g t %.17g replanned %.17g (%s/%s -> %s/%s)\n%s", T, t, again.optimal.duration,
             reached_limits_name(first.optimal.limits), direction_name(first.optimal.direction),
@@ -54,8 +58,8 @@ int bellman_census(std::size_t problems, std::uint64_t seed) {
   }
   std::printf(
       "Bellman: %zu replans, %zu errors; |T' - (T - t)| / T <= 1e-9: %zu, <= 1e-6: %zu, "
-      "<= 1e-3: %zu\n",
-      tried, errors, within_1e9, within_1e6, within_1e3);
+      "<= 1e-3: %zu\n  of them %zu at 1e-4 T before the end, %zu within 1e-9\n",
+      tried, errors, within_1e9, within_1e6, within_1e3, end_tried, end_within_1e9);
   return 0;
 }
 

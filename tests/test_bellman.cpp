@@ -1,0 +1,196 @@
+// Bellman consistency (the principle of optimality) as a property: replanning from the state
+// at time t of a time-optimal trajectory gives its remainder, so it arrives when the
+// trajectory does, T' = T - t, to 1e-9 of T. Tried at a random t and just before the end (a
+// sub-cycle remainder: 1e-4 T and 1e-7 T left), for one axis (solve_axis) and for several
+// time-synchronized axes (Generator::calculate), on the random problems of the property tests.
+//
+// Replans with 1e-7 T left are counted and printed, not failed: there the remainder is a
+// phase shorter than the rounding of the time at which the state was sampled allows to
+// place exactly (a state of a 10 s trajectory sampled 1 us before its end), and a few in 10^4
+// still miss it (see the closing note of the loop-reliability issue).
+//
+// What the inputs themselves resolve is allowed on top: where the displacement is only a few
+// thousand ulps of the positions, moving the target by the rounding of those positions moves
+// the minimum duration further than 1e-9 T (the duration goes with the cube root of a small
+// displacement). That spread is measured by solving again with the target moved by
+// kResolutionUlps ulps, not assumed. OTGEN_LONG_TESTS=1 runs a hundred times as many problems.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+#include "otgen/otgen.hpp"
+#include "support/sync_property.hpp"
+
+namespace otgen::testing {
+namespace {
+
+using sync_property::Rng;
+
+constexpr std::uint64_t kSeed = 20261216;
+constexpr double kBellman = 1e-9;
+constexpr double kResolutionUlps = 2.0;
+
+std::size_t problem_count(std::size_t default_count) {
+  const char* long_tests = std::getenv("OTGEN_LONG_TESTS");
+  if (long_tests && std::string(long_tests) == "1") return 100 * default_count;
+#ifdef OTGEN_SANITIZED_BUILD
+  return default_count / 10;
+#else
+  return default_count;
+#endif
+}
+
+// The replan times of a trajectory of duration T: a random one and two just before the end.
+constexpr std::size_t kReplanKinds = 3;
+constexpr std::size_t kCheckedKinds = 2;  // the last kind is counted only (see above)
+constexpr const char* kReplanKindNames[kReplanKinds] = {"random t", "1e-4 T left", "1e-7 T left"};
+std::array<double, kReplanKinds> replan_times(double T, Rng& rng) {
+  return {rng.uniform(0.0, T), T * (1.0 - 1e-4), T * (1.0 - 1e-7)};
+}
+
+// "N (a / b / c)": a total and its split over the first `kinds` replan kinds.
+std::string by_kind(const std::array<std::size_t, kReplanKinds>& counts,
+                    std::size_t kinds = kReplanKinds) {
+  std::size_t total = 0;
+  std::string split;
+  for (std::size_t i = 0; i < kinds; ++i) {
+    total += counts[i];
+    split += (i ? " / " : "") + std::to_string(counts[i]) + " at " + kReplanKindNames[i];
+  }
+  return std::to_string(total) + " (" + split + ")";
+}
+
+double resolution_ulp(const AxisProblem& p) {
+  const double magnitude = std::max(std::abs(p.start.p), std::abs(p.target.p));
+  return kResolutionUlps * std::numeric_limits<double>::epsilon() * magnitude;
+}
+
+// How far the minimum duration from `problem` moves when its target moves by the rounding of
+// the positions (either way).
+double duration_spread(AxisProblem problem, double duration) {
+  if (problem.interface != Interface::Position) return 0.0;
+  const double step = resolution_ulp(problem);
+  double spread = 0.0;
+  AxisSolution s;
+  for (const double sign : {-1.0, 1.0}) {
+    AxisProblem moved = problem;
+    moved.target.p = problem.target.p + sign * step;
+    if (!is_error(solve_axis(moved, s))) {
+      spread = std::max(spread, std::abs(s.optimal.duration - duration));
+    }
+  }
+  return spread;
+}
+
+TEST(Bellman, OneAxisReplannedFromItsOwnStates) {
+  const std::size_t count = problem_count(20000);
+  std::size_t tried = 0, shown = 0;
+  std::array<std::size_t, kReplanKinds> failures{}, errors{};
+  AxisSolution first, again;
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto problem = sync_property::random_problem(kSeed, 1, i);
+    const AxisProblem& p = problem.axis[0].problem;
+    if (is_error(solve_axis(p, first))) continue;
+    const double T = first.optimal.duration;
+    if (!(T > 0.0)) continue;
+    Rng rng(kSeed + i);
+    const auto times = replan_times(T, rng);
+    for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
+      const double t = times[kind];
+      AxisProblem replan = p;
+      replan.start = first.optimal.at_time(t);
+      ++tried;
+      const Result r = solve_axis(replan, again);
+      if (is_error(r)) {
+        ++errors[kind];
+        if (kind < kCheckedKinds && ++shown <= 5) {
+          ADD_FAILURE() << "problem " << i << ", replanned at t = " << t << " of " << T << ": "
+                        << result_name(r) << "\n"
+                        << sync_property::solve_axis_call(replan);
+        }
+        continue;
+      }
+      const double deviation = std::abs(again.optimal.duration - (T - t));
+      const double allowed = kBellman * T + duration_spread(replan, again.optimal.duration);
+      if (deviation <= allowed) continue;
+      ++failures[kind];
+      if (kind < kCheckedKinds && ++shown <= 5) {
+        ADD_FAILURE() << "problem " << i << ", replanned at t = " << t << " of T = " << T << ": "
+                      << again.optimal.duration << " s instead of " << T - t << " (allowed "
+                      << allowed << ")\n"
+                      << sync_property::solve_axis_call(replan);
+      }
+    }
+  }
+  std::printf("one axis: %zu replans; errors %s; off the remainder %s\n", tried,
+              by_kind(errors).c_str(), by_kind(failures).c_str());
+  EXPECT_EQ(by_kind(errors, kCheckedKinds), by_kind({}, kCheckedKinds));
+  EXPECT_EQ(by_kind(failures, kCheckedKinds), by_kind({}, kCheckedKinds));
+}
+
+TEST(Bellman, TimeSynchronizedAxesReplannedFromTheirOwnStates) {
+  const std::size_t count = problem_count(3000);
+  std::size_t tried = 0, shown = 0;
+  std::array<std::size_t, kReplanKinds> failures{}, errors{};
+  Generator<kDynamicDOFs> generator(0.001);
+  Trajectory<kDynamicDOFs> first, again;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t axes = 2 + i % (sync_property::kMaxAxes - 1);
+    const auto problem = sync_property::random_problem(kSeed, axes, i);
+    InputParameter<kDynamicDOFs> input(axes);
+    for (std::size_t k = 0; k < axes; ++k) {
+      const AxisProblem& p = problem.axis[k].problem;
+      input.current[k] = p.start;
+      input.target[k] = p.target;
+      input.limits[k] = p.limits;
+      input.interface[k] = p.interface;
+    }
+    input.synchronization = Synchronization::Time;
+    if (is_error(generator.calculate(input, first))) continue;
+    const double T = first.duration();
+    if (!(T > 0.0)) continue;
+    Rng rng(kSeed + i);
+    const auto times = replan_times(T, rng);
+    for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
+      const double t = times[kind];
+      InputParameter<kDynamicDOFs> replan = input;
+      first.at_time(t, replan.current);
+      ++tried;
+      const Result r = generator.calculate(replan, again);
+      if (is_error(r)) {
+        ++errors[kind];
+        if (kind < kCheckedKinds && ++shown <= 5) {
+          ADD_FAILURE() << "problem " << i << " (" << axes << " axes), replanned at t = " << t
+                        << " of " << T << ": " << result_name(r);
+        }
+        continue;
+      }
+      // The synchronization time is the largest of the axes' own minima (or a later one where
+      // some axis cannot take it): each axis' spread bounds how far its minimum may move.
+      double spread = 0.0;
+      for (std::size_t k = 0; k < axes; ++k) {
+        const AxisProblem p{replan.current[k], replan.target[k], replan.limits[k],
+                            replan.interface[k]};
+        spread = std::max(spread, duration_spread(p, again.independent_min_durations()[k]));
+      }
+      const double deviation = std::abs(again.duration() - (T - t));
+      if (deviation <= kBellman * T + spread) continue;
+      ++failures[kind];
+      if (kind < kCheckedKinds && ++shown <= 5) {
+        ADD_FAILURE() << "problem " << i << " (" << axes << " axes), replanned at t = " << t
+                      << " of T = " << T << ": " << again.duration() << " s instead of " << T - t;
+      }
+    }
+  }
+  std::printf("time-synchronized: %zu replans; errors %s; off the remainder %s\n", tried,
+              by_kind(errors).c_str(), by_kind(failures).c_str());
+  EXPECT_EQ(by_kind(errors, kCheckedKinds), by_kind({}, kCheckedKinds));
+  EXPECT_EQ(by_kind(failures, kCheckedKinds), by_kind({}, kCheckedKinds));
+}
+
+}  // namespace
+}  // namespace otgen::testing
