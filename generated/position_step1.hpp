@@ -23,12 +23,13 @@
 #include "generated/position_step1_udud_none.hpp"
 #include "generated/position_step1_uddu_ramp.hpp"
 #include "generated/position_step1_uddu_hold.hpp"
+#include "generated/position_step1_uddu_cruise.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep1CaseCount = 18;
+inline constexpr int kPositionStep1CaseCount = 19;
 
-inline constexpr std::array<CaseInfo, 18> kPositionStep1Cases = {{
+inline constexpr std::array<CaseInfo, 19> kPositionStep1Cases = {{
     {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
     {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}, ""},
     {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
@@ -47,6 +48,7 @@ inline constexpr std::array<CaseInfo, 18> kPositionStep1Cases = {{
     {"position_step1_udud_none", "UDUD", "NONE", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
     {"position_step1_uddu_ramp", "UDDU", "RAMP", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
     {"position_step1_uddu_hold", "UDDU", "HOLD", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_cruise", "UDDU", "CRUISE", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -114,6 +116,8 @@ inline bool position_step1_durations(int index, const CaseInput& in, double u, D
       return position_step1_uddu_ramp_durations(in, u, t);
     case 17:
       return position_step1_uddu_hold_durations(in, u, t);
+    case 18:
+      return position_step1_uddu_cruise_durations(in, u, t);
     default:
       return false;
   }

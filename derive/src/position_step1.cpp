@@ -211,6 +211,25 @@ CaseDerivation derive_final_hold(const Symbols& s) {
   return c;
 }
 
+// A lone cruise at the start's velocity (zero acceleration and jerk): the remainder of a
+// profile replanned inside a final cruise (a target met at its velocity, on a limit or not).
+// Its duration comes from the position alone, valid where velocity and acceleration already
+// are the target's (validation judges).
+CaseDerivation derive_final_cruise(const Symbols& s) {
+  CaseDerivation c;
+  c.signs = "UDDU";
+  c.limits = "CRUISE";
+  c.jerk_signs = control_jerk_signs(false);
+  const std::array<ex, 7> t = {0, 0, 0, s.t4, 0, 0, 0};
+  const auto states = integrate_profile({0, s.v0, 0}, t, c.jerk_signs);
+  c.durations = t;
+  c.durations[3] = solve_linear(states[6].p - s.dp, s.t4);
+  using GiNaC::numeric;
+  c.known =
+      CaseDerivation::KnownProfile{{0, 0, 0, numeric(1, 2), 0, 0, 0}, numeric(1, 3), 0, 1, -1, 0};
+  return c;
+}
+
 }  // namespace
 
 std::vector<CaseDerivation> derive_position_step1(const Symbols& s) {
@@ -223,6 +242,7 @@ std::vector<CaseDerivation> derive_position_step1(const Symbols& s) {
   }
   cases.push_back(derive_final_ramp(s));
   cases.push_back(derive_final_hold(s));
+  cases.push_back(derive_final_cruise(s));
   return cases;
 }
 

@@ -28,14 +28,16 @@ namespace {
 constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
-// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp and the lone hold, each up and
+// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise, each up and
 // down (the remainders near an end, see derive/src/position_step1.cpp).
 constexpr int kFinalRampCase = 2 * kStep1Cases;
-constexpr int kFinalCases = 2;
+constexpr int kFinalCases = 3;
 static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
 static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase].limits) == "RAMP");
 static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase + 1].limits) ==
               "HOLD");
+static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase + 2].limits) ==
+              "CRUISE");
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
 
 struct Search {
@@ -43,8 +45,12 @@ struct Search {
   const detail::Scale& scale;
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
-  double position_resolution = 0.0;  // see validate_candidate
-  bool touching = false;             // roots are the polynomials' touching points (second pass)
+  // The positions' own resolution (see validate_candidate), allowed to the lone final cases
+  // only: a remainder near its end lies on their manifold to the rounding of its state. The
+  // cases whose position is solved for need none, and the pinned UDUD templates, which only
+  // check it, would otherwise pass near their manifold where the exact minimum is slower.
+  double position_resolution = 0.0;
+  bool touching = false;  // roots are the polynomials' touching points (second pass)
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
@@ -65,7 +71,7 @@ struct Search {
     Profile& p = *target;
     const bool final_case = problem.interface == Interface::Position && slot >= kFinalRampSlot;
     const std::size_t base = slot % kCaseSlots;  // (UDUD slots follow the UDDU ones)
-    // (The lone ramp and hold reach no limit.)
+    // (The lone ramp, hold and cruise reach no limit.)
     const std::size_t case_index =
         final_case ? static_cast<std::size_t>(ReachedLimits::NONE) : base % cases_per_direction;
     const Direction direction =
@@ -95,15 +101,12 @@ struct Search {
       const double h = tolerance::kPolishDifference * std::max(1.0, std::abs(u));
       detail::Candidate shifted;
       if (!generated::position_step1_durations(case_index, in, u + h, t)) return false;
-      detail::validate_candidate(in, jerk, t, shifted, Interface::Position, position_resolution);
+      detail::validate_candidate(in, jerk, t, shifted);
       const double slope = (shifted.position_error - candidate.position_error) / h;
       if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) return false;
       u -= candidate.position_error / slope;
       if (!generated::position_step1_durations(case_index, in, u, t)) return false;
-      if (detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
-                                     position_resolution)) {
-        return true;
-      }
+      if (detail::validate_candidate(in, jerk, t, candidate)) return true;
     }
     return false;
   }
@@ -121,8 +124,7 @@ struct Search {
     }
     generated::Durations t = candidate.t;
     t[3] -= candidate.position_error / v;
-    return detail::validate_candidate(in, jerk, t, candidate, Interface::Position,
-                                      position_resolution);
+    return detail::validate_candidate(in, jerk, t, candidate);
   }
 
   // The velocity interface: explicit cases only.
@@ -155,8 +157,9 @@ struct Search {
     const int degree = generated::position_step1_polynomial(case_index, in, poly);
     if (degree == 0) {
       if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
+      const double resolution = slot >= kFinalRampSlot ? position_resolution : 0.0;
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
-                                     position_resolution) ||
+                                     resolution) ||
           refine_cruise(in, info.jerk_signs, candidate)) {
         add(candidate, slot);
       }
@@ -198,8 +201,7 @@ struct Search {
     generated::Durations t;
     detail::Candidate candidate;
     if (!generated::position_step1_durations(case_index, in, root, t)) return;
-    if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
-                                   position_resolution) ||
+    if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
         polish(case_index, in, root, candidate)) {
       add(candidate, slot);
     }
@@ -254,7 +256,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
     }
-    // The lone final ramp and hold: the remainders of profiles replanned inside their last
+    // The lone final ramp, hold and cruise: the remainders of profiles replanned inside their last
     // phase, which the templates reach only where they are ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {
       search.evaluate(kFinalRampSlot + k, inputs[k % 2]);

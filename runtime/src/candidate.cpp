@@ -110,18 +110,19 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
   }
   out.boundary[7] = s;
   out.position_error = s.p - in.dp;
-  // A ramp's duration is the difference of the accelerations at its ends over the jerk (1
-  // here), so it is known to their rounding, and the axis moves at its velocity meanwhile: a
-  // short ramp at a velocity far above the acceleration's scale (a remainder replanned inside
-  // its last ramp) ends no closer to the target position than that.
   // Below its rounding a tiny swing's tolerance underflows: the last denormals are rounding.
   constexpr double kResidual =
       tolerance::kResidualDenormals * std::numeric_limits<double>::denorm_min();
+  // With a position resolution, also the timing of a ramp: its duration is the difference of
+  // the accelerations at its ends over the jerk (1 here), so it is known to their rounding,
+  // and the axis moves at its velocity meanwhile (a remainder replanned inside its last ramp,
+  // at a velocity far above the acceleration's scale, ends no closer to the target).
   const double ramp_timing = tolerance::kAccelerationUlpsInPosition *
                              std::numeric_limits<double>::epsilon() * a_peak * v_peak;
   // (A profile that does not move is no motion to a target a few ulps away: the resolution
   // allows for the rounding of a motion's end, not for standing still.)
-  const double resolution = out.duration > 0.0 ? position_resolution + ramp_timing : 0.0;
+  const double resolution =
+      out.duration > 0.0 && position_resolution > 0.0 ? position_resolution + ramp_timing : 0.0;
   return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path + resolution) &&
          std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing + kResidual &&
          std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing + kResidual;

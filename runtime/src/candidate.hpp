@@ -23,7 +23,9 @@ struct Candidate {
 // With the velocity interface the position is free and velocity limits do not apply.
 // `position_resolution` (normalized) is what the start and target positions themselves
 // resolve (a few ulps of their magnitude): a final position within it is on the target even
-// where the profile's own path is shorter (a sub-cycle remainder far from the origin).
+// where the profile's own path is shorter (a sub-cycle remainder far from the origin), and so
+// is one within the timing of a ramp (see validate_candidate). Only for the lone final cases,
+// whose position is checked, not solved for (see axis.cpp).
 bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
                         const generated::Durations& t, Candidate& out,
                         Interface interface = Interface::Position,

@@ -4,7 +4,8 @@
 // - The root isolation of the reference on polynomials with known roots (close, rational,
 //   repeated, at zero).
 // - Random problems (random_axis_problems.hpp: 10^4 by default, 10^5 with
-//   OTGEN_LONG_TESTS=1): otgen's profile is the fastest valid one, |T - T*| <= 1e-12 T*, and
+//   OTGEN_LONG_TESTS=1): otgen's profile is the fastest valid one, |T - T*| <= 1e-12 T*
+//   (or faster within the positions' resolution, counted: see within_position_resolution), and
 //   its exactly integrated final state is within kFinalStateUlps of the target. Why 1e-12:
 //   otgen works in doubles on inputs normalized with rounding, so a duration carries
 //   about kappa * 1e-16 of error, kappa the duration's condition number; 1e-12 (4500 ulps)
@@ -218,11 +219,25 @@ bool known_failure(std::size_t index) {
          std::end(kKnownFailures);
 }
 
+// otgen takes a target within the positions' own resolution as met where a motion ends
+// there (the lone final cases near a remainder's end, runtime/src/axis.cpp: 2 ulps of the
+// positions' magnitude, and the rounding of the sum p0 + dp): a profile faster than the exact
+// minimum whose exactly integrated motion ends within that of the target is counted, not
+// failed; one that misses by more is a failure.
+constexpr double kPositionResolutionUlps = 4.0;
+
+bool within_position_resolution(const Comparison& c) {
+  return c.failure.starts_with("otgen is faster") &&
+         c.final_ulps.continuity.p <= kPositionResolutionUlps &&
+         c.final_ulps.worst() <= kFinalStateUlps;
+}
+
 TEST(ExactReference, OtgenIsTheFastestValidProfileOnRandomProblems) {
   const std::size_t problems = long_tests() ? 100000 : 10000;
   std::vector<double> duration_ulps, final_ulps;
   double worst_final = 0;
   std::size_t failures = 0, not_fastest = 0, faster = 0, final_off = 0, unsolved = 0, printed = 0;
+  std::size_t within_resolution = 0;
   std::string worst_final_line;
   for (std::size_t i = 0; i < problems; ++i) {
     const RandomAxisProblem r = random_axis_problem(kSeed, i);
@@ -240,6 +255,13 @@ TEST(ExactReference, OtgenIsTheFastestValidProfileOnRandomProblems) {
       continue;
     }
     if (c.failure.empty()) continue;
+    if (within_position_resolution(c)) {
+      if (within_resolution++ < 3) {
+        std::printf("faster within the positions' resolution, problem %zu: %s\n", i,
+                    c.failure.c_str());
+      }
+      continue;
+    }
     ++failures;
     not_fastest += c.not_fastest ? 1 : 0;
     faster += c.failure.starts_with("otgen is faster") ? 1 : 0;
@@ -256,12 +278,13 @@ TEST(ExactReference, OtgenIsTheFastestValidProfileOnRandomProblems) {
       "%zu faster than the exact "
       "minimum, %zu final states off by more than %.0f ulps, %zu unsolved (otgen or reference)\n"
       "  duration error in ulps: worst %.3g, p99.9 %.3g, p99 %.3g, median %.3g\n"
-      "  final-state error in ulps: worst %.3g, p99.9 %.3g, p99 %.3g, median %.3g; worst:\n  %s\n",
+      "  final-state error in ulps: worst %.3g, p99.9 %.3g, p99 %.3g, median %.3g; worst:\n  %s\n"
+      "  faster than the exact minimum within the positions' resolution (not failed): %zu\n",
       problems, std::size(kKnownFailures), failures, not_fastest, faster, final_off,
       kFinalStateUlps, unsolved, percentile(duration_ulps, 1.0), percentile(duration_ulps, 0.999),
       percentile(duration_ulps, 0.99), percentile(duration_ulps, 0.5), worst_final,
       percentile(final_ulps, 0.999), percentile(final_ulps, 0.99), percentile(final_ulps, 0.5),
-      worst_final_line.c_str());
+      worst_final_line.c_str(), within_resolution);
   EXPECT_EQ(failures, 0u);
 }
 
