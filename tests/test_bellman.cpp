@@ -15,7 +15,9 @@
 // thousand ulps of the positions, moving the target by the rounding of those positions moves
 // the minimum duration further than 1e-9 T (the duration goes with the cube root of a small
 // displacement). That spread is measured by solving again with the start or the target moved
-// by kResolutionUlps ulps, not assumed. OTGEN_LONG_TESTS=1 runs a hundred times as many problems.
+// by kResolutionUlps ulps, not assumed. OTGEN_LONG_TESTS=1 runs a hundred times as many problems
+// and does not pass yet: 23 and 40 of 1.9 M one-axis replans (random t, 1e-4 T left) miss,
+// among them starts on an acceleration limit whose remainder is a plateau and a ramp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
