@@ -6,6 +6,7 @@
 // - without (t4 = t5 = 0): phase 3 ramps straight from A1 to A5, which phase 6 holds.
 // Each case fixes the reached levels at their limits, sets the other plateaus to zero
 // duration, and GiNaC eliminates everything down to explicit durations or one polynomial.
+#include <functional>
 #include <stdexcept>
 
 #include "derive/case_derivation.hpp"
@@ -169,65 +170,53 @@ CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, boo
   return c;
 }
 
-// A lone ramp onto the target acceleration, every other phase of zero duration: the
-// remainder of a profile replanned inside its last ramp (a sub-cycle remainder). Its
-// duration comes from the acceleration alone; the final velocity and position hold only
-// where the start lies on that ramp, which the validation judges. The templates above reach
-// it only where they are ill-conditioned: UDDU NONE at its singular point (zero swing),
-// UDUD NONE through a peak acceleration that is the square root of a difference of nearly
-// equal velocities (a velocity's rounding of 1e-16 becomes 1e-8 there).
-CaseDerivation derive_final_ramp(const Symbols& s) {
+// A lone phase of the UDDU template, every other phase of zero duration: the remainder of a
+// profile replanned inside its last phase (a sub-cycle remainder). Its duration comes from one
+// end condition alone (`end_condition` of the end state, zero when met); the others hold only
+// where the start lies on that phase, which the validation judges. The phase integrates from
+// the start acceleration `a0`; `known_a0` is that of the self-check's exact profile.
+CaseDerivation lone_phase_case(const Symbols& s, const char* limits, std::size_t phase,
+                               const GiNaC::symbol& duration, const ex& a0,
+                               const std::function<ex(const SymbolicState&)>& end_condition,
+                               const ex& known_a0) {
   CaseDerivation c;
   c.signs = "UDDU";
-  c.limits = "RAMP";
+  c.limits = limits;
   c.jerk_signs = control_jerk_signs(false);
-  const std::array<ex, 7> t = {0, 0, 0, 0, 0, 0, s.t7};
-  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  std::array<ex, 7> t{};
+  t.fill(0);
+  t[phase] = duration;
+  const auto states = integrate_profile({0, s.v0, a0}, t, c.jerk_signs);
   c.durations = t;
-  c.durations[6] = solve_linear(states[6].a - s.af, s.t7);
-  using GiNaC::numeric;
-  c.known = CaseDerivation::KnownProfile{
-      {0, 0, 0, 0, 0, 0, numeric(1, 2)}, numeric(1, 3), numeric(-1, 4), 1, -1, 0};
+  c.durations[phase] = solve_linear(end_condition(states[6]), duration);
+  std::array<ex, 7> known_t{};
+  known_t.fill(0);
+  known_t[phase] = GiNaC::numeric(1, 2);
+  c.known = CaseDerivation::KnownProfile{known_t, GiNaC::numeric(1, 3), known_a0, 1, -1, 0};
   return c;
 }
 
-// A lone hold at the start's acceleration (zero jerk throughout): the remainder of a
-// profile replanned inside a final hold, as synchronized profiles end (a hold at a free
-// level). Its duration comes from the velocity alone, valid where the acceleration already is
-// the target's and the position follows (validation judges); a time-optimal template reaches
-// it only as the limit of vanishing ramps, far below their numerical resolution.
-CaseDerivation derive_final_hold(const Symbols& s) {
-  CaseDerivation c;
-  c.signs = "UDDU";
-  c.limits = "HOLD";
-  c.jerk_signs = control_jerk_signs(false);
-  const std::array<ex, 7> t = {0, s.t2, 0, 0, 0, 0, 0};
-  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
-  c.durations = t;
-  c.durations[1] = solve_linear(states[6].v - s.vf, s.t2);
+// The lone final phases. The templates above reach them only where they are ill-conditioned
+// or as the limit of vanishing ramps: UDDU NONE at its singular point (zero swing), UDUD NONE
+// through a peak acceleration that is the square root of a difference of nearly equal
+// velocities (a velocity's rounding of 1e-16 becomes 1e-8 there).
+// - RAMP: a ramp onto the target acceleration (a remainder inside its last ramp);
+// - HOLD: a hold at the start's acceleration, from the velocity (inside a final hold, as
+//   synchronized profiles end at a free level);
+// - CRUISE: a cruise at the start's velocity, from the position (inside a final cruise: a
+//   target met at its velocity, on a limit or not).
+std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
   using GiNaC::numeric;
-  c.known = CaseDerivation::KnownProfile{
-      {0, numeric(1, 2), 0, 0, 0, 0, 0}, numeric(1, 3), numeric(1, 4), 1, -1, 0};
-  return c;
-}
-
-// A lone cruise at the start's velocity (zero acceleration and jerk): the remainder of a
-// profile replanned inside a final cruise (a target met at its velocity, on a limit or not).
-// Its duration comes from the position alone, valid where velocity and acceleration already
-// are the target's (validation judges).
-CaseDerivation derive_final_cruise(const Symbols& s) {
-  CaseDerivation c;
-  c.signs = "UDDU";
-  c.limits = "CRUISE";
-  c.jerk_signs = control_jerk_signs(false);
-  const std::array<ex, 7> t = {0, 0, 0, s.t4, 0, 0, 0};
-  const auto states = integrate_profile({0, s.v0, 0}, t, c.jerk_signs);
-  c.durations = t;
-  c.durations[3] = solve_linear(states[6].p - s.dp, s.t4);
-  using GiNaC::numeric;
-  c.known =
-      CaseDerivation::KnownProfile{{0, 0, 0, numeric(1, 2), 0, 0, 0}, numeric(1, 3), 0, 1, -1, 0};
-  return c;
+  return {
+      lone_phase_case(
+          s, "RAMP", 6, s.t7, s.a0, [&](const SymbolicState& e) { return e.a - s.af; },
+          numeric(-1, 4)),
+      lone_phase_case(
+          s, "HOLD", 1, s.t2, s.a0, [&](const SymbolicState& e) { return e.v - s.vf; },
+          numeric(1, 4)),
+      lone_phase_case(
+          s, "CRUISE", 3, s.t4, 0, [&](const SymbolicState& e) { return e.p - s.dp; }, 0),
+  };
 }
 
 }  // namespace
@@ -240,9 +229,7 @@ std::vector<CaseDerivation> derive_position_step1(const Symbols& s) {
                                : derive_ramp_family(s, spec, udud));
     }
   }
-  cases.push_back(derive_final_ramp(s));
-  cases.push_back(derive_final_hold(s));
-  cases.push_back(derive_final_cruise(s));
+  for (auto& c : derive_lone_final_phases(s)) cases.push_back(c);
   return cases;
 }
 

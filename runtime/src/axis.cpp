@@ -141,7 +141,7 @@ struct Search {
   }
 
   // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above, then
-  // the lone ramp.
+  // the lone final ramp, hold and cruise (each up, then down).
   static int generated_case(std::uint8_t slot) noexcept {
     if (slot >= kFinalRampSlot) return kFinalRampCase + (slot - kFinalRampSlot) / 2;
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
