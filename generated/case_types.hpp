@@ -3,9 +3,14 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 
 namespace otgen::generated {
+
+// Number of phases of every template (the durations t1..t7).
+inline constexpr std::size_t kPhases = 7;
 
 // A case's inputs, normalized by the runtime: jMax = 1, p0 = 0, direction UP; tf is the
 // total duration of a fixed-duration (Step 2) case.
@@ -15,24 +20,49 @@ struct CaseInput {
 
 // Ascending coefficients c[k] of u^k; the admissible roots lie in [lo, hi].
 struct CasePolynomial {
-  std::array<double, 7> c{};
+  std::array<double, 7> c{};  // degree <= 6
   int degree = 0;
   double lo = 0.0, hi = 0.0;
 };
 
-using Durations = std::array<double, 7>;
+using Durations = std::array<double, kPhases>;
 
-// A case of a family's table: its solver, control signs, reached limits, polynomial degree
-// (0: explicit durations), the jerk of each phase in units of jMax (UP direction), and for
-// the enumerated fixed-duration shapes the shape (per phase '.' none, 'R' ramp, or a hold's
-// level: 'F' free, 'L' at the limit its ramp heads for, 'Z' zero; "" otherwise).
+// The typed contract between the generated tables and the runtime: every property the
+// runtime decides by is an enumerator or a flag here; the names (solver, signs, limits) are for
+// reports and diagnostics only.
+
+// Control-sign pattern of a case (jerk signs of its ramps, UP direction); None for brakes.
+enum class CaseSigns : std::uint8_t { None, UD, UDDU, UDUD };
+
+// The limits a case's profile reaches: the acceleration limit of its first ramps (ACC0), of
+// its last ramps (ACC1), the velocity limit (VEL).
+struct LimitFlags {
+  bool acc0, acc1, vel;
+};
+
+// A lone final phase of Step 1 (the remainder of a profile replanned inside its last
+// phase), or None for the templates.
+enum class LonePhase : std::uint8_t { None, Ramp, Hold, Cruise };
+
+// A phase of an enumerated fixed-duration shape: absent, a ramp, or a hold whose level is
+// free, at the limit its ramp heads for, or zero.
+enum class PhaseShape : std::uint8_t { None, Ramp, FreeHold, LimitHold, ZeroHold };
+
+// A case of a family's table: its solver, control signs and reached limits (names, then
+// typed), its lone final phase, polynomial degree (0: explicit durations), the jerk of each
+// phase in units of jMax (UP direction), and for the enumerated fixed-duration shapes
+// (has_shape) the shape of each phase.
 struct CaseInfo {
   const char* solver;
-  const char* signs;
-  const char* limits;
+  const char* signs_name;
+  const char* limits_name;
+  CaseSigns signs;
+  LimitFlags limits;
+  LonePhase lone;
   int degree;
-  std::array<int, 7> jerk_signs;
-  const char* shape;
+  std::array<int, kPhases> jerk_signs;
+  bool has_shape;
+  std::array<PhaseShape, kPhases> shape;
 };
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();

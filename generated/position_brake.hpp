@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "generated/case_types.hpp"
 #include "generated/position_brake_acc_to_amax.hpp"
@@ -17,14 +18,25 @@ namespace otgen::generated {
 
 inline constexpr int kPositionBrakeCaseCount = 7;
 
+// The cases by name; the value is the case index.
+enum class PositionBrakeCase : std::uint8_t {
+  AccToAmax = 0,
+  AccToAmaxHoldToVmin = 1,
+  AccToAmaxHoldToVmaxEnvelope = 2,
+  VelToVmax = 3,
+  VelToVminEnvelope = 4,
+  VelToAminHoldToVmax = 5,
+  VelToAminHoldToVminEnvelope = 6,
+};
+
 inline constexpr std::array<CaseInfo, 7> kPositionBrakeCases = {{
-    {"position_brake_acc_to_amax", "", "ACC_TO_AMAX", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
-    {"position_brake_acc_to_amax_hold_to_vmin", "", "ACC_TO_AMAX_HOLD_TO_VMIN", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
-    {"position_brake_acc_to_amax_hold_to_vmax_envelope", "", "ACC_TO_AMAX_HOLD_TO_VMAX_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
-    {"position_brake_vel_to_vmax", "", "VEL_TO_VMAX", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
-    {"position_brake_vel_to_vmin_envelope", "", "VEL_TO_VMIN_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
-    {"position_brake_vel_to_amin_hold_to_vmax", "", "VEL_TO_AMIN_HOLD_TO_VMAX", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
-    {"position_brake_vel_to_amin_hold_to_vmin_envelope", "", "VEL_TO_AMIN_HOLD_TO_VMIN_ENVELOPE", 0, {-1, 0, 0, 0, 0, 0, 0}, ""},
+    {"position_brake_acc_to_amax", "", "ACC_TO_AMAX", CaseSigns::None, {false, false, false}, LonePhase::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
+    {"position_brake_acc_to_amax_hold_to_vmin", "", "ACC_TO_AMAX_HOLD_TO_VMIN", CaseSigns::None, {false, false, false}, LonePhase::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
+    {"position_brake_acc_to_amax_hold_to_vmax_envelope", "", "ACC_TO_AMAX_HOLD_TO_VMAX_ENVELOPE", CaseSigns::None, {false, false, false}, LonePhase::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
+    {"position_brake_vel_to_vmax", "", "VEL_TO_VMAX", CaseSigns::None, {false, false, true}, LonePhase::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
+    {"position_brake_vel_to_vmin_envelope", "", "VEL_TO_VMIN_ENVELOPE", CaseSigns::None, {false, false, true}, LonePhase::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
+    {"position_brake_vel_to_amin_hold_to_vmax", "", "VEL_TO_AMIN_HOLD_TO_VMAX", CaseSigns::None, {false, false, true}, LonePhase::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
+    {"position_brake_vel_to_amin_hold_to_vmin_envelope", "", "VEL_TO_AMIN_HOLD_TO_VMIN_ENVELOPE", CaseSigns::None, {false, false, true}, LonePhase::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "generated/case_types.hpp"
 #include "generated/position_step1_uddu_acc0_acc1_vel.hpp"
@@ -29,26 +30,49 @@ namespace otgen::generated {
 
 inline constexpr int kPositionStep1CaseCount = 19;
 
+// The cases by name; the value is the case index.
+enum class PositionStep1Case : std::uint8_t {
+  UdduAcc0Acc1Vel = 0,
+  UdduAcc0Acc1 = 1,
+  UdduAcc1Vel = 2,
+  UdduAcc0Vel = 3,
+  UdduVel = 4,
+  UdduAcc1 = 5,
+  UdduAcc0 = 6,
+  UdduNone = 7,
+  UdudAcc0Acc1Vel = 8,
+  UdudAcc0Acc1 = 9,
+  UdudAcc1Vel = 10,
+  UdudAcc0Vel = 11,
+  UdudVel = 12,
+  UdudAcc1 = 13,
+  UdudAcc0 = 14,
+  UdudNone = 15,
+  UdduRamp = 16,
+  UdduHold = 17,
+  UdduCruise = 18,
+};
+
 inline constexpr std::array<CaseInfo, 19> kPositionStep1Cases = {{
-    {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", 2, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_acc0_vel", "UDDU", "ACC0_VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_vel", "UDDU", "VEL", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_acc1", "UDDU", "ACC1", 4, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_acc0", "UDDU", "ACC0", 4, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_none", "UDDU", "NONE", 4, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_udud_acc0_acc1", "UDUD", "ACC0_ACC1", 2, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_udud_acc1_vel", "UDUD", "ACC1_VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_udud_acc0_vel", "UDUD", "ACC0_VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_udud_vel", "UDUD", "VEL", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_udud_acc1", "UDUD", "ACC1", 4, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_udud_acc0", "UDUD", "ACC0", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_udud_none", "UDUD", "NONE", 0, {1, 0, -1, 0, 1, 0, -1}, ""},
-    {"position_step1_uddu_ramp", "UDDU", "RAMP", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_hold", "UDDU", "HOLD", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
-    {"position_step1_uddu_cruise", "UDDU", "CRUISE", 0, {1, 0, -1, 0, -1, 0, 1}, ""},
+    {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", CaseSigns::UDDU, {true, true, false}, LonePhase::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_vel", "UDDU", "VEL", CaseSigns::UDDU, {false, false, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc1", "UDDU", "ACC1", CaseSigns::UDDU, {false, true, false}, LonePhase::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, LonePhase::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, LonePhase::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", CaseSigns::UDUD, {true, true, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc0_acc1", "UDUD", "ACC0_ACC1", CaseSigns::UDUD, {true, true, false}, LonePhase::None, 2, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc1_vel", "UDUD", "ACC1_VEL", CaseSigns::UDUD, {false, true, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc0_vel", "UDUD", "ACC0_VEL", CaseSigns::UDUD, {true, false, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_vel", "UDUD", "VEL", CaseSigns::UDUD, {false, false, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc1", "UDUD", "ACC1", CaseSigns::UDUD, {false, true, false}, LonePhase::None, 4, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc0", "UDUD", "ACC0", CaseSigns::UDUD, {true, false, false}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_none", "UDUD", "NONE", CaseSigns::UDUD, {false, false, false}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_uddu_ramp", "UDDU", "RAMP", CaseSigns::UDDU, {false, false, false}, LonePhase::Ramp, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_hold", "UDDU", "HOLD", CaseSigns::UDDU, {false, false, false}, LonePhase::Hold, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_cruise", "UDDU", "CRUISE", CaseSigns::UDDU, {false, false, false}, LonePhase::Cruise, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 
 #include "generated/case_types.hpp"
 #include "generated/velocity_step1_ud_acc0.hpp"
@@ -12,9 +13,15 @@ namespace otgen::generated {
 
 inline constexpr int kVelocityStep1CaseCount = 2;
 
+// The cases by name; the value is the case index.
+enum class VelocityStep1Case : std::uint8_t {
+  UdAcc0 = 0,
+  UdNone = 1,
+};
+
 inline constexpr std::array<CaseInfo, 2> kVelocityStep1Cases = {{
-    {"velocity_step1_ud_acc0", "UD", "ACC0", 0, {1, 0, -1, 0, 0, 0, 0}, ""},
-    {"velocity_step1_ud_none", "UD", "NONE", 0, {1, 0, -1, 0, 0, 0, 0}, ""},
+    {"velocity_step1_ud_acc0", "UD", "ACC0", CaseSigns::UD, {true, false, false}, LonePhase::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}},
+    {"velocity_step1_ud_none", "UD", "NONE", CaseSigns::UD, {false, false, false}, LonePhase::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

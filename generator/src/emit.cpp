@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <sstream>
+#include <stdexcept>
 
 #include "generator/cpp_printer.hpp"
 #include "generator/from_ginac.hpp"
@@ -162,9 +163,14 @@ std::string case_types() {
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 
 namespace otgen::generated {
+
+// Number of phases of every template (the durations t1..t7).
+inline constexpr std::size_t kPhases = 7;
 
 // A case's inputs, normalized by the runtime: jMax = 1, p0 = 0, direction UP; tf is the
 // total duration of a fixed-duration (Step 2) case.
@@ -174,24 +180,49 @@ struct CaseInput {
 
 // Ascending coefficients c[k] of u^k; the admissible roots lie in [lo, hi].
 struct CasePolynomial {
-  std::array<double, 7> c{};
+  std::array<double, 7> c{};  // degree <= 6
   int degree = 0;
   double lo = 0.0, hi = 0.0;
 };
 
-using Durations = std::array<double, 7>;
+using Durations = std::array<double, kPhases>;
 
-// A case of a family's table: its solver, control signs, reached limits, polynomial degree
-// (0: explicit durations), the jerk of each phase in units of jMax (UP direction), and for
-// the enumerated fixed-duration shapes the shape (per phase '.' none, 'R' ramp, or a hold's
-// level: 'F' free, 'L' at the limit its ramp heads for, 'Z' zero; "" otherwise).
+// The typed contract between the generated tables and the runtime: every property the
+// runtime decides by is an enumerator or a flag here; the names (solver, signs, limits) are for
+// reports and diagnostics only.
+
+// Control-sign pattern of a case (jerk signs of its ramps, UP direction); None for brakes.
+enum class CaseSigns : std::uint8_t { None, UD, UDDU, UDUD };
+
+// The limits a case's profile reaches: the acceleration limit of its first ramps (ACC0), of
+// its last ramps (ACC1), the velocity limit (VEL).
+struct LimitFlags {
+  bool acc0, acc1, vel;
+};
+
+// A lone final phase of Step 1 (the remainder of a profile replanned inside its last
+// phase), or None for the templates.
+enum class LonePhase : std::uint8_t { None, Ramp, Hold, Cruise };
+
+// A phase of an enumerated fixed-duration shape: absent, a ramp, or a hold whose level is
+// free, at the limit its ramp heads for, or zero.
+enum class PhaseShape : std::uint8_t { None, Ramp, FreeHold, LimitHold, ZeroHold };
+
+// A case of a family's table: its solver, control signs and reached limits (names, then
+// typed), its lone final phase, polynomial degree (0: explicit durations), the jerk of each
+// phase in units of jMax (UP direction), and for the enumerated fixed-duration shapes
+// (has_shape) the shape of each phase.
 struct CaseInfo {
   const char* solver;
-  const char* signs;
-  const char* limits;
+  const char* signs_name;
+  const char* limits_name;
+  CaseSigns signs;
+  LimitFlags limits;
+  LonePhase lone;
   int degree;
-  std::array<int, 7> jerk_signs;
-  const char* shape;
+  std::array<int, kPhases> jerk_signs;
+  bool has_shape;
+  std::array<PhaseShape, kPhases> shape;
 };
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -227,33 +258,116 @@ std::string op_counts_json(const std::vector<SolverCounts>& all) {
   return os.str();
 }
 
-// The family's cases in the runtime's case-index order, with dispatch by index.
-std::string case_table(const std::string& family,
-                       const std::vector<const derive::CaseDerivation*>& cases) {
-  std::string upper;  // position_step1 -> PositionStep1
+// The typed properties of a case, from the names the derivation gives it (read once, here,
+// so that the runtime never parses a name).
+
+// The '_'-separated words of a name ("ACC0_ACC1_VEL" -> ACC0, ACC1, VEL).
+std::vector<std::string> words_of(const std::string& name) {
+  std::vector<std::string> words;
+  std::string word;
+  std::istringstream in(name);
+  while (std::getline(in, word, '_')) words.push_back(word);
+  return words;
+}
+
+bool has_word(const std::string& name, const std::string& word) {
+  for (const std::string& w : words_of(name)) {
+    if (w == word) return true;
+  }
+  return false;
+}
+
+std::string signs_enumerator(const std::string& signs) {
+  if (signs.empty()) return "CaseSigns::None";
+  if (signs == "UD" || signs == "UDDU" || signs == "UDUD") return "CaseSigns::" + signs;
+  throw std::runtime_error("unknown control signs '" + signs + "'");
+}
+
+std::string limit_flags(const std::string& limits) {
+  const auto flag = [&](const char* word) { return has_word(limits, word) ? "true" : "false"; };
+  return std::string("{") + flag("ACC0") + ", " + flag("ACC1") + ", " + flag("VEL") + "}";
+}
+
+std::string lone_enumerator(const derive::CaseDerivation& c) {
+  if (c.family == "position_step1" && c.limits == "RAMP") return "LonePhase::Ramp";
+  if (c.family == "position_step1" && c.limits == "HOLD") return "LonePhase::Hold";
+  if (c.family == "position_step1" && c.limits == "CRUISE") return "LonePhase::Cruise";
+  return "LonePhase::None";
+}
+
+// "has_shape, {per phase}" of an enumerated Step-2 shape (see derive::CaseDerivation::shape).
+std::string shape_fields(const std::string& shape) {
+  if (shape.empty()) return "false, {}";
+  if (shape.size() != 7) throw std::runtime_error("shape '" + shape + "' is not 7 phases");
+  std::string out = "true, {";
+  for (std::size_t k = 0; k < shape.size(); ++k) {
+    const char* phase = nullptr;
+    switch (shape[k]) {
+      case '.':
+        phase = "None";
+        break;
+      case 'R':
+        phase = "Ramp";
+        break;
+      case 'F':
+        phase = "FreeHold";
+        break;
+      case 'L':
+        phase = "LimitHold";
+        break;
+      case 'Z':
+        phase = "ZeroHold";
+        break;
+      default:
+        throw std::runtime_error("shape '" + shape + "' has an unknown phase");
+    }
+    out += std::string(k ? ", " : "") + "PhaseShape::" + phase;
+  }
+  return out + "}";
+}
+
+// position_step1 -> PositionStep1; uddu_acc0_vel -> UdduAcc0Vel.
+std::string camel_case(const std::string& name) {
+  std::string out;
   bool capital = true;
-  for (char ch : family) {
+  for (char ch : name) {
     if (ch == '_') {
       capital = true;
       continue;
     }
-    upper += capital ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
+    out += capital ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
     capital = false;
   }
+  return out;
+}
+
+// The family's cases in the runtime's case-index order, with dispatch by index.
+std::string case_table(const std::string& family,
+                       const std::vector<const derive::CaseDerivation*>& cases) {
+  const std::string upper = camel_case(family);
   std::ostringstream os;
   os << kBanner << "// The " << family
      << " cases in the runtime's case-index order, and dispatch.\n"
-     << "#pragma once\n\n#include <array>\n\n#include \"generated/case_types.hpp\"\n";
+     << "#pragma once\n\n#include <array>\n#include <cstdint>\n\n"
+     << "#include \"generated/case_types.hpp\"\n";
   for (const auto* c : cases) os << "#include \"generated/" << c->solver_name() << ".hpp\"\n";
   os << "\nnamespace otgen::generated {\n\n"
      << "inline constexpr int k" << upper << "CaseCount = " << cases.size() << ";\n\n"
+     << "// The cases by name; the value is the case index.\n"
+     << "enum class " << upper << "Case : std::uint8_t {\n";
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    os << "  " << camel_case(cases[i]->solver_name().substr(family.size() + 1)) << " = " << i
+       << ",\n";
+  }
+  os << "};\n\n"
      << "inline constexpr std::array<CaseInfo, " << cases.size() << "> k" << upper
      << "Cases = {{\n";
   for (const auto* c : cases) {
     os << "    {\"" << c->solver_name() << "\", \"" << c->signs << "\", \"" << c->limits << "\", "
-       << c->degree() << ", {";
+       << signs_enumerator(c->signs) << ", " << limit_flags(c->limits) << ", "
+       << lone_enumerator(*c) << ", " << c->degree() << ", {";
     for (std::size_t k = 0; k < 7; ++k) os << (k ? ", " : "") << c->jerk_signs[k];
-    os << "}, \"" << c->shape << "\"},\n";
+    os << "}, " << shape_fields(c->shape) << "},\n";
   }
   os << "}};\n\n"
      << "// Fills the case's polynomial and returns its degree; 0 for explicit cases.\n"

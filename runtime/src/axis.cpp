@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string_view>
 
 #include "brake.hpp"
 #include "candidate.hpp"
@@ -30,14 +29,15 @@ constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
 // (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise, each up and
 // down (the remainders near an end, see derive/src/position_step1.cpp).
-constexpr int kFinalRampCase = 2 * kStep1Cases;
+constexpr int kFinalRampCase = static_cast<int>(generated::PositionStep1Case::UdduRamp);
 constexpr int kFinalCases = 3;
+static_assert(kFinalRampCase == 2 * kStep1Cases);
 static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
-static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase].limits) == "RAMP");
-static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase + 1].limits) ==
-              "HOLD");
-static_assert(std::string_view(generated::kPositionStep1Cases[kFinalRampCase + 2].limits) ==
-              "CRUISE");
+static_assert(generated::kPositionStep1Cases[kFinalRampCase].lone == generated::LonePhase::Ramp);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 1].lone ==
+              generated::LonePhase::Hold);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 2].lone ==
+              generated::LonePhase::Cruise);
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
 
 struct Search {
@@ -71,21 +71,16 @@ struct Search {
     Profile& p = *target;
     const bool final_case = problem.interface == Interface::Position && slot >= kFinalRampSlot;
     const std::size_t base = slot % kCaseSlots;  // (UDUD slots follow the UDDU ones)
-    // (The lone ramp, hold and cruise reach no limit.)
-    const std::size_t case_index =
-        final_case ? static_cast<std::size_t>(ReachedLimits::NONE) : base % cases_per_direction;
     const Direction direction =
         final_case ? (slot - kFinalRampSlot) % 2 == 0 ? Direction::Up : Direction::Down
         : base < cases_per_direction ? Direction::Up
                                      : Direction::Down;
     const auto& info = problem.interface == Interface::Position
                            ? generated::kPositionStep1Cases[generated_case(slot)]
-                           : generated::kVelocityStep1Cases[case_index];
+                           : generated::kVelocityStep1Cases[base % cases_per_direction];
     detail::fill_profile(c, info, direction, problem, scale, p);
     p.duration = duration;
-    p.limits = problem.interface == Interface::Position ? static_cast<ReachedLimits>(case_index)
-               : case_index == 0                        ? ReachedLimits::ACC0
-                                                        : ReachedLimits::NONE;
+    p.limits = detail::reached_limits(info.limits);  // (the lone final phases reach none)
     p.slot = slot;
   }
 

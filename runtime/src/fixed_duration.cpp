@@ -1,7 +1,6 @@
 // Step 2 of one axis: a profile of a given duration from the fixed-duration cases.
 #include <algorithm>
 #include <cmath>
-#include <string_view>
 
 #include "brake.hpp"
 #include "candidate.hpp"
@@ -52,18 +51,12 @@ int roots_of(const generated::CasePolynomial& poly, int degree, double* roots) n
   return real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
 }
 
-// The limits a fixed-duration case reaches (a free plateau or cruise reaches none).
-ReachedLimits reported_limits(const char* name) noexcept {
-  const std::string_view n = name;
-  const bool acc0 = n.find("ACC0") != n.npos, acc1 = n.find("ACC1") != n.npos;
-  const bool vel = n.find("VEL") != n.npos;
-  if (vel) {
-    return acc0 && acc1 ? ReachedLimits::ACC0_ACC1_VEL
-           : acc1       ? ReachedLimits::ACC1_VEL
-           : acc0       ? ReachedLimits::ACC0_VEL
-                        : ReachedLimits::VEL;
-  }
-  return acc0 ? ReachedLimits::ACC0 : acc1 ? ReachedLimits::ACC1 : ReachedLimits::NONE;
+// The limits a fixed-duration case reports (a free plateau or cruise reaches none). Both
+// acceleration limits without the velocity limit (T123567_ACC0_ACC1) report ACC0, as they
+// always have: kept so that the typed table changes no result.
+ReachedLimits reported_limits(const generated::LimitFlags& f) noexcept {
+  if (f.acc0 && f.acc1 && !f.vel) return ReachedLimits::ACC0;
+  return detail::reached_limits(f);
 }
 
 // How hard a pass of the search tries: the candidates as they come; refined on the shape's
@@ -109,9 +102,7 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
       return detail::validate_candidate(in, info.jerk_signs, repaired, c, family.interface) &&
              std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
     };
-    const auto refine = [&] {
-      return detail::refine_on_shape(in, info.jerk_signs, info.shape, t, family.interface);
-    };
+    const auto refine = [&] { return detail::refine_on_shape(in, info, t, family.interface); };
     if (lasts()) {
       // Valid, but with a final position short of rounding level (a long hold multiplies
       // the digits the back-substitution lost): polished on the shape's own equations,

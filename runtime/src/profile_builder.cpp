@@ -1,7 +1,5 @@
 #include "profile_builder.hpp"
 
-#include <string_view>
-
 namespace otgen::detail {
 
 namespace {
@@ -56,7 +54,8 @@ void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction
   p.start = problem.start;
   p.duration = c.duration * scale.time;
   anchor_end_on_target(problem, p);
-  p.signs = std::string_view(info.signs) == "UDUD" ? ControlSigns::UDUD : ControlSigns::UDDU;
+  // (The velocity interface's UD is its UDDU; a brake has no case of its own in a Profile.)
+  p.signs = info.signs == generated::CaseSigns::UDUD ? ControlSigns::UDUD : ControlSigns::UDDU;
   p.direction = direction;
 }
 

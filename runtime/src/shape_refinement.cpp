@@ -13,31 +13,38 @@ constexpr int kSteps = 4;
 using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 7, 7>;
 using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 7, 1>;
 
+using generated::PhaseShape;
+
 // The level a ramp must end on; false when its end is free.
-bool ramp_end_level(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                    const char* shape, int ramp, int last_ramp, double& level) noexcept {
+bool ramp_end_level(const generated::CaseInput& in, const generated::CaseInfo& info, int ramp,
+                    int last_ramp, double& level) noexcept {
   if (ramp == last_ramp) {
     level = in.af;  // a hold after the last ramp keeps the target acceleration
     return true;
   }
+  const auto& shape = info.shape;
   int next = ramp + 1;
-  while (next < 7 && shape[next] == '.') ++next;
-  if (next >= 7 || shape[next] == 'R' || shape[next] == 'F') return false;
-  level = shape[next] == 'Z' ? 0.0 : jerk_signs[ramp] > 0 ? in.aMax : in.aMin;
+  while (next < 7 && shape[next] == PhaseShape::None) ++next;
+  if (next >= 7 || shape[next] == PhaseShape::Ramp || shape[next] == PhaseShape::FreeHold) {
+    return false;
+  }
+  level = shape[next] == PhaseShape::ZeroHold ? 0.0 : info.jerk_signs[ramp] > 0 ? in.aMax : in.aMin;
   return true;
 }
 
 }  // namespace
 
-bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                     const char* shape, generated::Durations& t, Interface interface) noexcept {
+bool refine_on_shape(const generated::CaseInput& in, const generated::CaseInfo& info,
+                     generated::Durations& t, Interface interface) noexcept {
   const int equations = interface == Interface::Position ? 3 : 2;
-  if (shape == nullptr || shape[0] == '\0') return false;
+  if (!info.has_shape) return false;
+  const auto& shape = info.shape;
+  const auto& jerk_signs = info.jerk_signs;
   int phases[7], n = 0, last_ramp = -1;
   for (int k = 0; k < 7; ++k) {
-    if (shape[k] == '.') continue;
+    if (shape[k] == PhaseShape::None) continue;
     phases[n++] = k;
-    if (shape[k] == 'R') last_ramp = k;
+    if (shape[k] == PhaseShape::Ramp) last_ramp = k;
   }
   // Equations: every ramp end on a level, then duration, velocity and (position interface)
   // position.
@@ -45,7 +52,7 @@ bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& j
   double target[7];
   for (int i = 0; i < n; ++i) {
     const int k = phases[i];
-    if (shape[k] == 'R' && ramp_end_level(in, jerk_signs, shape, k, last_ramp, target[levels])) {
+    if (shape[k] == PhaseShape::Ramp && ramp_end_level(in, info, k, last_ramp, target[levels])) {
       constrained[levels++] = i;
     }
   }

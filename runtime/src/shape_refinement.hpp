@@ -24,11 +24,11 @@ inline bool plausible_shape(const generated::Durations& t, double tf) noexcept {
   return true;
 }
 
-// Refines t in place (shape: generated::CaseInfo::shape). False where the shape gives no
-// square system or the iteration is singular; the caller validates the result either way.
-// With the velocity interface the final position is free: no position equation.
-bool refine_on_shape(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
-                     const char* shape, generated::Durations& t,
-                     Interface interface = Interface::Position) noexcept;
+// Refines t in place on the case's shape (generated::CaseInfo::shape). False where the case
+// has no shape, the shape gives no square system or the iteration is singular; the caller
+// validates the result either way. With the velocity interface the final position is free:
+// no position equation.
+bool refine_on_shape(const generated::CaseInput& in, const generated::CaseInfo& info,
+                     generated::Durations& t, Interface interface = Interface::Position) noexcept;
 
 }  // namespace otgen::detail
