@@ -110,7 +110,7 @@ struct Search {
   // the position is linear in the cruise's duration, so one exact Newton step on it (its
   // formula cancels terms of the velocity squared, which a velocity far above the
   // acceleration's scale makes large). Bounded: one step, then the validation judges.
-  bool refine_cruise(const generated::CaseInput& in, const std::array<int, 7>& jerk,
+  bool refine_cruise(const generated::CaseInput& in, const detail::JerkSigns& jerk,
                      detail::Candidate& candidate) const noexcept {
     const double v = candidate.boundary[3].v;
     if (!(candidate.t[3] > 0.0) || candidate.boundary[3].a != 0.0 || !(std::abs(v) > 0.0) ||

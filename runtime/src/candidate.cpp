@@ -23,14 +23,14 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 
 }  // namespace
 
-bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
+bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                         const generated::Durations& durations, Candidate& out, Interface interface,
                         double position_resolution) noexcept {
   const bool position = interface == Interface::Position;
   out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
   double total = 0.0, lowest = 0.0;
   for (double tk : durations) {
-    if (!(std::abs(tk) < 1e300)) return false;  // NaN or infinite
+    if (!(std::abs(tk) < tolerance::kLargestDuration)) return false;  // NaN or infinite
     total += std::abs(tk);
     lowest = std::min(lowest, tk);
   }
@@ -39,17 +39,17 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
   // differences the durations are made of); the integration below judges what is clamped.
   const double magnitude = std::max({total, 1.0, std::abs(in.v0), std::abs(in.vf)});
   if (lowest < -tolerance::kNegativeDuration * magnitude) return false;
-  for (std::size_t k = 0; k < 7; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
+  for (std::size_t k = 0; k < kPhases; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
   if (lowest < 0.0) {
-    for (std::size_t k = 0; k < 7; ++k) {
+    for (std::size_t k = 0; k < kPhases; ++k) {
       if (!(out.t[k] < 0.0)) continue;
       // A ramp that rounding made slightly negative is dropped; the next ramp takes over
       // the acceleration change it stood for, so the segments keep their plateau levels.
       // (The last ramp hands it back to the one before.)
       if (jerk_signs[k] != 0) {
         std::size_t m = k + 1;
-        while (m < 7 && jerk_signs[m] == 0) ++m;
-        if (m == 7) {
+        while (m < kPhases && jerk_signs[m] == 0) ++m;
+        if (m == kPhases) {
           m = k;
           while (m > 0 && jerk_signs[--m] == 0) {
           }
@@ -73,7 +73,7 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
   double a_swing = std::max(std::abs(in.a0), std::abs(in.af));
   double v_peak = v_swing, a_peak = a_swing;
   out.duration = 0.0;
-  for (std::size_t k = 0; k < 7; ++k) {
+  for (std::size_t k = 0; k < kPhases; ++k) {
     out.boundary[k] = s;
     const double h = out.t[k];
     if (h == 0.0) continue;
@@ -108,7 +108,7 @@ bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>
     a_peak = std::max(a_peak, std::abs(s.a));
     a_swing += h * std::abs(j);
   }
-  out.boundary[7] = s;
+  out.boundary[kPhases] = s;
   out.position_error = s.p - in.dp;
   // Below its rounding a tiny swing's tolerance underflows: the last denormals are rounding.
   constexpr double kResidual =

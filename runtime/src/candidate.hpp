@@ -11,9 +11,15 @@
 
 namespace otgen::detail {
 
+// The generated durations are the Profile's phases.
+static_assert(generated::kPhases == kPhases);
+
+// The jerk of each phase in units of jMax (generated::CaseInfo::jerk_signs).
+using JerkSigns = std::array<int, kPhases>;
+
 struct Candidate {
   generated::Durations t;
-  std::array<State, 8> boundary;  // normalized state at each phase start and at the end
+  std::array<State, kPhases + 1> boundary;  // normalized state at each phase start and at the end
   double duration;
   double position_error;  // integrated end position minus target (normalized)
 };
@@ -26,7 +32,7 @@ struct Candidate {
 // where the profile's own path is shorter (a sub-cycle remainder far from the origin), and so
 // is one within the timing of a ramp (see validate_candidate). Only for the lone final cases,
 // whose position is checked, not solved for (see axis.cpp).
-bool validate_candidate(const generated::CaseInput& in, const std::array<int, 7>& jerk_signs,
+bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                         const generated::Durations& t, Candidate& out,
                         Interface interface = Interface::Position,
                         double position_resolution = 0.0) noexcept;

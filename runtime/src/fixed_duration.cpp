@@ -93,8 +93,10 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
       // duration) this is 1e-11 of it. The longest hold takes it back.
       if (!(std::abs(missing) <= tolerance::kAbsorbableDuration * tf)) return false;
       int hold = -1;
-      for (int k = 0; k < 7; ++k) {
-        if (info.jerk_signs[k] == 0 && c.t[k] > 0.0 && (hold < 0 || c.t[k] > c.t[hold])) hold = k;
+      for (std::size_t k = 0; k < kPhases; ++k) {
+        if (info.jerk_signs[k] == 0 && c.t[k] > 0.0 && (hold < 0 || c.t[k] > c.t[hold])) {
+          hold = static_cast<int>(k);
+        }
       }
       if (hold < 0) return false;
       generated::Durations repaired = c.t;

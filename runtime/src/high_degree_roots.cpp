@@ -2,17 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "otgen/roots.hpp"
+#include "tolerances.hpp"
 
 namespace otgen::detail {
 
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-constexpr double kZeroTolerance = 16 * kEps;  // |p| within this of sum |c_k||x|^k is zero
-constexpr int kMaxIterations = 100;
 
 void evaluate(const double* c, int n, double x, double& p, double& dp, double& mag) noexcept {
   p = c[n];
@@ -29,7 +25,7 @@ void evaluate(const double* c, int n, double x, double& p, double& dp, double& m
 // The root in [a, b] where p changes sign (p(a) = pa, p(b) = pb, opposite signs).
 double solve_piece(const double* c, int n, double a, double b, double pa) noexcept {
   double x = 0.5 * (a + b);
-  for (int i = 0; i < kMaxIterations; ++i) {
+  for (int i = 0; i < tolerance::kNewtonIterations; ++i) {
     double p, dp, mag;
     evaluate(c, n, x, p, dp, mag);
     if (p == 0.0) return x;
@@ -40,8 +36,9 @@ double solve_piece(const double* c, int n, double a, double b, double pa) noexce
     }
     double next = dp != 0.0 ? x - p / dp : 0.5 * (a + b);
     if (!(next > a && next < b)) next = 0.5 * (a + b);  // Newton left the bracket
-    if (std::abs(next - x) <= 2 * kEps * std::max(std::abs(x), std::abs(next)) ||
-        b - a <= 2 * kEps * std::max(std::abs(a), std::abs(b))) {
+    if (std::abs(next - x) <=
+            tolerance::kHighDegreeConverged * std::max(std::abs(x), std::abs(next)) ||
+        b - a <= tolerance::kHighDegreeConverged * std::max(std::abs(a), std::abs(b))) {
       return next;
     }
     x = next;
@@ -75,7 +72,7 @@ int high_degree_roots(const double* c, int degree, double lo, double hi, double*
   for (int i = 0; i < m; ++i) {
     double dp, mag;
     evaluate(c, degree, points[i], values[i], dp, mag);
-    zero[i] = std::abs(values[i]) <= kZeroTolerance * mag;
+    zero[i] = std::abs(values[i]) <= tolerance::kHighDegreeZero * mag;
   }
   int n = 0;
   for (int i = 0; i < m && n < kMaxPolynomialDegree; ++i) {
@@ -88,8 +85,8 @@ int high_degree_roots(const double* c, int degree, double lo, double hi, double*
   // Distinct, ascending (pieces come in order; merge roots a few ulps apart).
   int distinct = 0;
   for (int i = 0; i < n; ++i) {
-    if (distinct > 0 &&
-        std::abs(roots[i] - roots[distinct - 1]) <= 4 * kEps * std::max(1.0, std::abs(roots[i]))) {
+    if (distinct > 0 && std::abs(roots[i] - roots[distinct - 1]) <=
+                            tolerance::kSameRoot * std::max(1.0, std::abs(roots[i]))) {
       continue;
     }
     roots[distinct++] = roots[i];

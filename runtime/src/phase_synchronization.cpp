@@ -95,7 +95,8 @@ Collinearity test_collinearity(const AxisProblem* problems, const bool* enabled,
   // mostly rounding (near the end of an online motion, pf - p0 is the difference of two close
   // positions) is not used when another vector is there.
   const bool rough_displacement =
-      velocity || 16 * ulps * largest_position > tolerance::kCollinear * path[0];
+      velocity || tolerance::kRoughDisplacementMargin * ulps * largest_position >
+                      tolerance::kCollinear * path[0];
   int direction = -1;
   double best = 0.0;
   for (int q = first; q < kVectors; ++q) {

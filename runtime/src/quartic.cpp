@@ -2,21 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "otgen/roots.hpp"
+#include "tolerances.hpp"
 
 namespace otgen::detail {
 
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-// A quadratic factor whose discriminant is this small against its terms has (nearly) a
-// double root: the closed form cannot tell two close real roots from a complex pair.
-constexpr double kNearDouble = 1e-6;
-// After polishing, |p(x)| must be within this many rounding units of the evaluation.
-constexpr double kResidualUnits = 64;
-constexpr int kPolishSteps = 3;
 
 // Largest real root of z^3 + b z^2 + c z + d (it is positive for the resolvent here).
 double largest_cubic_root(double b, double c, double d) noexcept {
@@ -47,7 +39,7 @@ double largest_cubic_root(double b, double c, double d) noexcept {
 // Real roots of y^2 + b y + c; false when (nearly) a double root.
 bool quadratic(double b, double c, double* out, int& n) noexcept {
   const double disc = b * b - 4 * c;
-  if (std::abs(disc) <= kNearDouble * (b * b + 4 * std::abs(c))) return false;
+  if (std::abs(disc) <= tolerance::kNearDoubleRoot * (b * b + 4 * std::abs(c))) return false;
   if (disc < 0) return true;
   const double s = std::sqrt(disc);
   const double q = -0.5 * (b + (b >= 0 ? s : -s));
@@ -57,7 +49,7 @@ bool quadratic(double b, double c, double* out, int& n) noexcept {
 }
 
 bool x_close(double x, double y) noexcept {
-  return std::abs(x - y) <= 4 * kEps * std::max(std::abs(x), std::abs(y));
+  return std::abs(x - y) <= tolerance::kSameRoot * std::max(std::abs(x), std::abs(y));
 }
 
 }  // namespace
@@ -68,7 +60,7 @@ int quadratic_roots_in_interval(const double* k, double lo, double hi, double* r
   const double a = k[2], b = k[1], c = k[0];
   if (a == 0.0) return real_roots_in_interval(k, 2, lo, hi, roots);
   const double disc = b * b - 4 * a * c;
-  if (std::abs(disc) <= kNearDouble * (b * b + 4 * std::abs(a * c))) {
+  if (std::abs(disc) <= tolerance::kNearDoubleRoot * (b * b + 4 * std::abs(a * c))) {
     return real_roots_in_interval(k, 2, lo, hi, roots);
   }
   if (disc < 0) return 0;
@@ -86,7 +78,8 @@ int quadratic_roots_in_interval(const double* k, double lo, double hi, double* r
 int quartic_roots_in_interval(const double* k, double lo, double hi, double* roots) noexcept {
   const double lead = k[4];
   const double scale = std::max({std::abs(k[0]), std::abs(k[1]), std::abs(k[2]), std::abs(k[3])});
-  if (!(std::abs(lead) > 1e-8 * scale) || !std::isfinite(lo) || !std::isfinite(hi)) {
+  if (!(std::abs(lead) > tolerance::kNegligibleQuarticLead * scale) || !std::isfinite(lo) ||
+      !std::isfinite(hi)) {
     return real_roots_in_interval(k, 4, lo, hi, roots);
   }
   const double a = k[3] / lead, b = k[2] / lead, c = k[1] / lead, d = k[0] / lead;
@@ -98,7 +91,7 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
   double y[4];
   int n = 0;
   const double size = std::abs(p) + std::sqrt(std::abs(r)) + std::cbrt(std::abs(q));
-  if (std::abs(q) <= 1e-12 * size * size * size) {
+  if (std::abs(q) <= tolerance::kBiquadratic * size * size * size) {
     // Biquadratic: y^2 = w for the roots w of w^2 + p w + r.
     double w[2];
     int m = 0;
@@ -125,7 +118,7 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
     double x = y[i] - a4;
     if (x < lo - width || x > hi + width) continue;
     double f = 0.0, bound = 0.0;
-    for (int step = 0; step < kPolishSteps; ++step) {
+    for (int step = 0; step < tolerance::kQuarticPolishSteps; ++step) {
       f = (((k[4] * x + k[3]) * x + k[2]) * x + k[1]) * x + k[0];
       const double df = ((4 * k[4] * x + 3 * k[3]) * x + 2 * k[2]) * x + k[1];
       if (f == 0.0 || df == 0.0) break;
@@ -136,7 +129,7 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
     bound = (((std::abs(k[4]) * ax + std::abs(k[3])) * ax + std::abs(k[2])) * ax + std::abs(k[1])) *
                 ax +
             std::abs(k[0]);
-    if (std::abs(f) > kResidualUnits * kEps * bound) {
+    if (std::abs(f) > tolerance::kQuarticResidual * bound) {
       return real_roots_in_interval(k, 4, lo, hi, roots);  // did not polish: be careful
     }
     if (x < lo || x > hi) continue;

@@ -1,14 +1,13 @@
 #include "root_exclusion.hpp"
 
 #include <cmath>
-#include <limits>
+
+#include "tolerances.hpp"
 
 namespace otgen::detail {
 
 namespace {
-// Rounding allowance of a computed coefficient, relative to the magnitudes summed into it.
-constexpr double kCoefficientRounding = 64 * std::numeric_limits<double>::epsilon();
-constexpr int kMax = 5;
+constexpr int kMax = 5;  // degree <= 4
 // kBernstein[n][i][k] = C(i, k) / C(n, k): Bernstein coefficient i from power coefficient k.
 constexpr double kBernstein[kMax][kMax][kMax] = {
     {{1}},
@@ -48,7 +47,8 @@ bool certainly_no_root_quartic(const double* c, double lo, double hi) noexcept {
                         m0 + 0.75 * m1 + 0.5 * m2 + 0.25 * m3, m0 + m1 + m2 + m3 + m4 * w4};
   const bool positive = b[0] > 0.0;
   for (int i = 0; i < 5; ++i) {
-    if (std::abs(b[i]) <= kCoefficientRounding * bm[i] || (b[i] > 0.0) != positive) return false;
+    if (std::abs(b[i]) <= tolerance::kBernsteinRounding * bm[i] || (b[i] > 0.0) != positive)
+      return false;
   }
   return true;
 }
@@ -84,7 +84,7 @@ bool certainly_no_root(const double* c, int degree, double lo, double hi) noexce
   }
   const auto& factor = kBernstein[degree];
   bool positive = r[0] > 0.0;
-  if (std::abs(r[0]) <= kCoefficientRounding * m[0]) return false;
+  if (std::abs(r[0]) <= tolerance::kBernsteinRounding * m[0]) return false;
   for (int i = 1; i <= degree; ++i) {
     double b = 0.0, bm = 0.0;
     for (int k = 0; k <= i; ++k) {
@@ -92,7 +92,7 @@ bool certainly_no_root(const double* c, int degree, double lo, double hi) noexce
       bm += factor[i][k] * m[k];
     }
     // An uncertain sign or a sign change: there may be a root.
-    if (std::abs(b) <= kCoefficientRounding * bm || (b > 0.0) != positive) return false;
+    if (std::abs(b) <= tolerance::kBernsteinRounding * bm || (b > 0.0) != positive) return false;
   }
   return true;
 }

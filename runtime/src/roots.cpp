@@ -4,9 +4,9 @@
 //      [1, 2); exact zero roots (c_0 = ... = c_{z-1} = 0) are deflated.
 //   2. Effective degree: exact-zero leading coefficients are dropped, and so is a leading
 //      term that stays below the rounding level everywhere on the interval
-//      (|c_n| R^n <= kNegligibleLeadingTerm |c_k| R^k for some k < n, R = max |x| on it),
-//      or, with an infinite bound, one whose roots would be numerically at infinity.
-//      Infinite (and huge) bounds are then replaced by the Fujiwara root bound.
+//      (|c_n| R^n <= tolerance::kNegligibleLeadingTerm |c_k| R^k for some k < n, R = max |x| on
+//      it), or, with an infinite bound, one whose roots would be numerically at infinity. Infinite
+//      (and huge) bounds are then replaced by the Fujiwara root bound.
 //   3. The interval is split at the critical points, so that p is monotone on each piece:
 //      degree 4: the roots of the cubic p', by this same routine; degree 3: the roots of
 //      the quadratic p' in closed form; degree 2: the vertex. p is evaluated at the split
@@ -20,54 +20,12 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 #include "high_degree_roots.hpp"
+#include "tolerances.hpp"
 
 namespace otgen {
 namespace {
-
-constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-// |p(x)| <= kZeroTolerance * sum_k |c_k| |x|^k counts as "zero within rounding". Horner's
-// a priori error bound is about degree * eps times that sum; the rest is a margin for the
-// rounding the coefficients already carry.
-constexpr double kZeroTolerance = 8.0 * kEps;
-
-// A leading term that is at most this fraction of another term everywhere on a finite
-// interval is below the rounding level of the evaluation and is dropped (with an infinite
-// bound: one whose roots are 1 / kNegligibleLeadingTerm times farther out than the others).
-constexpr double kNegligibleLeadingTerm = kZeroTolerance;
-
-// Roots closer than this many ulps are the same root.
-constexpr double kMergeUlps = 4.0;
-
-// Newton stops once the predicted error after its step is at most this fraction of the
-// iterate (full precision).
-constexpr double kConvergedError = 0.25 * kEps;
-
-// Below this fraction of b^2 the discriminant b^2 - 4ac has lost 10 or more bits to
-// cancellation and is recomputed with the products' rounding errors.
-constexpr double kCancellingDiscriminant = 0x1p-10;
-
-// Only a Newton step below this fraction of the iterate can end the iteration (see
-// solve_monotone).
-constexpr double kNoiseStep = 0x1p-26;  // ~1.5e-8 = sqrt(eps)
-
-// A Newton step is taken only if it is at most 1 / kNewtonProgress of the step before the
-// last one (else bisection): as in rtsafe, but strict enough to reject the linear
-// convergence (by 2/3 or 3/4 per step) of Newton far out on an x^3 or x^4 slope.
-constexpr double kNewtonProgress = 4.0;
-
-// Iteration cap of the safeguarded Newton solve on one monotone piece.
-constexpr int kMaxIterations = 100;
-
-// Finite intervals reaching beyond this |x| are clamped to the root bound, like infinite
-// ones, so that x^4 cannot overflow (the coefficients are normalized to at most 2).
-constexpr double kLargeScale = 0x1p64;
-
-// Margin on the Fujiwara bound, which is attained exactly by some polynomials (x - r).
-constexpr double kBoundMargin = 1.0625;
 
 // Split points: both interval ends and at most kMaxPolynomialDegree critical points (the
 // derivative of a degree-4 polynomial may report up to 4 roots in degenerate cases).
@@ -121,13 +79,13 @@ inline bool opposite_signs(double a, double b) noexcept {
   return (a < 0.0 && b > 0.0) || (a > 0.0 && b < 0.0);
 }
 
-// Removes roots closer than kMergeUlps ulps from ascending r; returns the new count.
+// Removes roots closer than tolerance::kSameRoot from ascending r; returns the new count.
 inline int merge_close(double* r, int n) noexcept {
   int kept = 0;
   for (int i = 0; i < n; ++i) {
     if (kept > 0) {
       const double prev = r[kept - 1];
-      if (r[i] - prev <= kMergeUlps * kEps * std::max(std::abs(r[i]), std::abs(prev))) continue;
+      if (r[i] - prev <= tolerance::kSameRoot * std::max(std::abs(r[i]), std::abs(prev))) continue;
     }
     r[kept++] = r[i];
   }
@@ -240,14 +198,14 @@ inline double split_point(double a, double b) noexcept {
   if (a < 0.0 && b > 0.0) return 0.0;
   const double small = std::min(std::abs(a), std::abs(b));
   const double large = std::max(std::abs(a), std::abs(b));
-  if (small >= 0.25 * large) return a + 0.5 * (b - a);
-  const double mean = std::sqrt(std::max(small, large * 0x1p-52) * large);
+  if (small >= tolerance::kGeometricSplitRatio * large) return a + 0.5 * (b - a);
+  const double mean = std::sqrt(std::max(small, large * tolerance::kGeometricSplitFloor) * large);
   return b <= 0.0 ? -mean : mean;
 }
 
 // Root of p in (a, b), where p is monotone on [a, b] and fa = p(a), fb = p(b) have strictly
 // opposite signs: Newton from first_guess, falling back to bisection (split_point) when a
-// step leaves the bracket or is too slow (kNewtonProgress). Once the step is
+// step leaves the bracket or is too slow (tolerance::kNewtonProgress). Once the step is
 // below sqrt(eps) relative, it stops (returning that last Newton step) when the quadratic
 // convergence predicts full precision, or when |p| is within rounding, i.e. inside the
 // rounding noise of the root. Flat regions near a touching point have |p| within rounding
@@ -261,7 +219,7 @@ double solve_monotone(const double* c, double a, double b, double fa, double fb,
   double x = first_guess<D>(c, a, b, fa, fb, a_critical, b_critical);
   double step_before_last = b - a;
   double last_step = step_before_last;
-  for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+  for (int iteration = 0; iteration < tolerance::kNewtonIterations; ++iteration) {
     double f;
     double df;
     evaluate_with_derivative<D>(c, x, f, df);
@@ -274,16 +232,17 @@ double solve_monotone(const double* c, double a, double b, double fa, double fb,
     const double step = f / df;  // +-inf or NaN if df == 0: fails every test below
     const double newton = x - step;
     const double size = std::abs(step);
-    if (size <= kNoiseStep * std::abs(x)) {
+    if (size <= tolerance::kNewtonNoiseStep * std::abs(x)) {
       // Quadratic convergence: the error after this step is about K step^2 with
       // K ~ |step| / |last_step|^2, i.e. size * ratio^2.
       const double ratio = size / std::abs(last_step);
-      if (size * ratio * ratio <= kConvergedError * std::abs(x) ||
-          std::abs(f) <= kZeroTolerance * magnitude<D>(c, x)) {
+      if (size * ratio * ratio <= tolerance::kNewtonConverged * std::abs(x) ||
+          std::abs(f) <= tolerance::kPolynomialZero * magnitude<D>(c, x)) {
         return newton >= a && newton <= b ? newton : x;
       }
     }
-    if (newton > a && newton < b && kNewtonProgress * size <= std::abs(step_before_last)) {
+    if (newton > a && newton < b &&
+        tolerance::kNewtonProgress * size <= std::abs(step_before_last)) {
       step_before_last = last_step;
       last_step = step;
       x = newton;
@@ -307,7 +266,7 @@ inline void quadratic_roots(const double* c, double& smaller, double& larger) no
   const double bb = b * b;
   const double four_ac = (4.0 * a) * c[0];
   double disc = bb - four_ac;
-  if (std::abs(disc) < kCancellingDiscriminant * bb) {
+  if (std::abs(disc) < tolerance::kCancellingDiscriminant * bb) {
     // Close roots: b^2 and 4ac cancel. Add the rounding errors of both products (exact by
     // fma; 4a is exact), which recovers the discriminant to nearly full relative precision.
     disc += std::fma(b, b, -bb) - std::fma(4.0 * a, c[0], -four_ac);
@@ -406,7 +365,7 @@ int roots_in_interval(const double* c, double lo, double hi, double* out) noexce
   bool zero[kMaxPoints] = {};
   for (int i = 0; i < m; ++i) {
     v[i] = evaluate<D>(c, x[i]);
-    zero[i] = std::abs(v[i]) <= kZeroTolerance * magnitude<D>(c, x[i]);
+    zero[i] = std::abs(v[i]) <= tolerance::kPolynomialZero * magnitude<D>(c, x[i]);
   }
   bool crossing[kMaxPoints] = {};
   for (int j = 0; j < last; ++j) {
@@ -486,17 +445,16 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
 
   // Effective degree of q: its highest coefficient whose term is not negligible.
   //  - Finite interval, scale R = max |x| on it: the leading term is dropped if it is at
-  //    most kNegligibleLeadingTerm times another term everywhere on the interval; it then
-  //    changes p there by less than the rounding of evaluating p.
+  //    most tolerance::kNegligibleLeadingTerm times another term everywhere on the interval; it
+  //    then changes p there by less than the rounding of evaluating p.
   //  - Infinite bound: the leading term is dropped if it stays below another term for all
-  //    |x| <= R / kNegligibleLeadingTerm, R = max(1 (the nondimensional unit), |finite
+  //    |x| <= R / tolerance::kNegligibleLeadingTerm, R = max(1 (the nondimensional unit), |finite
   //    end|, root bound of the part of q found significant so far, by degree from 0 up).
-  //    The roots it would add are then more than ~1 / kNegligibleLeadingTerm (~5e14) times
-  //    farther out than all others and the unit: numerically at infinity. So
-  //    1e-18 x^3 + x^2 - 1 has the roots -1 and 1 only, while the roots 1e-4 and 1e4 of
-  //    (x^2 - 1e-8)(x^2 - 1e8) all stay, and so does -1 next to -1e-18 in
-  //    x (x + 1)(x^2 + 1) + 1e-18. Going up from the low degrees keeps noise-level top
-  //    coefficients from inflating each other's scale.
+  //    The roots it would add are then more than ~1 / tolerance::kNegligibleLeadingTerm (~5e14)
+  //    times farther out than all others and the unit: numerically at infinity. So 1e-18 x^3 + x^2
+  //    - 1 has the roots -1 and 1 only, while the roots 1e-4 and 1e4 of (x^2 - 1e-8)(x^2 - 1e8) all
+  //    stay, and so does -1 next to -1e-18 in x (x + 1)(x^2 + 1) + 1e-18. Going up from the low
+  //    degrees keeps noise-level top coefficients from inflating each other's scale.
   const bool infinite = std::isinf(lo) || std::isinf(hi);
   double finite_scale = 0.0;
   if (std::isfinite(lo)) finite_scale = std::abs(lo);
@@ -505,7 +463,7 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
   double bound = 0.0;  // Fujiwara bound of q truncated to q_degree, when computed
   if (!infinite) {
     while (q_degree > 0 &&
-           leading_term_negligible(q, q_degree, finite_scale, kNegligibleLeadingTerm)) {
+           leading_term_negligible(q, q_degree, finite_scale, tolerance::kNegligibleLeadingTerm)) {
       --q_degree;
       while (q_degree > 0 && q[q_degree] == 0.0) --q_degree;
     }
@@ -515,7 +473,7 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
     for (int k = 1; k <= top; ++k) {
       if (q[k] == 0.0) continue;
       const double scale = std::max(std::max(finite_scale, 1.0), bound);
-      if (leading_term_negligible(q, k, scale / kNegligibleLeadingTerm, 1.0)) continue;
+      if (leading_term_negligible(q, k, scale / tolerance::kNegligibleLeadingTerm, 1.0)) continue;
       q_degree = k;
       bound = fujiwara_bound(q, k);
     }
@@ -528,10 +486,10 @@ int real_roots_in_interval(const double* coefficients, int degree, double lo, do
     // finite interval, and p must not overflow at its ends.
     double a = lo;
     double b = hi;
-    if (infinite || finite_scale > kLargeScale) {
+    if (infinite || finite_scale > tolerance::kLargeInterval) {
       if (!infinite) bound = fujiwara_bound(q, q_degree);
-      a = std::max(a, -kBoundMargin * bound);
-      b = std::min(b, kBoundMargin * bound);
+      a = std::max(a, -tolerance::kRootBoundMargin * bound);
+      b = std::min(b, tolerance::kRootBoundMargin * bound);
     }
     if (a <= b) count = roots_by_degree(q, q_degree, a, b, found);
   }

@@ -8,10 +8,11 @@ namespace otgen::detail {
 
 namespace {
 
-constexpr int kSteps = 4;
-
-using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 7, 7>;
-using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, 7, 1>;
+// kPhases as an int; also the most unknowns (durations) and equations of a shape.
+constexpr int kPhaseCount = static_cast<int>(kPhases);
+using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kPhaseCount,
+                             kPhaseCount>;
+using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kPhaseCount, 1>;
 
 using generated::PhaseShape;
 
@@ -24,8 +25,9 @@ bool ramp_end_level(const generated::CaseInput& in, const generated::CaseInfo& i
   }
   const auto& shape = info.shape;
   int next = ramp + 1;
-  while (next < 7 && shape[next] == PhaseShape::None) ++next;
-  if (next >= 7 || shape[next] == PhaseShape::Ramp || shape[next] == PhaseShape::FreeHold) {
+  while (next < kPhaseCount && shape[next] == PhaseShape::None) ++next;
+  if (next >= kPhaseCount || shape[next] == PhaseShape::Ramp ||
+      shape[next] == PhaseShape::FreeHold) {
     return false;
   }
   level = shape[next] == PhaseShape::ZeroHold ? 0.0 : info.jerk_signs[ramp] > 0 ? in.aMax : in.aMin;
@@ -40,16 +42,16 @@ bool refine_on_shape(const generated::CaseInput& in, const generated::CaseInfo& 
   if (!info.has_shape) return false;
   const auto& shape = info.shape;
   const auto& jerk_signs = info.jerk_signs;
-  int phases[7], n = 0, last_ramp = -1;
-  for (int k = 0; k < 7; ++k) {
+  int phases[kPhaseCount], n = 0, last_ramp = -1;
+  for (int k = 0; k < kPhaseCount; ++k) {
     if (shape[k] == PhaseShape::None) continue;
     phases[n++] = k;
     if (shape[k] == PhaseShape::Ramp) last_ramp = k;
   }
   // Equations: every ramp end on a level, then duration, velocity and (position interface)
   // position.
-  int constrained[7], levels = 0;
-  double target[7];
+  int constrained[kPhaseCount], levels = 0;
+  double target[kPhaseCount];
   for (int i = 0; i < n; ++i) {
     const int k = phases[i];
     if (shape[k] == PhaseShape::Ramp && ramp_end_level(in, info, k, last_ramp, target[levels])) {
@@ -60,9 +62,9 @@ bool refine_on_shape(const generated::CaseInput& in, const generated::CaseInfo& 
 
   Matrix jacobian(n, n);
   Vector residual(n);
-  for (int step = 0; step < kSteps; ++step) {
+  for (int step = 0; step < tolerance::kShapeRefinementSteps; ++step) {
     // The state after each phase, and the time that remains after it.
-    double a[7], v[7], remaining[7];
+    double a[kPhaseCount], v[kPhaseCount], remaining[kPhaseCount];
     double p_end = 0.0, v_end = in.v0, a_end = in.a0, total = 0.0;
     for (int i = 0; i < n; ++i) {
       const double h = t[phases[i]], j = jerk_signs[phases[i]];
@@ -117,7 +119,7 @@ bool refine_on_shape(const generated::CaseInput& in, const generated::CaseInfo& 
       t[phases[i]] -= delta(i);
       largest = std::max(largest, std::abs(delta(i)) / std::max(1.0, std::abs(t[phases[i]])));
     }
-    if (!(largest > 1e-15)) break;
+    if (!(largest > tolerance::kShapeRefinementConverged)) break;
   }
   return true;
 }

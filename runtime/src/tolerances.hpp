@@ -1,8 +1,13 @@
 // Every numerical tolerance of the runtime, in one place. Values are relative, in the
-// normalized problem (jMax = 1, O(1) magnitudes), see normalization.hpp.
+// normalized problem (jMax = 1, O(1) magnitudes), see normalization.hpp; those of the root
+// finders are relative to the polynomial's own terms.
 #pragma once
 
+#include <limits>
+
 namespace otgen::tolerance {
+
+inline constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 // A duration this far below zero (relative to the profile's duration) is rounding: clamp it.
 inline constexpr double kNegativeDuration = 1e-10;
@@ -83,5 +88,84 @@ inline constexpr double kSynchronizationRounding = 1e-10;
 // profiles end on every axis' target within the final-state tolerances.
 inline constexpr double kCollinear = 1e-12;
 inline constexpr double kCollinearPositionUlps = 4.0;
+// ... and the displacement is mostly rounding (not used as the line's direction) when its
+// positions' rounding, with this margin, reaches kCollinear of its own path.
+inline constexpr double kRoughDisplacementMargin = 16.0;
+
+// Validation: a duration of this magnitude, far beyond any the supported magnitudes give
+// (kMaxNormalizedDuration = 1e50), is no duration: NaN, infinite or overflowed.
+inline constexpr double kLargestDuration = 1e300;
+
+// Step-2 refinement on a shape's equations (shape_refinement.cpp): at most this many Newton
+// steps (bounded work; the caller validates the result), done early when no duration moves
+// by more than this, relative to max(1, itself): its last few ulps.
+inline constexpr int kShapeRefinementSteps = 4;
+inline constexpr double kShapeRefinementConverged = 1e-15;
+
+// Root exclusion (root_exclusion.cpp): the rounding of a Bernstein coefficient, relative to
+// the magnitudes summed into it (a few operations per coefficient, each with its own eps,
+// and the coefficients' own rounding): only a sign beyond it is certain.
+inline constexpr double kBernsteinRounding = 64 * kEpsilon;
+
+// The isolating root finder up to degree 4 (roots.cpp).
+// |p(x)| <= kPolynomialZero * sum_k |c_k| |x|^k counts as "zero within rounding": Horner's
+// a priori error bound is about degree * eps times that sum, the rest a margin for the
+// rounding the coefficients already carry.
+inline constexpr double kPolynomialZero = 8.0 * kEpsilon;
+// A leading term that is at most this fraction of another term everywhere on a finite
+// interval is below the rounding level of the evaluation and is dropped (with an infinite
+// bound: one whose roots are 1 / kNegligibleLeadingTerm times farther out than the others).
+inline constexpr double kNegligibleLeadingTerm = kPolynomialZero;
+// Roots closer than this, relative, are the same root (a few ulps: every finder's merge).
+inline constexpr double kSameRoot = 4.0 * kEpsilon;
+// Newton stops once the predicted error after its step is at most this fraction of the
+// iterate (full precision).
+inline constexpr double kNewtonConverged = 0.25 * kEpsilon;
+// Only a Newton step below this fraction of the iterate can end the iteration: sqrt(eps),
+// where quadratic convergence reaches full precision in one more step.
+inline constexpr double kNewtonNoiseStep = 0x1p-26;
+// A Newton step is taken only if it is at most 1 / kNewtonProgress of the step before the
+// last one (else bisection): as in rtsafe, but strict enough to reject the linear
+// convergence (by 2/3 or 3/4 per step) of Newton far out on an x^3 or x^4 slope.
+inline constexpr double kNewtonProgress = 4.0;
+// Iteration cap of a safeguarded Newton solve on one monotone piece (bisection alone
+// reaches adjacent doubles in fewer).
+inline constexpr int kNewtonIterations = 100;
+// Below this fraction of b^2 the discriminant b^2 - 4ac has lost 10 or more bits to
+// cancellation and is recomputed with the products' rounding errors.
+inline constexpr double kCancellingDiscriminant = 0x1p-10;
+// A bracket whose small end is below this fraction of its large end spans more than two
+// binades: bisection splits it at the geometric mean, floored at kGeometricSplitFloor of the
+// large end (the small end may be zero), instead of the midpoint.
+inline constexpr double kGeometricSplitRatio = 0.25;
+inline constexpr double kGeometricSplitFloor = 0x1p-52;
+// Finite intervals reaching beyond this |x| are clamped to the root bound, like infinite
+// ones, so that x^4 cannot overflow (the coefficients are normalized to at most 2).
+inline constexpr double kLargeInterval = 0x1p64;
+// Margin on the Fujiwara root bound, which is attained exactly by some polynomials (x - r).
+inline constexpr double kRootBoundMargin = 1.0625;
+
+// The closed forms of quadratics and quartics (quartic.cpp), which defer to the isolating
+// finder where these say they are unreliable.
+// A quadratic (or quadratic factor) whose discriminant is this small against its terms has
+// (nearly) a double root: the closed form cannot tell two close real roots from a complex pair.
+inline constexpr double kNearDoubleRoot = 1e-6;
+// A quartic whose leading coefficient is at most this against the others is nearly a cubic:
+// Ferrari's reduction would divide by it.
+inline constexpr double kNegligibleQuarticLead = 1e-8;
+// A depressed quartic whose linear term is this small against its size^3 is biquadratic.
+inline constexpr double kBiquadratic = 1e-12;
+// Newton steps polishing each closed-form root on the original quartic (bounded work: the
+// closed form is close, and a root that does not polish goes to the isolating finder) ...
+inline constexpr int kQuarticPolishSteps = 3;
+// ... after which |p(x)| must be within this of the evaluation's rounding, sum |c_k| |x|^k.
+inline constexpr double kQuarticResidual = 64 * kEpsilon;
+
+// The finder for degrees 5 and 6 (high_degree_roots.cpp): |p| within kHighDegreeZero of
+// sum |c_k| |x|^k is zero (twice kPolynomialZero, for the longer Horner chain); Newton has
+// converged when a step or the bracket is within
+// kHighDegreeConverged of the iterate (one ulp either side).
+inline constexpr double kHighDegreeZero = 16 * kEpsilon;
+inline constexpr double kHighDegreeConverged = 2 * kEpsilon;
 
 }  // namespace otgen::tolerance

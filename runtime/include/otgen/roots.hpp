@@ -18,7 +18,7 @@ constexpr int kMaxPolynomialDegree = 6;  // 5 and 6: finite intervals only
 // kMaxPolynomialDegree) and returns their count. Infinite bounds are allowed.
 // No allocation, no exceptions.
 //
-// Details (runtime/src/roots.cpp has the named tolerances):
+// Details (runtime/src/tolerances.hpp has the named tolerances):
 //  - "Within rounding of zero" means |p(x)| <= 8 eps sum_k |c_k| |x|^k. A split point (an
 //    interval end or a critical point of p) within rounding is a root: an end always (so a
 //    root just outside [lo, hi] may be reported as the end), a critical point when no sign
