@@ -12,12 +12,9 @@
 #include "generated/velocity_step1.hpp"
 #include "input_check.hpp"
 #include "normalization.hpp"
-#include "otgen/roots.hpp"
 #include "profile_builder.hpp"
-#include "quartic.hpp"
-#include "root_exclusion.hpp"
+#include "root_finding.hpp"
 #include "tolerances.hpp"
-#include "touching_roots.hpp"
 
 namespace otgen {
 
@@ -162,31 +159,14 @@ struct Search {
     }
     // A profile on a case boundary (one of its durations zero: every remainder of a profile
     // replanned from its own states is one) has its root at an end of the interval, where the
-    // rounding of the bounds may exclude it: the interval is widened by that rounding, and
-    // the validation clamps the slightly negative duration it gives.
-    const double margin =
-        tolerance::kRootIntervalMargin * std::max({1.0, std::abs(poly.lo), std::abs(poly.hi)});
-    // The interval's ends themselves: a remainder with several durations zero at once has a
-    // multiple root there, which the root finders may split off the axis.
-    double ends[2];
-    const int end_count =
-        touching ? 0 : detail::roots_at_ends(poly.c.data(), degree, poly.lo, poly.hi, ends);
-    for (int i = 0; i < end_count; ++i) try_root(case_index, in, ends[i], slot);
-    poly.lo -= margin;
-    poly.hi += margin;
-    double roots[kMaxPolynomialDegree];
-    int n = 0;
-    if (touching) {
-      n = detail::touching_roots(poly.c.data(), degree, poly.lo, poly.hi, roots);
-    } else if (detail::certainly_no_root(poly.c.data(), degree, poly.lo, poly.hi)) {
-      return;
-    } else if (degree == 4) {
-      n = detail::quartic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
-    } else if (degree == 2) {
-      n = detail::quadratic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
-    } else {
-      n = real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
-    }
+    // rounding of the bounds may exclude it: the interval is widened by that rounding (the
+    // validation clamps the slightly negative duration it gives), and its ends are tried
+    // themselves (a remainder with several durations zero at once has a multiple root there).
+    double roots[detail::kMaxRoots];
+    const int n = detail::roots_in_interval(
+        poly.c.data(), degree, poly.lo, poly.hi,
+        touching ? detail::RootKind::Touching : detail::RootKind::Crossing,
+        detail::IntervalEnds::Widened, roots);
     for (int i = 0; i < n; ++i) try_root(case_index, in, roots[i], slot);
   }
 

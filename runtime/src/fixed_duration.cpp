@@ -9,13 +9,10 @@
 #include "input_check.hpp"
 #include "normalization.hpp"
 #include "otgen/axis.hpp"
-#include "otgen/roots.hpp"
 #include "profile_builder.hpp"
-#include "quartic.hpp"
-#include "root_exclusion.hpp"
+#include "root_finding.hpp"
 #include "shape_refinement.hpp"
 #include "tolerances.hpp"
-#include "touching_roots.hpp"
 
 namespace otgen {
 
@@ -39,18 +36,6 @@ constexpr Family kVelocityFamily{generated::kVelocityStep2CaseCount,
                                  &generated::velocity_step2_polynomial,
                                  &generated::velocity_step2_durations, Interface::Velocity};
 
-int roots_of(const generated::CasePolynomial& poly, int degree, double* roots) noexcept {
-  if (degree == 0) {
-    roots[0] = 0.0;  // explicit durations: one candidate
-    return 1;
-  }
-  if (degree == 4) return detail::quartic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
-  if (degree == 2) {
-    return detail::quadratic_roots_in_interval(poly.c.data(), poly.lo, poly.hi, roots);
-  }
-  return real_roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi, roots);
-}
-
 // The limits a fixed-duration case reports (a free plateau or cruise reaches none). Both
 // acceleration limits without the velocity limit (T123567_ACC0_ACC1) report ACC0, as they
 // always have: kept so that the typed table changes no result.
@@ -73,13 +58,15 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
   generated::CasePolynomial poly;
   const int degree = family.polynomial(index, in, poly);
   if (touching && degree == 0) return false;  // (explicit cases were tried in the first pass)
-  double roots[kMaxPolynomialDegree];
-  if (!touching && degree > 0 &&
-      detail::certainly_no_root(poly.c.data(), degree, poly.lo, poly.hi)) {
-    return false;
+  double roots[detail::kMaxRoots];
+  roots[0] = 0.0;  // explicit durations: one candidate (u unused)
+  int n = 1;
+  if (degree > 0) {
+    n = detail::roots_in_interval(
+        poly.c.data(), degree, poly.lo, poly.hi,
+        touching ? detail::RootKind::Touching : detail::RootKind::Crossing,
+        detail::IntervalEnds::Exact, roots);
   }
-  const int n = touching ? detail::touching_roots(poly.c.data(), degree, poly.lo, poly.hi, roots)
-                         : roots_of(poly, degree, roots);
   for (int r = 0; r < n; ++r) {
     generated::Durations t;
     detail::Candidate c;

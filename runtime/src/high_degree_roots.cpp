@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "low_degree_roots.hpp"
 #include "otgen/roots.hpp"
 #include "tolerances.hpp"
 
@@ -53,9 +54,10 @@ int high_degree_roots(const double* c, int degree, double lo, double hi, double*
       !std::isfinite(hi)) {
     return 0;
   }
-  if (degree <= 4 || c[degree] == 0.0) {
-    return real_roots_in_interval(c, c[degree] == 0.0 ? degree - 1 : degree, lo, hi, roots);
-  }
+  // A zero leading coefficient lowers the degree (by one: the finder below drops more).
+  const int effective = c[degree] == 0.0 ? degree - 1 : degree;
+  if (effective <= 4) return low_degree_roots(c, effective, lo, hi, roots);
+  if (effective < degree) return high_degree_roots(c, effective, lo, hi, roots);
   double derivative[kMaxPolynomialDegree];
   for (int k = 0; k < degree; ++k) derivative[k] = (k + 1) * c[k + 1];
   double points[kMaxPolynomialDegree + 2];

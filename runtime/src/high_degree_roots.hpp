@@ -6,6 +6,7 @@
 
 namespace otgen::detail {
 
+// 1 <= degree <= 6 (up to 4 it is low_degree_roots), lo <= hi finite; else returns 0.
 int high_degree_roots(const double* coefficients, int degree, double lo, double hi,
                       double* roots) noexcept;
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "otgen/roots.hpp"
+#include "low_degree_roots.hpp"
 #include "tolerances.hpp"
 
 namespace otgen::detail {
@@ -58,10 +58,10 @@ int quadratic_roots_in_interval(const double* k, double lo, double hi, double* r
   // The stable form needs no degree test: a small leading coefficient only sends one root
   // far out (and such roots are real solutions where the interval is unbounded).
   const double a = k[2], b = k[1], c = k[0];
-  if (a == 0.0) return real_roots_in_interval(k, 2, lo, hi, roots);
+  if (a == 0.0) return low_degree_roots(k, 2, lo, hi, roots);
   const double disc = b * b - 4 * a * c;
   if (std::abs(disc) <= tolerance::kNearDoubleRoot * (b * b + 4 * std::abs(a * c))) {
-    return real_roots_in_interval(k, 2, lo, hi, roots);
+    return low_degree_roots(k, 2, lo, hi, roots);
   }
   if (disc < 0) return 0;
   const double q = -0.5 * (b + (b >= 0 ? std::sqrt(disc) : -std::sqrt(disc)));
@@ -80,7 +80,7 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
   const double scale = std::max({std::abs(k[0]), std::abs(k[1]), std::abs(k[2]), std::abs(k[3])});
   if (!(std::abs(lead) > tolerance::kNegligibleQuarticLead * scale) || !std::isfinite(lo) ||
       !std::isfinite(hi)) {
-    return real_roots_in_interval(k, 4, lo, hi, roots);
+    return low_degree_roots(k, 4, lo, hi, roots);
   }
   const double a = k[3] / lead, b = k[2] / lead, c = k[1] / lead, d = k[0] / lead;
   // Depressed quartic y^4 + p y^2 + q y + r, x = y - a/4.
@@ -95,7 +95,7 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
     // Biquadratic: y^2 = w for the roots w of w^2 + p w + r.
     double w[2];
     int m = 0;
-    if (!quadratic(p, r, w, m)) return real_roots_in_interval(k, 4, lo, hi, roots);
+    if (!quadratic(p, r, w, m)) return low_degree_roots(k, 4, lo, hi, roots);
     for (int i = 0; i < m; ++i) {
       if (w[i] >= 0) {
         y[n++] = std::sqrt(w[i]);
@@ -105,10 +105,10 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
   } else {
     // (y^2 + p/2 + m)^2 = 2m (y - q / (4m))^2 with m > 0 a root of the resolvent cubic.
     const double m = largest_cubic_root(p, p * p / 4 - r, -q * q / 8);
-    if (!(m > 0)) return real_roots_in_interval(k, 4, lo, hi, roots);
+    if (!(m > 0)) return low_degree_roots(k, 4, lo, hi, roots);
     const double s = std::sqrt(2 * m), t = s * q / (4 * m);
     if (!quadratic(-s, p / 2 + m + t, y, n) || !quadratic(s, p / 2 + m - t, y, n)) {
-      return real_roots_in_interval(k, 4, lo, hi, roots);
+      return low_degree_roots(k, 4, lo, hi, roots);
     }
   }
   // Back to x, polish on the original polynomial, keep those in [lo, hi].
@@ -130,7 +130,7 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
                 ax +
             std::abs(k[0]);
     if (std::abs(f) > tolerance::kQuarticResidual * bound) {
-      return real_roots_in_interval(k, 4, lo, hi, roots);  // did not polish: be careful
+      return low_degree_roots(k, 4, lo, hi, roots);  // did not polish: be careful
     }
     if (x < lo || x > hi) continue;
     roots[count++] = x;
@@ -147,7 +147,7 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
     return (((k[4] * x + k[3]) * x + k[2]) * x + k[1]) * x + k[0];
   };
   if (distinct % 2 == 0 && value(lo) * value(hi) < 0.0) {
-    return real_roots_in_interval(k, 4, lo, hi, roots);
+    return low_degree_roots(k, 4, lo, hi, roots);
   }
   return distinct;
 }

@@ -1,7 +1,7 @@
 // Fast paths for the quadratics and quartics of the generated cases: Ferrari's closed form, each
 // real root polished by Newton on the original polynomial. Where the closed form is unreliable (a
 // near-double root, a negligible leading coefficient, a root that does not polish to
-// rounding level) it defers to the isolating finder, real_roots_in_interval.
+// rounding level) it defers to the isolating finder, low_degree_roots.
 #pragma once
 
 namespace otgen::detail {

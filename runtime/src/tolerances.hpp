@@ -107,7 +107,7 @@ inline constexpr double kShapeRefinementConverged = 1e-15;
 // and the coefficients' own rounding): only a sign beyond it is certain.
 inline constexpr double kBernsteinRounding = 64 * kEpsilon;
 
-// The isolating root finder up to degree 4 (roots.cpp).
+// The isolating root finder up to degree 4 (low_degree_roots.cpp).
 // |p(x)| <= kPolynomialZero * sum_k |c_k| |x|^k counts as "zero within rounding": Horner's
 // a priori error bound is about degree * eps times that sum, the rest a margin for the
 // rounding the coefficients already carry.
