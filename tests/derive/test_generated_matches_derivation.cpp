@@ -4,12 +4,15 @@
 
 #include <cmath>
 #include <random>
+#include <span>
+#include <sstream>
 
 #include "derive/case_derivation.hpp"
 #include "generated/position_brake.hpp"
 #include "generated/position_step1.hpp"
 #include "generated/position_step2.hpp"
 #include "generated/velocity_step1.hpp"
+#include "generated/velocity_step2.hpp"
 
 using namespace otgen::derive;
 using GiNaC::ex;
@@ -89,4 +92,85 @@ TEST(GeneratedMatchesDerivation, RandomInputs) {
     }
   }
   EXPECT_GT(compared, 2000);
+}
+
+namespace {
+
+bool name_has_word(const std::string& name, const std::string& word) {
+  std::istringstream in(name);
+  std::string w;
+  while (std::getline(in, w, '_')) {
+    if (w == word) return true;
+  }
+  return false;
+}
+
+otgen::generated::PhaseShape phase_shape(char c) {
+  using otgen::generated::PhaseShape;
+  switch (c) {
+    case 'R':
+      return PhaseShape::Ramp;
+    case 'F':
+      return PhaseShape::FreeHold;
+    case 'L':
+      return PhaseShape::LimitHold;
+    case 'Z':
+      return PhaseShape::ZeroHold;
+    default:
+      return PhaseShape::None;
+  }
+}
+
+// The typed fields of a generated table say what the derivation's names and shape say.
+void expect_typed_table(const std::vector<CaseDerivation>& cases,
+                        std::span<const otgen::generated::CaseInfo> table) {
+  namespace g = otgen::generated;
+  ASSERT_EQ(cases.size(), table.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseDerivation& c = cases[i];
+    const g::CaseInfo& info = table[i];
+    const std::string name = c.solver_name();
+    EXPECT_EQ(info.solver, name);
+    EXPECT_EQ(info.signs_name, c.signs) << name;
+    EXPECT_EQ(info.limits_name, c.limits) << name;
+    const g::CaseSigns signs = c.signs == "UD"     ? g::CaseSigns::UD
+                               : c.signs == "UDDU" ? g::CaseSigns::UDDU
+                               : c.signs == "UDUD" ? g::CaseSigns::UDUD
+                                                   : g::CaseSigns::None;
+    EXPECT_EQ(info.signs, signs) << name;
+    EXPECT_EQ(info.limits.acc0, name_has_word(c.limits, "ACC0")) << name;
+    EXPECT_EQ(info.limits.acc1, name_has_word(c.limits, "ACC1")) << name;
+    EXPECT_EQ(info.limits.vel, name_has_word(c.limits, "VEL")) << name;
+    const bool step1 = c.family == "position_step1";
+    const g::LonePhase lone = step1 && c.limits == "RAMP"     ? g::LonePhase::Ramp
+                              : step1 && c.limits == "HOLD"   ? g::LonePhase::Hold
+                              : step1 && c.limits == "CRUISE" ? g::LonePhase::Cruise
+                                                              : g::LonePhase::None;
+    EXPECT_EQ(info.lone, lone) << name;
+    EXPECT_EQ(info.degree, c.degree()) << name;
+    EXPECT_EQ(info.jerk_signs, c.jerk_signs) << name;
+    EXPECT_EQ(info.has_shape, !c.shape.empty()) << name;
+    for (std::size_t k = 0; k < g::kPhases; ++k) {
+      const g::PhaseShape want = c.shape.empty() ? g::PhaseShape::None : phase_shape(c.shape[k]);
+      EXPECT_EQ(info.shape[k], want) << name << " phase " << k + 1;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(GeneratedMatchesDerivation, TypedTableProperties) {
+  const Symbols s;
+  namespace g = otgen::generated;
+  expect_typed_table(derive_position_step1(s), g::kPositionStep1Cases);
+  expect_typed_table(derive_velocity_step1(s), g::kVelocityStep1Cases);
+  expect_typed_table(derive_position_brake(s), g::kPositionBrakeCases);
+  expect_typed_table(derive_position_step2(s), g::kPositionStep2Cases);
+  expect_typed_table(derive_velocity_step2(s), g::kVelocityStep2Cases);
+  // The case enums name the table's indices.
+  EXPECT_EQ(g::kPositionStep1Cases[static_cast<int>(g::PositionStep1Case::UdduRamp)].lone,
+            g::LonePhase::Ramp);
+  EXPECT_STREQ(
+      g::kPositionStep2Cases[static_cast<int>(g::PositionStep2Case::UdudT123567Acc0Acc1)].solver,
+      "position_step2_udud_t123567_acc0_acc1");
 }
