@@ -699,6 +699,31 @@ TEST(Api, DiscreteLoopFinishesOnItsLastCycle) {
 // ---------------------------------------------------------------------------------------
 // The low-level synchronization's spans
 
+TEST(Api, StepTwoShapesAreCounted) {
+  // Axis 0 (the shorter move) gets a Step-2 profile of axis 1's minimum; axis 1 keeps its
+  // own optimum and tries no shape.
+  std::array<AxisProblem, 2> problems{AxisProblem{{0, 0, 0}, {1, 0, 0}, {1, -1, 1, -1, 1}},
+                                      AxisProblem{{0, 0, 0}, {2, 0, 0}, {1, -1, 1, -1, 1}}};
+  std::array<bool, 2> enabled{true, true};
+  std::vector<AxisSolution> solutions(2);
+  std::array<Profile, 2> profiles;
+  std::array<double, 2> minima{};
+  double duration = 0.0;
+  ASSERT_EQ(synchronize_time({problems, enabled, solutions, {}, profiles, minima}, {}, duration),
+            Result::Working);
+  EXPECT_GE(solutions[0].shapes_evaluated, 1u);
+  EXPECT_EQ(solutions[1].shapes_evaluated, 0u);
+  EXPECT_GE(solutions[0].cases_evaluated, 1u);
+  std::size_t tried = 0;
+  Profile p;
+  ASSERT_EQ(solve_fixed_duration(problems[0], duration, p, Direction::Up, -1, &tried),
+            Result::Working);
+  EXPECT_EQ(tried, solutions[0].shapes_evaluated);
+  // A plain solve tried no Step-2 shape.
+  ASSERT_EQ(solve_axis(problems[0], solutions[0]), Result::Working);
+  EXPECT_EQ(solutions[0].shapes_evaluated, 0u);
+}
+
 TEST(Api, SynchronizationAxesOfDifferentLengthsAreInvalid) {
   std::array<AxisProblem, 2> problems{AxisProblem{{0, 0, 0}, {1, 0, 0}, {1, -1, 1, -1, 1}},
                                       AxisProblem{{0, 0, 0}, {2, 0, 0}, {1, -1, 1, -1, 1}}};

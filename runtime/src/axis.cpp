@@ -286,6 +286,7 @@ bool at_target(const AxisProblem& p) noexcept {
 }  // namespace
 
 Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
+  solution.shapes_evaluated = 0;  // (Step 2 counts its own, in synchronize_time_solved)
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
   if (at_target(problem)) {

@@ -120,9 +120,10 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
 
 // The first fixed-duration case that gives a valid profile of the duration: the previous
 // cycle's (slot) first, then every case toward `first`, then the other direction; where
-// none does, again with refinement, then with the polynomials' touching points.
+// none does, again with refinement, then with the polynomials' touching points. Counts every
+// case tried in `tried`.
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
-            int preferred_slot) noexcept {
+            int preferred_slot, std::size_t& tried) noexcept {
   const detail::Scale scale = detail::scale_of(problem, duration);
   const Family& family =
       problem.interface == Interface::Velocity ? kVelocityFamily : kPositionFamily;
@@ -139,6 +140,7 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   };
   if (preferred_slot >= 0 && preferred_slot < 2 * cases) {
     const Direction d = preferred_slot < cases ? Direction::Up : Direction::Down;
+    ++tried;
     if (try_case(family, problem, scale, input_of(d), d, preferred_slot % cases, Pass::Plain,
                  out)) {
       out.duration = duration;
@@ -151,6 +153,7 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   for (const Pass pass : {Pass::Plain, Pass::Refined, Pass::Touching}) {
     for (const Direction direction : {first, second}) {
       for (int i = 0; i < cases; ++i) {
+        ++tried;
         if (try_case(family, problem, scale, input_of(direction), direction, i, pass, out)) {
           out.duration = duration;
           return true;
@@ -164,16 +167,20 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
-                            Direction first, int preferred_slot) noexcept {
+                            Direction first, int preferred_slot,
+                            std::size_t* shapes_tried) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
+  std::size_t unused = 0;
+  std::size_t& tried = shapes_tried ? *shapes_tried : unused;
   if (!detail::start_outside_limits(problem)) {
-    return search(problem, duration, out, first, preferred_slot) ? Result::Working
-                                                                 : Result::ErrorSynchronization;
+    return search(problem, duration, out, first, preferred_slot, tried)
+               ? Result::Working
+               : Result::ErrorSynchronization;
   }
   // Outside only by the envelope: met before the velocity crosses its limit, or braked.
   if (!detail::start_beyond_limits(problem) &&
-      search(problem, duration, out, first, preferred_slot)) {
+      search(problem, duration, out, first, preferred_slot, tried)) {
     return Result::Working;
   }
   detail::Brake brake;
@@ -181,7 +188,7 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
   AxisProblem rest = problem;
   rest.start = brake.end;
   const double remaining = duration - (brake.t[0] + brake.t[1]);
-  if (!(remaining > 0.0) || !search(rest, remaining, out, first, preferred_slot))
+  if (!(remaining > 0.0) || !search(rest, remaining, out, first, preferred_slot, tried))
     return Result::ErrorSynchronization;
   out.brake_t = brake.t;
   out.brake_j = brake.j;

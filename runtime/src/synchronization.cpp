@@ -140,7 +140,8 @@ Result profiles_of_duration(const SynchronizationAxes& axes, double duration) no
     // gave it its profile in the last cycle goes first (in a control loop the continuation
     // of that profile is found again: no switching between shapes of the same duration).
     int& last = axes.orders.empty() ? unused_slot : axes.orders[k].fixed_duration_slot;
-    const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction, last);
+    const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction, last,
+                                          &axes.solutions[k].shapes_evaluated);
     if (is_error(r)) return r;
     last = p.slot;
   }
@@ -159,6 +160,7 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
   double slowest = request.minimum > 0.0 ? request.minimum : 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     if (!axes.enabled[k]) continue;
+    axes.solutions[k].shapes_evaluated = 0;  // profiles_of_duration counts this call's
     reachable[active++] = reachable_durations(solutions[k]);
     slowest = std::max(slowest, solutions[k].optimal.duration);
   }

@@ -42,7 +42,10 @@ struct AxisSolution {
   Profile optimal;                                 // the time-optimal profile
   std::array<Profile, kMaxValidProfiles> valid{};  // every valid profile, by duration
   std::size_t valid_count = 0;
-  std::size_t cases_evaluated = 0;  // work done (for benchmarks)
+  std::size_t cases_evaluated = 0;  // work done (for benchmarks): Step-1 cases tried
+  // Step-2 (fixed-duration) shapes tried for this axis by the last time synchronization
+  // (synchronize_time_solved) that used this solution; 0 after solve_axis (for benchmarks).
+  std::size_t shapes_evaluated = 0;
 };
 
 // Validates the input (finite values, limit signs, reachable target). Used by the solve,
@@ -61,8 +64,10 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution,
 // taken). `preferred_slot` (a previous result's Profile::slot, which for fixed-duration
 // profiles numbers the Step-2 cases) is tried before all others: in a control loop the
 // continuation of the last cycle's profile is then found again, not another shape of the
-// same duration.
+// same duration. `shapes_tried`, when given, is incremented once per (case, direction, pass)
+// tried (the work done, for benchmarks).
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
-                            Direction first = Direction::Up, int preferred_slot = -1) noexcept;
+                            Direction first = Direction::Up, int preferred_slot = -1,
+                            std::size_t* shapes_tried = nullptr) noexcept;
 
 }  // namespace otgen
