@@ -1,8 +1,13 @@
 # Google Benchmark programs for the runtime solver (built with -DOTGEN_BUILD_BENCHMARKS=ON).
 find_package(benchmark REQUIRED)
 
-add_executable(otgen_bench bench_solve.cpp)
-target_link_libraries(otgen_bench PRIVATE otgen_runtime benchmark::benchmark)
-target_compile_options(otgen_bench PRIVATE -O3)
-target_compile_definitions(otgen_bench PRIVATE
+# The reference sets and a solver that solves them as `otgen batch` does (bench_sets.hpp).
+add_library(otgen_bench_sets STATIC bench_sets.cpp)
+target_link_libraries(otgen_bench_sets PUBLIC otgen_runtime)
+target_compile_options(otgen_bench_sets PRIVATE -O3)
+target_compile_definitions(otgen_bench_sets PRIVATE
   OTGEN_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+add_executable(otgen_bench bench_solve.cpp)
+target_link_libraries(otgen_bench PRIVATE otgen_bench_sets benchmark::benchmark)
+target_compile_options(otgen_bench PRIVATE -O3)

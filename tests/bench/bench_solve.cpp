@@ -1,136 +1,91 @@
-// Benchmarks of the single-axis solve (otgen::solve_axis) on the reference problem sets.
+// Benchmarks of the solve on the reference problem sets (tests/data).
 //
-//   BM_Solve/<set>/<order>   every successful problem of a set solved back to back
+//   BM_Set/<set>             the per-set report: every problem of a set solved as `otgen batch`
+//                            times it (one axis: solve_axis; several: synchronize_time, or
+//                            synchronize_phase for the phase set; the case orders carried
+//                            from problem to problem, reset at the start of each pass).
+//                            Sets: pos1_inside, pos1_zero, vel1, pos3_time, pos3_phase,
+//                            pos7_time.
+//   BM_Solve/<set>/<order>   single-axis sets, cold and persistent order (below)
 //   BM_Replan/<set>/<order>  a 1 kHz replanning loop: plan, step 1 ms along the trajectory,
 //                            replan to the same target, ... (first 200 problems of a set)
-//   BM_SynchronizeTime/<set> time synchronization (Step 1 and 2) of the multi-axis sets
+//   BM_ReplanNoisy/<set>     the same loop with the state measured with noise (below)
+//   BM_SynchronizeTime/<set> time synchronization (Step 1 and 2), cold order
 //   BM_SynchronizePhase/pos3_phase, BM_SynchronizeStraightLine/pos3_phase
 //                            phase synchronization (homothetic, with its time-synchronized
-//                            fallback) and the straight-line mode; counter `straight`: the
-//                            problems that got a straight line
+//                            fallback) and the straight-line mode, cold order; counter
+//                            `straight`: the problems that got a straight line
 //
 // <order> is `cold` (solve_axis(..., nullptr)) or `persistent` (one CaseOrder carried from
-// solve to solve, the previous-cycle order). Counters:
-//   us_per_problem / us_per_solve  mean wall time of one solve in microseconds
-//   cases_per_solve                mean AxisSolution::cases_evaluated of one solve
-//   problems, solves, skipped      set sizes (skipped: problems whose solve fails)
-//   min_us, median_us, max_us      spread of the per-problem time over the set (BM_Solve:
-//                                  each problem timed on its own, best of 5 runs)
+// solve to solve, the previous-cycle order). Only the problems a cold solve solves are used
+// (`skipped`: the others). Counters:
+//   mean_us / us_per_problem / us_per_solve
+//                    mean wall time of one solve in microseconds, the set solved back to back
+//   mean_cpu_us (BM_Set)
+//                    the same in process CPU time (std::clock): on a shared machine the
+//                    wall time also counts the time the benchmark was descheduled
+//   p50_us, p99_us, max_us (BM_Set)
+//                    spread over the problems: each solve timed on its own (one steady_clock
+//                    pair around it, as `otgen batch` times its calc_us), in kSpreadPasses
+//                    passes over the set in order, the best of the passes per problem
+//   min_us, median_us, max_us (BM_Solve)
+//                    the same from 5 passes
+//   cases, cases_max  Step-1 cases evaluated per solve (AxisSolution::cases_evaluated summed
+//                    over the axes): mean and the most any one solve of the set evaluated
+//   shapes, shapes_max
+//                    Step-2 shapes tried per solve (AxisSolution::shapes_evaluated summed
+//                    over the axes), mean and most
+//   axis_cases_max, axis_shapes_max
+//                    multi-axis sets: the most of one axis
 //
-// Run: otgen_bench [--benchmark_min_time=0.5] [--benchmark_filter=BM_Replan]
+// BM_ReplanNoisy/<set>: for the first problems of a set (10 of pos1_inside, 5 of pos3_time), a 1
+// kHz loop: plan from the measured state, advance 1 ms along the planned trajectory, add zero-mean
+// Gaussian noise to each axis' velocity (sigma = kNoiseSigma * that axis' vmax = 1e-3 vmax; the
+// position and acceleration are taken as planned; std::mt19937 seeded with kNoiseSeed = 9,
+// std::normal_distribution of libstdc++), replan with the persistent CaseOrder; until the
+// remaining trajectory is at most one cycle long or as many cycles have passed as the first
+// plan lasted (its nominal arrival: with noise the remainder never falls below a cycle).
+// pos1_inside through solve_axis, pos3_time through synchronize_time with an order per axis.
+// The loop runs once, untimed, and records the states planned from; the benchmark replays
+// them, each of its 4 iterations once with the persistent order and once cold (alternating
+// which first), so the two are timed in the same run. Counters: cycles (solves of one pass),
+// cases_per_cycle and cases_max (persistent), cold_cases_per_cycle, shapes_per_cycle, us_per_cycle
+// (persistent), cold_us_per_cycle, ratio (persistent / cold time), order_mismatch (cycles whose
+// cold duration differs from the persistent one by more than 1e-9 relative; must be 0).
+//
+// Every benchmark prepares its data when it first runs (a filtered run reads only its sets).
+// The whole program runs in about 40 s on a 2-core VM; docs/performance.md has the details.
+//
+// Run: otgen_bench [--benchmark_min_time=0.5] [--benchmark_filter=BM_Set]
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
+#include <ctime>
+#include <deque>
+#include <functional>
 #include <iterator>
+#include <optional>
+#include <random>
 #include <string>
-#include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
+#include "bench_sets.hpp"
 #include "otgen/axis.hpp"
-#include "otgen/phase_synchronization.hpp"
 #include "otgen/synchronization.hpp"
 #include "otgen/types.hpp"
 
 namespace {
 
-// ---- Tiny CSV loader (NAME.problems.csv, single-axis position sets) ------------------------
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', begin);
-    fields.push_back(line.substr(begin, comma == std::string_view::npos ? comma : comma - begin));
-    if (comma == std::string_view::npos) break;
-    begin = comma + 1;
-  }
-  return fields;
-}
-
-[[noreturn]] void fail(const std::string& message) {
-  std::fprintf(stderr, "otgen_bench: %s\n", message.c_str());
-  std::exit(1);
-}
-
-double to_double(std::string_view text, const std::string& where) {
-  double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (ec != std::errc() || end != text.data() + text.size()) {
-    fail(where + ": not a number: '" + std::string(text) + "'");
-  }
-  return value;
-}
-
-// Loads every row of tests/data/<set>.problems.csv as one axis problem.
-std::vector<otgen::AxisProblem> load_problems(const std::string& set) {
-  const std::string path = std::string(OTGEN_BENCH_DATA_DIR) + "/" + set + ".problems.csv";
-  std::ifstream in(path);
-  if (!in) fail("cannot open " + path);
-  static constexpr const char* kColumns[] = {"p0",   "v0",   "a0",   "pf",   "vf",  "af",
-                                             "vmax", "vmin", "amax", "amin", "jmax"};
-  constexpr std::size_t kCount = std::size(kColumns);
-  std::string line;
-  if (!std::getline(in, line)) fail(path + ": empty file");
-  const std::vector<std::string_view> header = split(line);
-  std::size_t column[kCount];
-  for (std::size_t k = 0; k < kCount; ++k) {
-    const auto it = std::find(header.begin(), header.end(), std::string_view(kColumns[k]));
-    if (it == header.end()) fail(path + ": no column " + kColumns[k]);
-    column[k] = static_cast<std::size_t>(it - header.begin());
-  }
-  const auto interface_column = std::find(header.begin(), header.end(), "interface");
-  std::vector<otgen::AxisProblem> problems;
-  std::size_t row = 1;
-  while (std::getline(in, line)) {
-    ++row;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string_view> fields = split(line);
-    if (fields.size() != header.size()) fail(path + ":" + std::to_string(row) + ": field count");
-    double x[kCount];
-    const std::string where = path + ":" + std::to_string(row);
-    for (std::size_t k = 0; k < kCount; ++k) x[k] = to_double(fields[column[k]], where);
-    otgen::AxisProblem p;
-    p.start = {x[0], x[1], x[2]};
-    p.target = {x[3], x[4], x[5]};
-    p.limits = {x[6], x[7], x[8], x[9], x[10]};
-    if (interface_column != header.end() &&
-        fields[static_cast<std::size_t>(interface_column - header.begin())] == "velocity") {
-      p.interface = otgen::Interface::Velocity;
-    }
-    problems.push_back(p);
-  }
-  return problems;
-}
-
-// The problems of a set whose (cold) solve succeeds; `skipped` counts the others.
-struct SolvableSet {
-  std::vector<otgen::AxisProblem> problems;
-  std::size_t skipped = 0;
-};
-
-SolvableSet solvable(const std::string& set) {
-  SolvableSet out;
-  otgen::AxisSolution solution;
-  for (const otgen::AxisProblem& p : load_problems(set)) {
-    if (otgen::is_error(otgen::solve_axis(p, solution, nullptr))) {
-      ++out.skipped;
-    } else {
-      out.problems.push_back(p);
-    }
-  }
-  return out;
-}
+using otgen::bench::SetProblem;
+using otgen::bench::SetSolver;
+using otgen::bench::SetSync;
+using otgen::bench::SolvedSet;
 
 enum class Order { Cold, Persistent };
 const char* order_name(Order o) { return o == Order::Cold ? "cold" : "persistent"; }
@@ -142,6 +97,14 @@ double median_of(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The nearest-rank percentile q (0 < q <= 1) of sorted values.
+double percentile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const std::size_t rank =
+      static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
+  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
+}
+
 // Wall time of the timed loop, measured alongside Google Benchmark's own timer so that the
 // mean per solve can be printed as a plain number of microseconds.
 using Clock = std::chrono::steady_clock;
@@ -149,14 +112,124 @@ double micros(Clock::time_point t0, Clock::time_point t1) {
   return std::chrono::duration<double, std::micro>(t1 - t0).count();
 }
 
+// The first axis of every problem of a single-axis set.
+struct SolvableSet {
+  std::vector<otgen::AxisProblem> problems;
+  std::size_t skipped = 0;
+};
+
+SolvableSet single_axis(const SolvedSet& set) {
+  SolvableSet out;
+  for (const SetProblem& p : set.problems) out.problems.push_back(p.axes.front());
+  out.skipped = set.skipped;
+  return out;
+}
+
+// Benchmark data made when a benchmark first runs, so that a filtered run prepares only
+// what it runs.
+template <typename T>
+struct Lazy {
+  std::function<T()> make;
+  std::optional<T> value;
+  const T& get() {
+    if (!value) value = make();
+    return *value;
+  }
+};
+
+// ---- BM_Set --------------------------------------------------------------------------------
+
+constexpr int kSpreadPasses = 3;
+
+struct SetReport {
+  SolvedSet set;
+  bool multi_axis = false;
+  // Work per solve, persistent order (one pass, untimed).
+  double cases = 0.0, shapes = 0.0;
+  std::size_t cases_max = 0, shapes_max = 0, axis_cases_max = 0, axis_shapes_max = 0;
+};
+
+SetReport set_report(const std::string& name) {
+  SetReport r;
+  r.set = otgen::bench::solvable_problems(otgen::bench::load_set(name));
+  SetSolver solver;
+  std::size_t cases = 0, shapes = 0;
+  for (const SetProblem& p : r.set.problems) {
+    solver.solve(p, true);
+    cases += solver.cases();
+    shapes += solver.shapes();
+    r.cases_max = std::max(r.cases_max, solver.cases());
+    r.shapes_max = std::max(r.shapes_max, solver.shapes());
+    r.axis_cases_max = std::max(r.axis_cases_max, solver.axis_cases_max());
+    r.axis_shapes_max = std::max(r.axis_shapes_max, solver.axis_shapes_max());
+    r.multi_axis = r.multi_axis || p.axes.size() > 1;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(r.set.problems.size(), 1));
+  r.cases = static_cast<double>(cases) / n;
+  r.shapes = static_cast<double>(shapes) / n;
+  return r;
+}
+
+void bm_set(benchmark::State& state, Lazy<SetReport>* lazy) {
+  const SetReport* report = &lazy->get();
+  const std::vector<SetProblem>& problems = report->set.problems;
+  SetSolver solver;
+  const Clock::time_point start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
+  for (auto _ : state) {
+    solver.reset_orders();  // every pass starts from the same orders
+    for (const SetProblem& p : problems) {
+      benchmark::DoNotOptimize(solver.solve(p, true));
+      benchmark::DoNotOptimize(solver.duration());
+    }
+    benchmark::ClobberMemory();
+  }
+  const double elapsed_us = micros(start, Clock::now());
+  const double cpu_us = 1e6 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  const double n = static_cast<double>(problems.size());
+  const double solves = n * static_cast<double>(state.iterations());
+  state.SetItemsProcessed(static_cast<std::int64_t>(solves));
+
+  // Spread: each solve timed on its own, passes over the set in order (the benchmark timer
+  // has stopped with the loop).
+  std::vector<double> us(problems.size(), 1e300);
+  for (int pass = 0; pass < kSpreadPasses; ++pass) {
+    solver.reset_orders();
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      const Clock::time_point t0 = Clock::now();
+      benchmark::DoNotOptimize(solver.solve(problems[i], true));
+      const Clock::time_point t1 = Clock::now();
+      us[i] = std::min(us[i], micros(t0, t1));
+    }
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["mean_us"] = elapsed_us / solves;
+  state.counters["mean_cpu_us"] = cpu_us / solves;
+  state.counters["p50_us"] = percentile(us, 0.5);
+  state.counters["p99_us"] = percentile(us, 0.99);
+  state.counters["max_us"] = us.empty() ? 0.0 : us.back();
+  state.counters["cases"] = report->cases;
+  state.counters["cases_max"] = static_cast<double>(report->cases_max);
+  state.counters["shapes"] = report->shapes;
+  state.counters["shapes_max"] = static_cast<double>(report->shapes_max);
+  if (report->multi_axis) {
+    state.counters["axis_cases_max"] = static_cast<double>(report->axis_cases_max);
+    state.counters["axis_shapes_max"] = static_cast<double>(report->axis_shapes_max);
+  }
+  state.counters["problems"] = n;
+  state.counters["skipped"] = static_cast<double>(report->set.skipped);
+}
+
 // ---- BM_Solve ------------------------------------------------------------------------------
 
-void bm_solve(benchmark::State& state, const SolvableSet* set, Order order) {
+void bm_solve(benchmark::State& state, Lazy<SolvableSet>* lazy, Order order) {
+  const SolvableSet* set = &lazy->get();
   const std::vector<otgen::AxisProblem>& problems = set->problems;
   otgen::AxisSolution solution;
   otgen::CaseOrder case_order;
   otgen::CaseOrder* used = order == Order::Persistent ? &case_order : nullptr;
   std::size_t cases = 0;
+  std::size_t cases_max = 0;
   const Clock::time_point start = Clock::now();
   for (auto _ : state) {
     case_order.reset();  // every pass starts from the same order
@@ -164,6 +237,7 @@ void bm_solve(benchmark::State& state, const SolvableSet* set, Order order) {
       benchmark::DoNotOptimize(otgen::solve_axis(p, solution, used));
       benchmark::DoNotOptimize(solution.optimal.duration);
       cases += solution.cases_evaluated;
+      cases_max = std::max(cases_max, solution.cases_evaluated);
     }
     benchmark::ClobberMemory();
   }
@@ -173,23 +247,21 @@ void bm_solve(benchmark::State& state, const SolvableSet* set, Order order) {
   state.SetItemsProcessed(static_cast<std::int64_t>(solves));
   state.counters["us_per_problem"] = elapsed_us / solves;
   state.counters["cases_per_solve"] = static_cast<double>(cases) / solves;
+  state.counters["cases_max"] = static_cast<double>(cases_max);
   state.counters["problems"] = n;
   state.counters["skipped"] = static_cast<double>(set->skipped);
 
-  // Spread over the set: each problem timed on its own (best of 5). The benchmark timer has
-  // stopped with the loop, so this does not count in the reported times.
-  std::vector<double> us(problems.size());
-  case_order.reset();
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    double best = 1e300;
-    for (int rep = 0; rep < 5; ++rep) {
-      otgen::CaseOrder saved = case_order;  // same order for every repetition
+  // Spread over the set: each problem timed on its own, best of 5 passes over the set in
+  // order. The benchmark timer has stopped with the loop, so this does not count in the
+  // reported times.
+  std::vector<double> us(problems.size(), 1e300);
+  for (int pass = 0; pass < 5; ++pass) {
+    case_order.reset();
+    for (std::size_t i = 0; i < problems.size(); ++i) {
       const Clock::time_point t0 = Clock::now();
-      benchmark::DoNotOptimize(otgen::solve_axis(problems[i], solution, used ? &saved : nullptr));
-      best = std::min(best, micros(t0, Clock::now()));
-      if (rep == 4 && used) case_order = saved;
+      benchmark::DoNotOptimize(otgen::solve_axis(problems[i], solution, used));
+      us[i] = std::min(us[i], micros(t0, Clock::now()));
     }
-    us[i] = best;
   }
   if (!us.empty()) {
     state.counters["min_us"] = *std::min_element(us.begin(), us.end());
@@ -241,7 +313,8 @@ ReplanSet replan_set(const SolvableSet& set) {
 }
 
 // Times the whole loop (solves plus the cheap at_time sampling between them).
-void bm_replan(benchmark::State& state, const ReplanSet* set, Order order) {
+void bm_replan(benchmark::State& state, Lazy<ReplanSet>* lazy, Order order) {
+  const ReplanSet* set = &lazy->get();
   otgen::AxisSolution solution;
   otgen::CaseOrder case_order;
   otgen::CaseOrder* used = order == Order::Persistent ? &case_order : nullptr;
@@ -274,144 +347,233 @@ void bm_replan(benchmark::State& state, const ReplanSet* set, Order order) {
   }
 }
 
-// ---- Time synchronization ---------------------------------------------------------------
+// ---- BM_ReplanNoisy ------------------------------------------------------------------------
 
-// Multi-axis problems: consecutive rows with the same id.
-std::vector<std::vector<otgen::AxisProblem>> load_grouped(const std::string& set) {
-  const std::vector<otgen::AxisProblem> rows = load_problems(set);
-  std::ifstream in(std::string(OTGEN_BENCH_DATA_DIR) + "/" + set + ".problems.csv");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::vector<otgen::AxisProblem>> problems;
-  std::string previous;
-  for (const otgen::AxisProblem& row : rows) {
-    std::getline(in, line);
-    const std::string id = line.substr(0, line.find(','));
-    if (problems.empty() || id != previous) problems.emplace_back();
-    problems.back().push_back(row);
-    previous = id;
-  }
-  return problems;
-}
+constexpr double kNoiseSigma = 1e-3;     // times each axis' vmax
+constexpr std::uint32_t kNoiseSeed = 9;  // std::mt19937
+constexpr std::size_t kNoisyCyclesMax = 20000;
 
-// Time synchronization, or phase synchronization in one of its modes (with its fallback to
-// time synchronization where a condition fails).
-enum class SyncMode { Time, Phase, StraightLine };
-
-struct SyncSet {
-  std::vector<std::vector<otgen::AxisProblem>> problems;  // those the synchronization solves
-  std::size_t skipped = 0;
-  std::size_t lines = 0;  // phase synchronization: the problems that got a straight line
-  SyncMode mode = SyncMode::Time;
+struct NoisyLoop {
+  std::vector<SetProblem> cycles;  // every state planned from, in loop order
+  std::size_t problems = 0, failures = 0, order_mismatches = 0;
+  double cases = 0.0, cold_cases = 0.0, shapes = 0.0;  // per cycle
+  std::size_t cases_max = 0;
 };
 
-otgen::Result synchronize(const std::vector<otgen::AxisProblem>& axes,
-                          std::vector<otgen::AxisSolution>& solutions,
-                          std::vector<otgen::Profile>& profiles, std::vector<double>& minima,
-                          SyncMode mode, otgen::Synchronization* applied = nullptr) {
-  bool enabled[otgen::kMaxSynchronizedAxes];
-  std::fill(enabled, enabled + axes.size(), true);
-  double duration = 0.0;
-  const otgen::SynchronizationAxes sync_axes{axes,  {enabled, axes.size()}, solutions, {}, profiles,
-                                             minima};
-  if (mode == SyncMode::Time) return otgen::synchronize_time(sync_axes, {}, duration);
-  otgen::PhaseOutcome outcome;
-  const otgen::Result r = otgen::synchronize_phase(
-      sync_axes,
-      mode == SyncMode::Phase ? otgen::PhaseMode::Homothetic : otgen::PhaseMode::StraightLine,
-      duration, outcome);
-  if (applied) *applied = outcome.applied;
-  return r;
-}
-
-SyncSet synchronizable(const std::string& name, SyncMode mode = SyncMode::Time) {
-  SyncSet set;
-  std::vector<otgen::AxisSolution> solutions(otgen::kMaxSynchronizedAxes);
-  std::vector<otgen::Profile> profiles(otgen::kMaxSynchronizedAxes);
-  std::vector<double> minima(otgen::kMaxSynchronizedAxes);
-  for (auto& axes : load_grouped(name)) {
-    otgen::Synchronization applied = otgen::Synchronization::Time;
-    if (otgen::is_error(synchronize(axes, solutions, profiles, minima, mode, &applied))) {
-      ++set.skipped;
-    } else {
-      set.lines += applied == otgen::Synchronization::Phase ||
-                           applied == otgen::Synchronization::StraightLine
-                       ? 1
-                       : 0;
-      set.problems.push_back(std::move(axes));
+// Runs the noisy loop once (persistent orders) and records its states, then replays them
+// cold to check that the order changes no duration.
+NoisyLoop noisy_loop(const SolvedSet& set, std::size_t count) {
+  NoisyLoop out;
+  std::mt19937 rng(kNoiseSeed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  SetSolver solver;
+  std::vector<double> durations;
+  std::size_t cases = 0, shapes = 0;
+  out.problems = std::min(count, set.problems.size());
+  for (std::size_t i = 0; i < out.problems; ++i) {
+    SetProblem p = set.problems[i];
+    std::size_t cycles = kNoisyCyclesMax;
+    for (std::size_t cycle = 0; cycle < cycles; ++cycle) {
+      if (otgen::is_error(solver.solve(p, true))) {
+        ++out.failures;
+        break;
+      }
+      out.cycles.push_back(p);
+      durations.push_back(solver.duration());
+      cases += solver.cases();
+      shapes += solver.shapes();
+      out.cases_max = std::max(out.cases_max, solver.cases());
+      if (cycle == 0) {
+        cycles = std::min(cycles, static_cast<std::size_t>(std::ceil(solver.duration() / kCycle)));
+      }
+      if (solver.duration() <= kCycle) break;
+      for (std::size_t k = 0; k < p.axes.size(); ++k) {
+        otgen::AxisProblem& axis = p.axes[k];
+        axis.start = solver.profile(k).at_time(kCycle);
+        axis.start.v += kNoiseSigma * axis.limits.vmax * noise(rng);
+      }
     }
   }
-  set.mode = mode;
-  return set;
+  std::size_t cold_cases = 0;
+  for (std::size_t i = 0; i < out.cycles.size(); ++i) {
+    const bool failed = otgen::is_error(solver.solve(out.cycles[i], false));
+    cold_cases += solver.cases();
+    if (failed ||
+        std::abs(solver.duration() - durations[i]) > 1e-9 * std::max(1.0, std::abs(durations[i]))) {
+      ++out.order_mismatches;
+    }
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(out.cycles.size(), 1));
+  out.cases = static_cast<double>(cases) / n;
+  out.cold_cases = static_cast<double>(cold_cases) / n;
+  out.shapes = static_cast<double>(shapes) / n;
+  return out;
 }
 
-void bm_synchronize(benchmark::State& state, const SyncSet* set) {
-  std::vector<otgen::AxisSolution> solutions(otgen::kMaxSynchronizedAxes);
-  std::vector<otgen::Profile> profiles(otgen::kMaxSynchronizedAxes);
-  std::vector<double> minima(otgen::kMaxSynchronizedAxes);
-  using Clock = std::chrono::steady_clock;
+void bm_replan_noisy(benchmark::State& state, Lazy<NoisyLoop>* lazy) {
+  const NoisyLoop* loop = &lazy->get();
+  SetSolver solver;
+  double persistent_us = 0.0, cold_us = 0.0;
+  const auto pass = [&](bool persistent) {
+    solver.reset_orders();  // one controller per pass, starting from the cold order
+    const Clock::time_point t0 = Clock::now();
+    for (const SetProblem& p : loop->cycles) {
+      benchmark::DoNotOptimize(solver.solve(p, persistent));
+      benchmark::DoNotOptimize(solver.duration());
+    }
+    benchmark::ClobberMemory();
+    (persistent ? persistent_us : cold_us) += micros(t0, Clock::now());
+  };
+  bool persistent_first = true;
+  for (auto _ : state) {
+    // Both orders in every iteration, which one first alternating: a drift of the machine's
+    // speed falls on both alike.
+    pass(persistent_first);
+    pass(!persistent_first);
+    persistent_first = !persistent_first;
+  }
+  const double n =
+      static_cast<double>(loop->cycles.size()) * static_cast<double>(state.iterations());
+  state.SetItemsProcessed(static_cast<std::int64_t>(n));
+  state.counters["problems"] = static_cast<double>(loop->problems);
+  state.counters["cycles"] = static_cast<double>(loop->cycles.size());
+  state.counters["failures"] = static_cast<double>(loop->failures);
+  state.counters["cases_per_cycle"] = loop->cases;
+  state.counters["cases_max"] = static_cast<double>(loop->cases_max);
+  state.counters["cold_cases_per_cycle"] = loop->cold_cases;
+  state.counters["shapes_per_cycle"] = loop->shapes;
+  state.counters["us_per_cycle"] = n > 0 ? persistent_us / n : 0.0;
+  state.counters["cold_us_per_cycle"] = n > 0 ? cold_us / n : 0.0;
+  state.counters["ratio"] = cold_us > 0.0 ? persistent_us / cold_us : 0.0;
+  state.counters["order_mismatch"] = static_cast<double>(loop->order_mismatches);
+}
+
+// ---- Synchronization, cold order -----------------------------------------------------------
+
+struct SyncSet {
+  SolvedSet set;          // with the sync mode of the benchmark
+  std::size_t lines = 0;  // phase synchronization: the problems that got a straight line
+  double shapes = 0.0;    // Step-2 shapes per problem
+  std::size_t shapes_max = 0;
+};
+
+SyncSet synchronizable(const std::string& name, SetSync mode) {
+  std::vector<SetProblem> problems = otgen::bench::load_set(name);
+  for (SetProblem& p : problems) p.sync = mode;
+  SyncSet out;
+  out.set = otgen::bench::solvable_problems(problems);
+  SetSolver solver;
+  std::size_t shapes = 0;
+  for (const SetProblem& p : out.set.problems) {
+    solver.solve(p, false);
+    shapes += solver.shapes();
+    out.shapes_max = std::max(out.shapes_max, solver.shapes());
+    if (mode == SetSync::Phase || mode == SetSync::StraightLine) {
+      // A straight line needs no Step 2: every axis' profile is the reference's scaled.
+      std::vector<otgen::AxisProblem> axes = p.axes;
+      bool enabled[otgen::kMaxSynchronizedAxes];
+      std::fill(enabled, enabled + axes.size(), true);
+      std::vector<otgen::AxisSolution> solutions(axes.size());
+      std::vector<otgen::Profile> profiles(axes.size());
+      std::vector<double> minima(axes.size());
+      double duration = 0.0;
+      otgen::PhaseOutcome outcome;
+      otgen::synchronize_phase(
+          {axes, {enabled, axes.size()}, solutions, {}, profiles, minima},
+          mode == SetSync::Phase ? otgen::PhaseMode::Homothetic : otgen::PhaseMode::StraightLine,
+          duration, outcome);
+      out.lines += outcome.applied == otgen::Synchronization::Phase ||
+                           outcome.applied == otgen::Synchronization::StraightLine
+                       ? 1
+                       : 0;
+    }
+  }
+  out.shapes = static_cast<double>(shapes) /
+               static_cast<double>(std::max<std::size_t>(out.set.problems.size(), 1));
+  return out;
+}
+
+void bm_synchronize(benchmark::State& state, Lazy<SyncSet>* lazy) {
+  const SyncSet* sync = &lazy->get();
+  SetSolver solver;
   double seconds = 0.0;
   for (auto _ : state) {
     const Clock::time_point begin = Clock::now();
-    for (const auto& axes : set->problems) {
-      benchmark::DoNotOptimize(synchronize(axes, solutions, profiles, minima, set->mode));
+    for (const SetProblem& p : sync->set.problems) {
+      benchmark::DoNotOptimize(solver.solve(p, false));
     }
     seconds += std::chrono::duration<double>(Clock::now() - begin).count();
   }
-  const double n = static_cast<double>(set->problems.size() * state.iterations());
+  const double n = static_cast<double>(sync->set.problems.size() * state.iterations());
   state.counters["us_per_problem"] = 1e6 * seconds / n;
-  state.counters["problems"] = static_cast<double>(set->problems.size());
-  state.counters["skipped"] = static_cast<double>(set->skipped);  // no Step-2 profile yet
-  if (set->mode != SyncMode::Time) {
-    state.counters["straight"] = static_cast<double>(set->lines);  // phase or straight line
+  state.counters["problems"] = static_cast<double>(sync->set.problems.size());
+  state.counters["skipped"] = static_cast<double>(sync->set.skipped);  // no Step-2 profile yet
+  state.counters["shapes"] = sync->shapes;
+  state.counters["shapes_max"] = static_cast<double>(sync->shapes_max);
+  if (!sync->set.problems.empty() && sync->set.problems.front().sync != SetSync::Time) {
+    state.counters["straight"] = static_cast<double>(sync->lines);  // phase or straight line
   }
 }
 
 // ---- Registration --------------------------------------------------------------------------
 
 void register_all() {
-  static const char* const kSolveSets[] = {"pos1_inside", "pos1_zero", "edge1", "pos1_uniform",
-                                           "vel1"};
-  static const char* const kReplanSets[] = {"pos1_inside", "pos1_zero"};
-  static std::vector<SolvableSet> sets;  // kept alive for the benchmarks' pointers
-  sets.reserve(std::size(kSolveSets));
-  for (const char* name : kSolveSets) sets.push_back(solvable(name));
-  for (std::size_t i = 0; i < std::size(kSolveSets); ++i) {
-    for (Order o : {Order::Cold, Order::Persistent}) {
-      const std::string bm = std::string("BM_Solve/") + kSolveSets[i] + "/" + order_name(o);
-      benchmark::RegisterBenchmark(bm.c_str(), bm_solve, &sets[i], o)
-          ->Unit(benchmark::kMillisecond);
-    }
-  }
-  static const char* const kSyncSets[] = {"pos3_time", "pos7_time"};
-  static std::vector<SyncSet> syncs;
-  syncs.reserve(std::size(kSyncSets) + 3);
-  for (const char* name : kSyncSets) {
-    syncs.push_back(synchronizable(name));
-    const std::string bm = std::string("BM_SynchronizeTime/") + name;
-    benchmark::RegisterBenchmark(bm.c_str(), bm_synchronize, &syncs.back())
+  // Deques: the benchmarks keep pointers to their data.
+  static std::deque<Lazy<SetReport>> reports;
+  for (const char* name :
+       {"pos1_inside", "pos1_zero", "vel1", "pos3_time", "pos3_phase", "pos7_time"}) {
+    reports.push_back({[name] { return set_report(name); }, {}});
+    const std::string bm = std::string("BM_Set/") + name;
+    benchmark::RegisterBenchmark(bm.c_str(), bm_set, &reports.back())
         ->Unit(benchmark::kMillisecond);
   }
-  // pos3_phase (Ruckig: 3.2 us per problem with phase synchronization): time
-  // synchronization for comparison, phase synchronization (straight where Kröger's conditions
-  // hold, time synchronization otherwise) and the straight-line mode.
-  const std::pair<const char*, SyncMode> phase_benchmarks[] = {
-      {"BM_SynchronizeTime/pos3_phase", SyncMode::Time},
-      {"BM_SynchronizePhase/pos3_phase", SyncMode::Phase},
-      {"BM_SynchronizeStraightLine/pos3_phase", SyncMode::StraightLine}};
-  for (const auto& [bm, mode] : phase_benchmarks) {
-    syncs.push_back(synchronizable("pos3_phase", mode));
-    benchmark::RegisterBenchmark(bm, bm_synchronize, &syncs.back())->Unit(benchmark::kMillisecond);
-  }
-  static std::vector<ReplanSet> replans;
-  replans.reserve(std::size(kReplanSets));
-  for (std::size_t i = 0; i < std::size(kReplanSets); ++i) {
-    replans.push_back(replan_set(sets[i]));  // kReplanSets are the first kSolveSets
+
+  const auto solvable_set = [](const char* name) {
+    return otgen::bench::solvable_problems(otgen::bench::load_set(name));
+  };
+  static std::deque<Lazy<SolvableSet>> sets;
+  for (const char* name : {"pos1_inside", "pos1_zero", "edge1", "pos1_uniform", "vel1"}) {
+    sets.push_back({[=] { return single_axis(solvable_set(name)); }, {}});
     for (Order o : {Order::Cold, Order::Persistent}) {
-      const std::string bm = std::string("BM_Replan/") + kReplanSets[i] + "/" + order_name(o);
-      benchmark::RegisterBenchmark(bm.c_str(), bm_replan, &replans[i], o)
+      const std::string bm = std::string("BM_Solve/") + name + "/" + order_name(o);
+      benchmark::RegisterBenchmark(bm.c_str(), bm_solve, &sets.back(), o)
           ->Unit(benchmark::kMillisecond);
     }
+  }
+
+  static std::deque<Lazy<ReplanSet>> replans;
+  for (const char* name : {"pos1_inside", "pos1_zero"}) {
+    replans.push_back({[=] { return replan_set(single_axis(solvable_set(name))); }, {}});
+    for (Order o : {Order::Cold, Order::Persistent}) {
+      const std::string bm = std::string("BM_Replan/") + name + "/" + order_name(o);
+      benchmark::RegisterBenchmark(bm.c_str(), bm_replan, &replans.back(), o)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+
+  // The noisy loop over the first problems of a set, each until its arrival (10 of
+  // pos1_inside: 53,149 cycles; 5 of pos3_time: 57,236).
+  static std::deque<Lazy<NoisyLoop>> noisy;
+  for (const auto& [name, count] : {std::pair<const char*, std::size_t>{"pos1_inside", 10},
+                                    std::pair<const char*, std::size_t>{"pos3_time", 5}}) {
+    noisy.push_back({[=] { return noisy_loop(solvable_set(name), count); }, {}});
+    const std::string bm = std::string("BM_ReplanNoisy/") + name;
+    benchmark::RegisterBenchmark(bm.c_str(), bm_replan_noisy, &noisy.back())
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(4);
+  }
+
+  const std::pair<const char*, std::pair<const char*, SetSync>> kSync[] = {
+      {"BM_SynchronizeTime/pos3_time", {"pos3_time", SetSync::Time}},
+      {"BM_SynchronizeTime/pos7_time", {"pos7_time", SetSync::Time}},
+      {"BM_SynchronizeTime/pos3_phase", {"pos3_phase", SetSync::Time}},
+      {"BM_SynchronizePhase/pos3_phase", {"pos3_phase", SetSync::Phase}},
+      {"BM_SynchronizeStraightLine/pos3_phase", {"pos3_phase", SetSync::StraightLine}}};
+  static std::deque<Lazy<SyncSet>> syncs;
+  for (const auto& [bm, set] : kSync) {
+    const auto [name, mode] = set;
+    syncs.push_back({[=] { return synchronizable(name, mode); }, {}});
+    benchmark::RegisterBenchmark(bm, bm_synchronize, &syncs.back())->Unit(benchmark::kMillisecond);
   }
 }
 
