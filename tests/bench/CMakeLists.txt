@@ -11,3 +11,13 @@ target_compile_definitions(otgen_bench_sets PRIVATE
 add_executable(otgen_bench bench_solve.cpp)
 target_link_libraries(otgen_bench PRIVATE otgen_bench_sets benchmark::benchmark)
 target_compile_options(otgen_bench PRIVATE -O3)
+
+# Instructions per solve under callgrind (tools/callgrind_per_solve.sh); needs valgrind's
+# client-request header (Debian: valgrind).
+include(CheckIncludeFileCXX)
+check_include_file_cxx(valgrind/callgrind.h OTGEN_HAVE_CALLGRIND_H)
+if(OTGEN_HAVE_CALLGRIND_H)
+  add_executable(otgen_callgrind_solve callgrind_solve.cpp)
+  target_link_libraries(otgen_callgrind_solve PRIVATE otgen_bench_sets)
+  target_compile_options(otgen_callgrind_solve PRIVATE -O3)
+endif()
