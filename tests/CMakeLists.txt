@@ -35,6 +35,12 @@ add_executable(otgen_closed_loop_census tools/closed_loop_census.cpp support/clo
 target_include_directories(otgen_closed_loop_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(otgen_closed_loop_census PRIVATE otgen_runtime otgen_verifier)
 
+# Diagnostic program, not a test: census of the one-axis Bellman failures (tools/bellman_census.cpp).
+add_executable(otgen_bellman_census tools/bellman_census.cpp support/bellman.cpp
+               support/sync_property.cpp)
+target_include_directories(otgen_bellman_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(otgen_bellman_census PRIVATE otgen_runtime otgen_verifier)
+
 # libFuzzer target of the problem-file path (clang only; see tests/fuzz/CMakeLists.txt).
 option(OTGEN_BUILD_FUZZ "Build the libFuzzer target in tests/fuzz (needs clang)" OFF)
 if(OTGEN_BUILD_FUZZ)

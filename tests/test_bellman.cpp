@@ -27,16 +27,13 @@
 #include <string>
 
 #include "otgen/otgen.hpp"
+#include "support/bellman.hpp"
 #include "support/sync_property.hpp"
 
 namespace otgen::testing {
 namespace {
 
-using sync_property::Rng;
-
-constexpr std::uint64_t kSeed = 20261216;
-constexpr double kBellman = 1e-9;
-constexpr double kResolutionUlps = 2.0;
+using namespace bellman;
 
 std::size_t problem_count(std::size_t default_count) {
   const char* long_tests = std::getenv("OTGEN_LONG_TESTS");
@@ -48,16 +45,10 @@ std::size_t problem_count(std::size_t default_count) {
 #endif
 }
 
-// The replan times of a trajectory of duration T: a random one and two just before the end.
-constexpr std::size_t kReplanKinds = 3;
 // The kinds that must pass: one axis at a random t and 1e-4 T before the end; synchronized
 // axes at a random t (the later ones are counted, see above).
 constexpr std::size_t kCheckedKindsOneAxis = 2;
 constexpr std::size_t kCheckedKindsSynchronized = 1;
-constexpr const char* kReplanKindNames[kReplanKinds] = {"random t", "1e-4 T left", "1e-7 T left"};
-std::array<double, kReplanKinds> replan_times(double T, Rng& rng) {
-  return {rng.uniform(0.0, T), T * (1.0 - 1e-4), T * (1.0 - 1e-7)};
-}
 
 // "N (a / b / c)": a total and its split over the first `kinds` replan kinds.
 std::string by_kind(const std::array<std::size_t, kReplanKinds>& counts,
@@ -71,70 +62,27 @@ std::string by_kind(const std::array<std::size_t, kReplanKinds>& counts,
   return std::to_string(total) + " (" + split + ")";
 }
 
-double resolution_ulp(const AxisProblem& p) {
-  const double magnitude = std::max(std::abs(p.start.p), std::abs(p.target.p));
-  return kResolutionUlps * std::numeric_limits<double>::epsilon() * magnitude;
-}
-
-// How far the minimum duration from `problem` moves when its start or its target moves by the
-// rounding of the positions (either way): the sampled state is rounded there.
-double duration_spread(AxisProblem problem, double duration) {
-  if (problem.interface != Interface::Position) return 0.0;
-  const double step = resolution_ulp(problem);
-  double spread = 0.0;
-  AxisSolution s;
-  for (double* moved_p : {&problem.target.p, &problem.start.p}) {
-    const double original = *moved_p;
-    for (const double sign : {-1.0, 1.0}) {
-      *moved_p = original + sign * step;
-      if (!is_error(solve_axis(problem, s))) {
-        spread = std::max(spread, std::abs(s.optimal.duration - duration));
-      }
-    }
-    *moved_p = original;
-  }
-  return spread;
-}
-
 TEST(Bellman, OneAxisReplannedFromItsOwnStates) {
   const std::size_t count = problem_count(20000);
   std::size_t tried = 0, shown = 0;
   std::array<std::size_t, kReplanKinds> failures{}, errors{};
-  AxisSolution first, again;
   for (std::size_t i = 0; i < count; ++i) {
-    const auto problem = sync_property::random_problem(kSeed, 1, i);
-    const AxisProblem& p = problem.axis[0].problem;
-    if (is_error(solve_axis(p, first))) continue;
-    const double T = first.optimal.duration;
-    if (!(T > 0.0)) continue;
-    Rng rng(kSeed + i);
-    const auto times = replan_times(T, rng);
-    for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
-      const double t = times[kind];
-      AxisProblem replan = p;
-      replan.start = first.optimal.at_time(t);
+    replan_one_axis(i, [&](const OneAxisReplan& r) {
       ++tried;
-      const Result r = solve_axis(replan, again);
-      if (is_error(r)) {
-        ++errors[kind];
-        if (kind < kCheckedKindsOneAxis && ++shown <= 5) {
-          ADD_FAILURE() << "problem " << i << ", replanned at t = " << t << " of " << T << ": "
-                        << result_name(r) << "\n"
-                        << sync_property::solve_axis_call(replan);
-        }
-        continue;
+      if (!r.error() && !r.off_remainder()) return;
+      ++(r.error() ? errors : failures)[r.kind];
+      if (r.kind >= kCheckedKindsOneAxis || ++shown > 5) return;
+      if (r.error()) {
+        ADD_FAILURE() << "problem " << i << ", replanned at t = " << r.t << " of " << r.T << ": "
+                      << result_name(r.result) << "\n"
+                      << sync_property::solve_axis_call(r.replan);
+      } else {
+        ADD_FAILURE() << "problem " << i << ", replanned at t = " << r.t << " of T = " << r.T
+                      << ": " << r.duration << " s instead of " << r.T - r.t << " (allowed "
+                      << r.allowed << ")\n"
+                      << sync_property::solve_axis_call(r.replan);
       }
-      const double deviation = std::abs(again.optimal.duration - (T - t));
-      const double allowed = kBellman * T + duration_spread(replan, again.optimal.duration);
-      if (deviation <= allowed) continue;
-      ++failures[kind];
-      if (kind < kCheckedKindsOneAxis && ++shown <= 5) {
-        ADD_FAILURE() << "problem " << i << ", replanned at t = " << t << " of T = " << T << ": "
-                      << again.optimal.duration << " s instead of " << T - t << " (allowed "
-                      << allowed << ")\n"
-                      << sync_property::solve_axis_call(replan);
-      }
-    }
+    });
   }
   std::printf("one axis: %zu replans; errors %s; off the remainder %s\n", tried,
               by_kind(errors).c_str(), by_kind(failures).c_str());
@@ -163,8 +111,7 @@ TEST(Bellman, TimeSynchronizedAxesReplannedFromTheirOwnStates) {
     if (is_error(generator.calculate(input, first))) continue;
     const double T = first.duration();
     if (!(T > 0.0)) continue;
-    Rng rng(kSeed + i);
-    const auto times = replan_times(T, rng);
+    const auto times = replan_times(i, T);
     for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
       const double t = times[kind];
       InputParameter<kDynamicDOFs> replan = input;

@@ -1,0 +1,65 @@
+// Bellman consistency of one axis, shared by the property test (test_bellman.cpp) and the
+// census program (tools/bellman_census.cpp): the random problems of the property tests are
+// solved, and replanned from the optimal trajectory's own state at a random t and just before
+// its end; the replan must arrive when the trajectory does, T' = T - t, to kBellman T plus
+// what the rounding of the positions resolves (duration_spread). No Google Test here.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "otgen/otgen.hpp"
+
+namespace otgen::testing::bellman {
+
+constexpr std::uint64_t kSeed = 20261216;
+constexpr double kBellman = 1e-9;
+constexpr double kResolutionUlps = 2.0;
+
+// The replan times of a trajectory of duration T: a random one and two just before the end.
+constexpr std::size_t kReplanKinds = 3;
+constexpr const char* kReplanKindNames[kReplanKinds] = {"random t", "1e-4 T left", "1e-7 T left"};
+
+// How far the minimum duration from `problem` moves when its start or its target moves by
+// kResolutionUlps ulps of the positions (either way): the sampled state is rounded there.
+double duration_spread(AxisProblem problem, double duration);
+
+// One replan of one axis.
+struct OneAxisReplan {
+  std::size_t kind = 0;  // index into kReplanKindNames
+  double t = 0.0;        // the replan time on the first trajectory
+  double T = 0.0;        // the first trajectory's duration
+  AxisProblem replan;    // from the state at t
+  Result result = Result::Working;
+  double duration = 0.0;  // the replan's duration (when not an error)
+  double allowed = 0.0;   // the deviation from T - t allowed
+  bool error() const { return is_error(result); }
+  bool off_remainder() const;
+};
+
+// Solves random problem `index` (one axis) and replans it at each kind of time; `visit` is
+// called with every replan. Returns false where the first solve fails or has zero duration.
+template <class Visit>
+bool replan_one_axis(std::size_t index, Visit&& visit);
+
+bool first_solve(std::size_t index, AxisProblem& problem, AxisSolution& first);
+std::array<double, kReplanKinds> replan_times(std::size_t index, double T);
+void replan(const AxisProblem& problem, const AxisSolution& first, std::size_t kind, double t,
+            OneAxisReplan& out);
+
+template <class Visit>
+bool replan_one_axis(std::size_t index, Visit&& visit) {
+  AxisProblem problem;
+  AxisSolution first;
+  if (!first_solve(index, problem, first)) return false;
+  const auto times = replan_times(index, first.optimal.duration);
+  for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
+    OneAxisReplan r;
+    replan(problem, first, kind, times[kind], r);
+    visit(r);
+  }
+  return true;
+}
+
+}  // namespace otgen::testing::bellman

@@ -1,0 +1,37 @@
+// Census of the one-axis Bellman failures (the property of test_bellman.cpp): every replan
+// that errs or misses its remainder, printed as a solve_axis call to reproduce it.
+//
+//   otgen_bellman_census [PROBLEMS [FIRST]]   (default: the long run's 2,000,000 from 0)
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "support/bellman.hpp"
+#include "support/sync_property.hpp"
+
+int main(int argc, char** argv) {
+  using namespace otgen::testing;
+  const std::size_t count = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 2000000;
+  const std::size_t first = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 0;
+  std::size_t tried = 0;
+  std::size_t failed[bellman::kReplanKinds] = {};
+  for (std::size_t i = first; i < first + count; ++i) {
+    bellman::replan_one_axis(i, [&](const bellman::OneAxisReplan& r) {
+      ++tried;
+      if (!r.error() && !r.off_remainder()) return;
+      ++failed[r.kind];
+      std::printf("problem %zu, %s: t = %.17g of T = %.17g: ", i,
+                  bellman::kReplanKindNames[r.kind], r.t, r.T);
+      if (r.error()) {
+        std::printf("%s\n", otgen::result_name(r.result));
+      } else {
+        std::printf("%.17g s instead of %.17g (off by %.3g, allowed %.3g)\n", r.duration,
+                    r.T - r.t, r.duration - (r.T - r.t), r.allowed);
+      }
+      std::printf("%s\n", sync_property::solve_axis_call(r.replan).c_str());
+    });
+  }
+  std::printf("%zu replans; failed: %zu at random t, %zu at 1e-4 T left, %zu at 1e-7 T left\n",
+              tried, failed[0], failed[1], failed[2]);
+  return 0;
+}
