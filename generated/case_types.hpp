@@ -40,16 +40,19 @@ struct LimitFlags {
   bool acc0, acc1, vel;
 };
 
-// A lone final phase of Step 1 (the remainder of a profile replanned inside its last
-// phase), or None for the templates.
-enum class LonePhase : std::uint8_t { None, Ramp, Hold, Cruise };
+// A final piece of Step 1 (the remainder of a profile replanned inside its last phases): a
+// lone ramp, hold or cruise, or a pair of ramps solved from the position or the velocity;
+// None for the templates.
+enum class FinalPiece : std::uint8_t {
+  None, Ramp, Hold, Cruise, RampPairFromPosition, RampPairFromVelocity
+};
 
 // A phase of an enumerated fixed-duration shape: absent, a ramp, or a hold whose level is
 // free, at the limit its ramp heads for, or zero.
 enum class PhaseShape : std::uint8_t { None, Ramp, FreeHold, LimitHold, ZeroHold };
 
 // A case of a family's table: its solver, control signs and reached limits (names, then
-// typed), its lone final phase, polynomial degree (0: explicit durations), the jerk of each
+// typed), its final piece, polynomial degree (0: explicit durations), the jerk of each
 // phase in units of jMax (UP direction), and for the enumerated fixed-duration shapes
 // (has_shape) the shape of each phase.
 struct CaseInfo {
@@ -58,7 +61,7 @@ struct CaseInfo {
   const char* limits_name;
   CaseSigns signs;
   LimitFlags limits;
-  LonePhase lone;
+  FinalPiece final_piece;
   int degree;
   std::array<int, kPhases> jerk_signs;
   bool has_shape;

@@ -25,10 +25,12 @@
 #include "generated/position_step1_uddu_ramp.hpp"
 #include "generated/position_step1_uddu_hold.hpp"
 #include "generated/position_step1_uddu_cruise.hpp"
+#include "generated/position_step1_uddu_pair_from_p.hpp"
+#include "generated/position_step1_uddu_pair_from_v.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep1CaseCount = 19;
+inline constexpr int kPositionStep1CaseCount = 21;
 
 // The cases by name; the value is the case index.
 enum class PositionStep1Case : std::uint8_t {
@@ -51,28 +53,32 @@ enum class PositionStep1Case : std::uint8_t {
   UdduRamp = 16,
   UdduHold = 17,
   UdduCruise = 18,
+  UdduPairFromP = 19,
+  UdduPairFromV = 20,
 };
 
-inline constexpr std::array<CaseInfo, 19> kPositionStep1Cases = {{
-    {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", CaseSigns::UDDU, {true, true, false}, LonePhase::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_vel", "UDDU", "VEL", CaseSigns::UDDU, {false, false, true}, LonePhase::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_acc1", "UDDU", "ACC1", CaseSigns::UDDU, {false, true, false}, LonePhase::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, LonePhase::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, LonePhase::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", CaseSigns::UDUD, {true, true, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_udud_acc0_acc1", "UDUD", "ACC0_ACC1", CaseSigns::UDUD, {true, true, false}, LonePhase::None, 2, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_udud_acc1_vel", "UDUD", "ACC1_VEL", CaseSigns::UDUD, {false, true, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_udud_acc0_vel", "UDUD", "ACC0_VEL", CaseSigns::UDUD, {true, false, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_udud_vel", "UDUD", "VEL", CaseSigns::UDUD, {false, false, true}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_udud_acc1", "UDUD", "ACC1", CaseSigns::UDUD, {false, true, false}, LonePhase::None, 4, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_udud_acc0", "UDUD", "ACC0", CaseSigns::UDUD, {true, false, false}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_udud_none", "UDUD", "NONE", CaseSigns::UDUD, {false, false, false}, LonePhase::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
-    {"position_step1_uddu_ramp", "UDDU", "RAMP", CaseSigns::UDDU, {false, false, false}, LonePhase::Ramp, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_hold", "UDDU", "HOLD", CaseSigns::UDDU, {false, false, false}, LonePhase::Hold, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_step1_uddu_cruise", "UDDU", "CRUISE", CaseSigns::UDDU, {false, false, false}, LonePhase::Cruise, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+inline constexpr std::array<CaseInfo, 21> kPositionStep1Cases = {{
+    {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", CaseSigns::UDDU, {true, true, false}, FinalPiece::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_vel", "UDDU", "VEL", CaseSigns::UDDU, {false, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc1", "UDDU", "ACC1", CaseSigns::UDDU, {false, true, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_udud_acc0_acc1_vel", "UDUD", "ACC0_ACC1_VEL", CaseSigns::UDUD, {true, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc0_acc1", "UDUD", "ACC0_ACC1", CaseSigns::UDUD, {true, true, false}, FinalPiece::None, 2, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc1_vel", "UDUD", "ACC1_VEL", CaseSigns::UDUD, {false, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc0_vel", "UDUD", "ACC0_VEL", CaseSigns::UDUD, {true, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_vel", "UDUD", "VEL", CaseSigns::UDUD, {false, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc1", "UDUD", "ACC1", CaseSigns::UDUD, {false, true, false}, FinalPiece::None, 4, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_acc0", "UDUD", "ACC0", CaseSigns::UDUD, {true, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_udud_none", "UDUD", "NONE", CaseSigns::UDUD, {false, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 1, 0, -1}, false, {}},
+    {"position_step1_uddu_ramp", "UDDU", "RAMP", CaseSigns::UDDU, {false, false, false}, FinalPiece::Ramp, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_hold", "UDDU", "HOLD", CaseSigns::UDDU, {false, false, false}, FinalPiece::Hold, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_cruise", "UDDU", "CRUISE", CaseSigns::UDDU, {false, false, false}, FinalPiece::Cruise, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_pair_from_p", "UDDU", "PAIR_FROM_P", CaseSigns::UDDU, {false, false, false}, FinalPiece::RampPairFromPosition, 3, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_pair_from_v", "UDDU", "PAIR_FROM_V", CaseSigns::UDDU, {false, false, false}, FinalPiece::RampPairFromVelocity, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -95,6 +101,9 @@ inline int position_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
       return poly.degree;
     case 13:
       position_step1_udud_acc1_polynomial(in, poly);
+      return poly.degree;
+    case 19:
+      position_step1_uddu_pair_from_p_polynomial(in, poly);
       return poly.degree;
     default:
       return 0;
@@ -142,6 +151,10 @@ inline bool position_step1_durations(int index, const CaseInput& in, double u, D
       return position_step1_uddu_hold_durations(in, u, t);
     case 18:
       return position_step1_uddu_cruise_durations(in, u, t);
+    case 19:
+      return position_step1_uddu_pair_from_p_durations(in, u, t);
+    case 20:
+      return position_step1_uddu_pair_from_v_durations(in, u, t);
     default:
       return false;
   }

@@ -132,7 +132,7 @@ TEST(Bellman, TimeSynchronizedAxesReplannedFromTheirOwnStates) {
       for (std::size_t k = 0; k < axes; ++k) {
         const AxisProblem p{replan.current[k], replan.target[k], replan.limits[k],
                             replan.interface[k]};
-        spread = std::max(spread, duration_spread(p, again.independent_min_durations()[k]));
+        spread = std::max(spread, duration_spread(p));
       }
       const double deviation = std::abs(again.duration() - (T - t));
       if (deviation <= kBellman * T + spread) continue;

@@ -196,6 +196,52 @@ CaseDerivation lone_phase_case(const Symbols& s, const char* limits, std::size_t
   return c;
 }
 
+// Two final ramps of opposite jerk, phases 1 and 3 of the UDDU template (up then down; the
+// DOWN direction gives down then up), every other phase of zero duration: the remainder of a
+// profile replanned inside the ramp before its last one. The acceleration ties t3 to t1; one
+// of the other end conditions fixes t1 and the validation checks the third. The templates
+// (UDDU NONE) use both together, in polynomials that square the velocities, and so resolve the
+// pair poorly where either condition is ill-conditioned:
+// - PAIR_FROM_P: t1 from the position (a cubic, linear in the velocities), for a velocity far
+//   above the acceleration's scale (1e6 normalized: the rounding of v^2 swamps the remainder);
+// - PAIR_FROM_V: t1 from the velocity (the peak a0 + t1 is a square root), for a displacement
+//   of a few thousand ulps of the positions, whose rounding the position check then allows.
+CaseDerivation ramp_pair_case(const Symbols& s, bool from_position) {
+  CaseDerivation c;
+  c.signs = "UDDU";
+  c.limits = from_position ? "PAIR_FROM_P" : "PAIR_FROM_V";
+  c.jerk_signs = control_jerk_signs(false);
+  std::array<ex, 7> t{};
+  t.fill(0);
+  t[0] = from_position ? ex(s.u) : ex(s.A1 - s.a0);
+  t[2] = s.t3;
+  t[2] = solve_linear(integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs)[6].a - s.af, s.t3);
+  c.durations = t;
+  const auto states = integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs);
+  // Exact: t1 = 1/2 from a0 = 1/4 up to 3/4, t3 = 3/4 down to af = 0.
+  std::array<ex, 7> known_t{};
+  known_t.fill(0);
+  known_t[0] = GiNaC::numeric(1, 2);
+  known_t[2] = GiNaC::numeric(3, 4);
+  c.known = CaseDerivation::KnownProfile{known_t,
+                                         GiNaC::numeric(1, 3),
+                                         GiNaC::numeric(1, 4),
+                                         1,
+                                         -1,
+                                         from_position ? GiNaC::numeric(1, 2) : 0};
+  if (!from_position) {
+    c.definitions.push_back(
+        solve_pure_quadratic(GiNaC::expand(states[6].v - s.vf), s.A1, c.jerk_signs[0]));
+    return c;
+  }
+  c.unknown = "t1 (duration of the first ramp)";
+  c.root_phase = 0;
+  c.coefficients = polynomial_coefficients(GiNaC::expand(states[6].p - s.dp), s.u, s.inputs());
+  add_linear_duration_bounds(c, s.u);
+  c.upper_bounds.push_back(s.aMax - s.a0);  // the peak a0 + t1 within its limit
+  return c;
+}
+
 // The lone final phases. The templates above reach them only where they are ill-conditioned
 // or as the limit of vanishing ramps: UDDU NONE at its singular point (zero swing), UDUD NONE
 // through a peak acceleration that is the square root of a difference of nearly equal
@@ -204,7 +250,8 @@ CaseDerivation lone_phase_case(const Symbols& s, const char* limits, std::size_t
 // - HOLD: a hold at the start's acceleration, from the velocity (inside a final hold, as
 //   synchronized profiles end at a free level);
 // - CRUISE: a cruise at the start's velocity, from the position (inside a final cruise: a
-//   target met at its velocity, on a limit or not).
+//   target met at its velocity, on a limit or not);
+// - PAIR_FROM_P, PAIR_FROM_V: two ramps (ramp_pair_case).
 std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
   using GiNaC::numeric;
   return {
@@ -216,6 +263,8 @@ std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
           numeric(1, 4)),
       lone_phase_case(
           s, "CRUISE", 3, s.t4, 0, [&](const SymbolicState& e) { return e.p - s.dp; }, 0),
+      ramp_pair_case(s, true),
+      ramp_pair_case(s, false),
   };
 }
 

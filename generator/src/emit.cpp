@@ -200,16 +200,19 @@ struct LimitFlags {
   bool acc0, acc1, vel;
 };
 
-// A lone final phase of Step 1 (the remainder of a profile replanned inside its last
-// phase), or None for the templates.
-enum class LonePhase : std::uint8_t { None, Ramp, Hold, Cruise };
+// A final piece of Step 1 (the remainder of a profile replanned inside its last phases): a
+// lone ramp, hold or cruise, or a pair of ramps solved from the position or the velocity;
+// None for the templates.
+enum class FinalPiece : std::uint8_t {
+  None, Ramp, Hold, Cruise, RampPairFromPosition, RampPairFromVelocity
+};
 
 // A phase of an enumerated fixed-duration shape: absent, a ramp, or a hold whose level is
 // free, at the limit its ramp heads for, or zero.
 enum class PhaseShape : std::uint8_t { None, Ramp, FreeHold, LimitHold, ZeroHold };
 
 // A case of a family's table: its solver, control signs and reached limits (names, then
-// typed), its lone final phase, polynomial degree (0: explicit durations), the jerk of each
+// typed), its final piece, polynomial degree (0: explicit durations), the jerk of each
 // phase in units of jMax (UP direction), and for the enumerated fixed-duration shapes
 // (has_shape) the shape of each phase.
 struct CaseInfo {
@@ -218,7 +221,7 @@ struct CaseInfo {
   const char* limits_name;
   CaseSigns signs;
   LimitFlags limits;
-  LonePhase lone;
+  FinalPiece final_piece;
   int degree;
   std::array<int, kPhases> jerk_signs;
   bool has_shape;
@@ -288,11 +291,14 @@ std::string limit_flags(const std::string& limits) {
   return std::string("{") + flag("ACC0") + ", " + flag("ACC1") + ", " + flag("VEL") + "}";
 }
 
-std::string lone_enumerator(const derive::CaseDerivation& c) {
-  if (c.family == "position_step1" && c.limits == "RAMP") return "LonePhase::Ramp";
-  if (c.family == "position_step1" && c.limits == "HOLD") return "LonePhase::Hold";
-  if (c.family == "position_step1" && c.limits == "CRUISE") return "LonePhase::Cruise";
-  return "LonePhase::None";
+std::string final_piece_enumerator(const derive::CaseDerivation& c) {
+  if (c.family != "position_step1") return "FinalPiece::None";
+  if (c.limits == "RAMP") return "FinalPiece::Ramp";
+  if (c.limits == "HOLD") return "FinalPiece::Hold";
+  if (c.limits == "CRUISE") return "FinalPiece::Cruise";
+  if (c.limits == "PAIR_FROM_P") return "FinalPiece::RampPairFromPosition";
+  if (c.limits == "PAIR_FROM_V") return "FinalPiece::RampPairFromVelocity";
+  return "FinalPiece::None";
 }
 
 // "has_shape, {per phase}" of an enumerated Step-2 shape (see derive::CaseDerivation::shape).
@@ -365,7 +371,7 @@ std::string case_table(const std::string& family,
   for (const auto* c : cases) {
     os << "    {\"" << c->solver_name() << "\", \"" << c->signs << "\", \"" << c->limits << "\", "
        << signs_enumerator(c->signs) << ", " << limit_flags(c->limits) << ", "
-       << lone_enumerator(*c) << ", " << c->degree() << ", {";
+       << final_piece_enumerator(*c) << ", " << c->degree() << ", {";
     for (std::size_t k = 0; k < 7; ++k) os << (k ? ", " : "") << c->jerk_signs[k];
     os << "}, " << shape_fields(c->shape) << "},\n";
   }

@@ -24,17 +24,22 @@ namespace {
 constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
-// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise, each up and
-// down (the remainders near an end, see derive/src/position_step1.cpp).
+// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise and the two final
+// ramp pairs, each up and down (the remainders near an end, see derive/src/position_step1.cpp).
 constexpr int kFinalRampCase = static_cast<int>(generated::PositionStep1Case::UdduRamp);
-constexpr int kFinalCases = 3;
+constexpr int kFinalCases = 5;
 static_assert(kFinalRampCase == 2 * kStep1Cases);
 static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
-static_assert(generated::kPositionStep1Cases[kFinalRampCase].lone == generated::LonePhase::Ramp);
-static_assert(generated::kPositionStep1Cases[kFinalRampCase + 1].lone ==
-              generated::LonePhase::Hold);
-static_assert(generated::kPositionStep1Cases[kFinalRampCase + 2].lone ==
-              generated::LonePhase::Cruise);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase].final_piece ==
+              generated::FinalPiece::Ramp);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 1].final_piece ==
+              generated::FinalPiece::Hold);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 2].final_piece ==
+              generated::FinalPiece::Cruise);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 3].final_piece ==
+              generated::FinalPiece::RampPairFromPosition);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 4].final_piece ==
+              generated::FinalPiece::RampPairFromVelocity);
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
 
 struct Search {
@@ -77,7 +82,7 @@ struct Search {
                            : generated::kVelocityStep1Cases[base % cases_per_direction];
     detail::fill_profile(c, info, direction, problem, scale, p);
     p.duration = duration;
-    p.limits = detail::reached_limits(info.limits);  // (the lone final phases reach none)
+    p.limits = detail::reached_limits(info.limits);  // (the final pieces reach none)
     p.slot = slot;
   }
 
@@ -133,7 +138,7 @@ struct Search {
   }
 
   // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above, then
-  // the lone final ramp, hold and cruise (each up, then down).
+  // the lone final ramp, hold, cruise and ramp pairs (each up, then down).
   static int generated_case(std::uint8_t slot) noexcept {
     if (slot >= kFinalRampSlot) return kFinalRampCase + (slot - kFinalRampSlot) / 2;
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
@@ -231,8 +236,9 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
     }
-    // The lone final ramp, hold and cruise: the remainders of profiles replanned inside their last
-    // phase, which the templates reach only where they are ill-conditioned (see derive/).
+    // The lone final ramp, hold and cruise and the ramp pairs: the remainders of profiles
+    // replanned inside their last phases, which the templates reach only where they are
+    // ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {
       search.evaluate(kFinalRampSlot + k, inputs[k % 2]);
     }

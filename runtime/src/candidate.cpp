@@ -72,6 +72,7 @@ bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_si
   double path = std::abs(in.dp), v_swing = std::max(std::abs(in.v0), std::abs(in.vf));
   double a_swing = std::max(std::abs(in.a0), std::abs(in.af));
   double v_peak = v_swing, a_peak = a_swing;
+  double hold_timing = 0.0;  // see below
   out.duration = 0.0;
   for (std::size_t k = 0; k < kPhases; ++k) {
     out.boundary[k] = s;
@@ -106,6 +107,13 @@ bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_si
     v_swing += h * std::max(std::abs(a_start), std::abs(s.a));
     v_peak = std::max(v_peak, std::abs(s.v));
     a_peak = std::max(a_peak, std::abs(s.a));
+    // A hold at an acceleration ends where its velocity is reached: its duration is a
+    // difference of velocities over that acceleration, known to their rounding, and the axis
+    // moves at its velocity meanwhile.
+    if (j == 0.0 && s.a != 0.0) {
+      const double v = std::max(std::abs(v_start), std::abs(s.v));
+      hold_timing = std::max(hold_timing, v * v / std::abs(s.a));
+    }
     a_swing += h * std::abs(j);
   }
   out.boundary[kPhases] = s;
@@ -119,10 +127,13 @@ bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_si
   // at a velocity far above the acceleration's scale, ends no closer to the target).
   const double ramp_timing = tolerance::kAccelerationUlpsInPosition *
                              std::numeric_limits<double>::epsilon() * a_peak * v_peak;
+  const double hold_rounding =
+      tolerance::kVelocityUlpsInPosition * std::numeric_limits<double>::epsilon() * hold_timing;
   // (A profile that does not move is no motion to a target a few ulps away: the resolution
   // allows for the rounding of a motion's end, not for standing still.)
-  const double resolution =
-      out.duration > 0.0 && position_resolution > 0.0 ? position_resolution + ramp_timing : 0.0;
+  const double resolution = out.duration > 0.0 && position_resolution > 0.0
+                                ? position_resolution + ramp_timing + hold_rounding
+                                : 0.0;
   return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path + resolution) &&
          std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing + kResidual &&
          std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing + kResidual;

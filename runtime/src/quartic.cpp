@@ -141,14 +141,15 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
     if (distinct > 0 && x_close(roots[distinct - 1], roots[i])) continue;
     roots[distinct++] = roots[i];
   }
-  // A sign change over [lo, hi] means an odd number of roots there: where the closed form
-  // disagrees, cancellation (coefficients over many decades) cost it a root.
+  // A sign change over [lo, hi] means an odd number of roots there, none an even number:
+  // where the closed form disagrees, cancellation (coefficients over many decades) cost it a
+  // root (u^4 + 3.4e6 u^2 - 4.8e6 u: the root 1.39 beside 0 is lost). A double root or one on
+  // an end also breaks the parity; the isolating finder then decides.
   const auto value = [&](double x) {
     return (((k[4] * x + k[3]) * x + k[2]) * x + k[1]) * x + k[0];
   };
-  if (distinct % 2 == 0 && value(lo) * value(hi) < 0.0) {
-    return low_degree_roots(k, 4, lo, hi, roots);
-  }
+  const bool sign_change = value(lo) * value(hi) < 0.0;
+  if ((distinct % 2 == 1) != sign_change) return low_degree_roots(k, 4, lo, hi, roots);
   return distinct;
 }
 

@@ -33,6 +33,9 @@ inline constexpr double kPositionUlps = 2.0;
 // of accelerations: this many ulps of the largest acceleration (over the jerk), times the
 // largest velocity (see validate_candidate).
 inline constexpr double kAccelerationUlpsInPosition = 4.0;
+// Likewise a hold at an acceleration a, whose duration is a difference of velocities over a:
+// this many ulps of the largest velocity (over a), times that velocity.
+inline constexpr double kVelocityUlpsInPosition = 4.0;
 // The velocity itself is only known to the rounding of its swing: over a long hold at a
 // velocity near zero that uncertainty, not the distance travelled, dominates the position's
 // error. The path that scales kFinalPosition counts this fraction of the swing per unit of

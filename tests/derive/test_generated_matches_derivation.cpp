@@ -142,11 +142,14 @@ void expect_typed_table(const std::vector<CaseDerivation>& cases,
     EXPECT_EQ(info.limits.acc1, name_has_word(c.limits, "ACC1")) << name;
     EXPECT_EQ(info.limits.vel, name_has_word(c.limits, "VEL")) << name;
     const bool step1 = c.family == "position_step1";
-    const g::LonePhase lone = step1 && c.limits == "RAMP"     ? g::LonePhase::Ramp
-                              : step1 && c.limits == "HOLD"   ? g::LonePhase::Hold
-                              : step1 && c.limits == "CRUISE" ? g::LonePhase::Cruise
-                                                              : g::LonePhase::None;
-    EXPECT_EQ(info.lone, lone) << name;
+    const g::FinalPiece piece = !step1                      ? g::FinalPiece::None
+                                : c.limits == "RAMP"        ? g::FinalPiece::Ramp
+                                : c.limits == "HOLD"        ? g::FinalPiece::Hold
+                                : c.limits == "CRUISE"      ? g::FinalPiece::Cruise
+                                : c.limits == "PAIR_FROM_P" ? g::FinalPiece::RampPairFromPosition
+                                : c.limits == "PAIR_FROM_V" ? g::FinalPiece::RampPairFromVelocity
+                                                            : g::FinalPiece::None;
+    EXPECT_EQ(info.final_piece, piece) << name;
     EXPECT_EQ(info.degree, c.degree()) << name;
     EXPECT_EQ(info.jerk_signs, c.jerk_signs) << name;
     EXPECT_EQ(info.has_shape, !c.shape.empty()) << name;
@@ -168,8 +171,8 @@ TEST(GeneratedMatchesDerivation, TypedTableProperties) {
   expect_typed_table(derive_position_step2(s), g::kPositionStep2Cases);
   expect_typed_table(derive_velocity_step2(s), g::kVelocityStep2Cases);
   // The case enums name the table's indices.
-  EXPECT_EQ(g::kPositionStep1Cases[static_cast<int>(g::PositionStep1Case::UdduRamp)].lone,
-            g::LonePhase::Ramp);
+  EXPECT_EQ(g::kPositionStep1Cases[static_cast<int>(g::PositionStep1Case::UdduRamp)].final_piece,
+            g::FinalPiece::Ramp);
   EXPECT_STREQ(
       g::kPositionStep2Cases[static_cast<int>(g::PositionStep2Case::UdudT123567Acc0Acc1)].solver,
       "position_step2_udud_t123567_acc0_acc1");

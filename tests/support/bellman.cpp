@@ -15,22 +15,23 @@ double resolution_ulp(const AxisProblem& p) {
 }
 }  // namespace
 
-double duration_spread(AxisProblem problem, double duration) {
+double duration_spread(AxisProblem problem) {
   if (problem.interface != Interface::Position) return 0.0;
   const double step = resolution_ulp(problem);
-  double spread = 0.0;
+  double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
   AxisSolution s;
   for (double* moved_p : {&problem.target.p, &problem.start.p}) {
     const double original = *moved_p;
     for (const double sign : {-1.0, 1.0}) {
       *moved_p = original + sign * step;
       if (!is_error(solve_axis(problem, s))) {
-        spread = std::max(spread, std::abs(s.optimal.duration - duration));
+        lowest = std::min(lowest, s.optimal.duration);
+        highest = std::max(highest, s.optimal.duration);
       }
     }
     *moved_p = original;
   }
-  return spread;
+  return highest >= lowest ? highest - lowest : 0.0;
 }
 
 bool OneAxisReplan::off_remainder() const {
@@ -52,13 +53,14 @@ void replan(const AxisProblem& problem, const AxisSolution& first, std::size_t k
   out.kind = kind;
   out.t = t;
   out.T = first.optimal.duration;
+  out.first = first.optimal;
   out.replan = problem;
   out.replan.start = first.optimal.at_time(t);
   AxisSolution again;
   out.result = solve_axis(out.replan, again);
   if (out.error()) return;
   out.duration = again.optimal.duration;
-  out.allowed = kBellman * out.T + duration_spread(out.replan, out.duration);
+  out.allowed = kBellman * out.T + duration_spread(out.replan);
 }
 
 }  // namespace otgen::testing::bellman

@@ -23,7 +23,9 @@ constexpr const char* kReplanKindNames[kReplanKinds] = {"random t", "1e-4 T left
 
 // How far the minimum duration from `problem` moves when its start or its target moves by
 // kResolutionUlps ulps of the positions (either way): the sampled state is rounded there.
-double duration_spread(AxisProblem problem, double duration);
+// The spread of those four solves among themselves, so that a miss of the solve under test
+// does not widen its own allowance.
+double duration_spread(AxisProblem problem);
 
 // One replan of one axis.
 struct OneAxisReplan {
@@ -34,6 +36,7 @@ struct OneAxisReplan {
   Result result = Result::Working;
   double duration = 0.0;  // the replan's duration (when not an error)
   double allowed = 0.0;   // the deviation from T - t allowed
+  Profile first;          // the first trajectory's profile
   bool error() const { return is_error(result); }
   bool off_remainder() const;
 };

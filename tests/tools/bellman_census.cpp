@@ -20,15 +20,25 @@ int main(int argc, char** argv) {
       ++tried;
       if (!r.error() && !r.off_remainder()) return;
       ++failed[r.kind];
-      std::printf("problem %zu, %s: t = %.17g of T = %.17g: ", i,
-                  bellman::kReplanKindNames[r.kind], r.t, r.T);
+      std::printf("problem %zu, %s: t = %.17g of T = %.17g: ", i, bellman::kReplanKindNames[r.kind],
+                  r.t, r.T);
       if (r.error()) {
         std::printf("%s\n", otgen::result_name(r.result));
       } else {
-        std::printf("%.17g s instead of %.17g (off by %.3g, allowed %.3g)\n", r.duration,
-                    r.T - r.t, r.duration - (r.T - r.t), r.allowed);
+        std::printf("%.17g s instead of %.17g (off by %.3g, allowed %.3g)\n", r.duration, r.T - r.t,
+                    r.duration - (r.T - r.t), r.allowed);
       }
       std::printf("%s\n", sync_property::solve_axis_call(r.replan).c_str());
+      // The first profile, whose remainder from t the replan should have found.
+      const otgen::Profile& q = r.first;
+      std::printf("  first: %s/%s/%s, brake %.6g %.6g, t =", otgen::control_signs_name(q.signs),
+                  otgen::reached_limits_name(q.limits), otgen::direction_name(q.direction),
+                  q.brake_t[0], q.brake_t[1]);
+      for (double tk : q.t) std::printf(" %.6g", tk);
+      std::printf("\n");
+      otgen::AxisProblem original = r.replan;
+      original.start = q.start;
+      std::printf("  first problem: %s\n", sync_property::solve_axis_call(original).c_str());
     });
   }
   std::printf("%zu replans; failed: %zu at random t, %zu at 1e-4 T left, %zu at 1e-7 T left\n",

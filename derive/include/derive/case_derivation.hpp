@@ -74,8 +74,8 @@ CaseDerivation position_case(const std::string& family, int step, bool udud,
                              const std::string& limits);
 
 // All Step-1 (time-optimal) cases of the position interface: both control-sign patterns
-// times the eight reached-limit cases, then the lone final ramp, hold and cruise, in the runtime's
-// case-index order.
+// times the eight reached-limit cases, then the lone final ramp, hold and cruise and the final ramp
+// pairs, in the runtime's case-index order.
 std::vector<CaseDerivation> derive_position_step1(const Symbols& s);
 
 // Step-1 cases of the velocity interface (target v and a only): one ramp up, an optional

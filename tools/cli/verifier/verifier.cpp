@@ -104,6 +104,10 @@ class Checker {
 
   // Velocity drift that the segment representation itself allows up to now (see header).
   void set_velocity_rounding(Real drift) { velocity_rounding_ = drift; }
+  // Likewise the acceleration: a sum of double products j * t, each rounded, so known to a few
+  // ulps of the accelerations ramped through so far (a ramp from -12.7 onto amax = 6e-5 ends
+  // on amax only to the rounding of its duration, 1e-15, which is 2e-11 of that limit).
+  void set_acceleration_rounding(Real drift) { acceleration_rounding_ = drift; }
 
   void velocity(Real v, long segment, Real time) {
     report_.v_highest = std::max(report_.v_highest, static_cast<double>(v));
@@ -125,7 +129,7 @@ class Checker {
     report_.a_lowest = std::min(report_.a_lowest, static_cast<double>(a));
     Side side;
     const double excess = relative_excess(a, limits_.amin, limits_.amax, &side);
-    if (side != Side::Inside) {
+    if (side != Side::Inside && !within_acceleration_rounding(a)) {
       record(excess, side == Side::Above ? LimitKind::AccelerationMax : LimitKind::AccelerationMin,
              segment, time, a);
     }
@@ -164,8 +168,9 @@ class Checker {
     }
     cp.excess[0] = above(s.v, vmax, velocity_rounding_);
     cp.excess[1] = below(s.v, vmin, velocity_rounding_);
-    cp.excess[2] = above(s.a, amax, 0.0L);
-    cp.excess[3] = below(s.a, amin, 0.0L);
+    const bool a_rounding = within_acceleration_rounding(s.a);
+    cp.excess[2] = a_rounding ? 0.0 : above(s.a, amax, 0.0L);
+    cp.excess[3] = a_rounding ? 0.0 : below(s.a, amin, 0.0L);
     cp.committed[0] = above(s.v + swing_up, vmax, velocity_rounding_);
     cp.committed[1] = below(s.v - swing_down, vmin, velocity_rounding_);
     cp.committed[2] = cp.excess[2];
@@ -174,6 +179,12 @@ class Checker {
   }
 
  private:
+  // An acceleration beyond a limit by no more than its own rounding keeps the limit.
+  bool within_acceleration_rounding(Real a) const {
+    return a - Real{limits_.amax} <= acceleration_rounding_ &&
+           Real{limits_.amin} - a <= acceleration_rounding_;
+  }
+
   void record(double excess, LimitKind kind, long segment, Real time, Real value) {
     if (report_.violation_kind == LimitKind::None || excess > report_.limit_violation) {
       report_.limit_violation = excess;
@@ -200,6 +211,7 @@ class Checker {
   const Limits& limits_;
   VerifyReport& report_;
   Real velocity_rounding_ = 0.0L;
+  Real acceleration_rounding_ = 0.0L;
 };
 
 }  // namespace
@@ -272,6 +284,7 @@ VerifyReport verify_segments(const State& start, const State& target, const Limi
     time += h;
     a_peak = std::max(a_peak, std::fabs(e.a));
     check.set_velocity_rounding(kSegmentRounding * a_peak * time);
+    check.set_acceleration_rounding(kSegmentRounding * travel_a);
     check.velocity(e.v, index, time);
     check.acceleration(e.a, index, time);
     check.checkpoint(e, index, time);
