@@ -178,7 +178,14 @@ double duration_estimate(const AxisProblem& p) {
   const Limits& l = p.limits;
   const double a_hi = std::max(l.amax, -l.amin), a_lo = std::min(l.amax, -l.amin);
   const double v_hi = std::max(l.vmax, -l.vmin), v_lo = std::min(l.vmax, -l.vmin);
-  return std::fabs(p.target.p - p.start.p) / v_lo + 4 * v_hi / a_lo + 4 * a_hi / l.jmax;
+  // Stopping (or starting) a moving end may overshoot by this, to be covered at the slower
+  // velocity limit: with strongly asymmetric limits that overshoot is what takes the time.
+  const State& s = p.start;
+  const State& f = p.target;
+  const double overshoot =
+      (s.v * s.v + f.v * f.v) / (2 * a_lo) + (std::fabs(s.v) + std::fabs(f.v)) * a_hi / l.jmax +
+      (std::pow(std::fabs(s.a), 3) + std::pow(std::fabs(f.a), 3)) / (l.jmax * l.jmax);
+  return (std::fabs(f.p - s.p) + overshoot) / v_lo + 4 * v_hi / a_lo + 4 * a_hi / l.jmax;
 }
 
 bool limits_in_range(const Limits& l) {
@@ -190,13 +197,21 @@ bool limits_in_range(const Limits& l) {
 
 double clamp_limit(double x) { return std::clamp(x, kLimitLow, kLimitHigh); }
 
+// The magnitude of a limit's other side: within a factor 10 of `limit`; in the long run one in
+// four is drawn over the whole range on its own (any asymmetry, up to 1e12), which does not
+// pass yet (about 1 in 1000 problems fails: see the README's long tests).
+double other_side(double limit, Rng& rng) {
+  if (long_tests() && rng.chance(0.25)) return rng.log_uniform(kLimitLow, kLimitHigh);
+  return clamp_limit(limit * rng.log_uniform(0.1, 10.0));
+}
+
 Limits random_limits(Rng& rng) {
   Limits l;
   l.jmax = rng.log_uniform(kLimitLow, kLimitHigh);
   l.amax = rng.log_uniform(kLimitLow, kLimitHigh);
-  l.amin = -clamp_limit(l.amax * rng.log_uniform(0.1, 10.0));
+  l.amin = -other_side(l.amax, rng);
   l.vmax = rng.log_uniform(kLimitLow, kLimitHigh);
-  l.vmin = -clamp_limit(l.vmax * rng.log_uniform(0.1, 10.0));
+  l.vmin = -other_side(l.vmax, rng);
   return l;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tolerances.hpp"
 
@@ -15,10 +16,18 @@ bool outside(double x, double lo, double hi) noexcept {
   return x > hi * (1 + tolerance::kInputOnLimit) || x < lo * (1 + tolerance::kInputOnLimit);
 }
 
-// The velocity the axis passes through while its acceleration `a` is ramped to zero with
-// maximum jerk (sign = +1: leaving the state; sign = -1: arriving at it).
-double velocity_beyond(double v, double a, double jmax, int sign) noexcept {
-  return v + sign * a * std::abs(a) / (2 * jmax);
+// Whether the velocity the axis passes through while its acceleration `a` is ramped to zero
+// with maximum jerk (sign = +1: leaving the state; sign = -1: arriving at it) is outside the
+// velocity limits, as `outside` judges. That velocity is a sum rounded at the larger of |v| and
+// a^2 / (2 jmax), which can be far above a small limit (vmax = 6e-6 beside a swing of 2.7), so
+// its rounding is allowed on top.
+bool envelope_outside(double v, double a, const Limits& l, int sign) noexcept {
+  const double swing = a * a / (2 * l.jmax);
+  const double rounding = tolerance::kEnvelopeRoundingUlps *
+                          std::numeric_limits<double>::epsilon() * (std::abs(v) + swing);
+  const double envelope = v + sign * (a < 0 ? -swing : swing);
+  return envelope > l.vmax * (1 + tolerance::kInputOnLimit) + rounding ||
+         envelope < l.vmin * (1 + tolerance::kInputOnLimit) - rounding;
 }
 
 }  // namespace
@@ -29,8 +38,7 @@ bool start_outside_limits(const AxisProblem& p) noexcept {
   const Limits& l = p.limits;
   if (outside(p.start.a, l.amin, l.amax)) return true;
   if (p.interface == Interface::Velocity) return false;
-  const double envelope = velocity_beyond(p.start.v, p.start.a, l.jmax, +1);
-  return outside(p.start.v, l.vmin, l.vmax) || outside(envelope, l.vmin, l.vmax);
+  return outside(p.start.v, l.vmin, l.vmax) || envelope_outside(p.start.v, p.start.a, l, +1);
 }
 
 bool start_beyond_limits(const AxisProblem& p) noexcept {
@@ -99,8 +107,7 @@ Result validate_axis_problem(const AxisProblem& p, const char** message) noexcep
     return Result::ErrorUnreachableTarget;
   }
   if (p.interface == Interface::Position &&
-      (outside(p.target.v, l.vmin, l.vmax) ||
-       outside(velocity_beyond(p.target.v, p.target.a, l.jmax, -1), l.vmin, l.vmax))) {
+      (outside(p.target.v, l.vmin, l.vmax) || envelope_outside(p.target.v, p.target.a, l, -1))) {
     msg = "the target state cannot be reached without crossing a velocity limit";
     return Result::ErrorUnreachableTarget;
   }

@@ -51,6 +51,9 @@ inline constexpr double kRootIntervalMargin = 1e-9;
 // Input checks: a start or target state on a limit (or on the velocity envelope) stays
 // valid up to this excess relative to that limit; beyond it a start is braked.
 inline constexpr double kInputOnLimit = kLimit / 2;
+// ... and the velocity envelope v +- a^2 / (2 jmax) of a start or target also to this many ulps
+// of the larger of its terms (its own rounding; see input_check.cpp).
+inline constexpr double kEnvelopeRoundingUlps = 4.0;
 // Newton polish of a polynomial root on the original equations: steps, and the relative
 // difference step of its slope.
 inline constexpr int kPolishSteps = 2;
