@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "generated/position_brake.hpp"
 #include "normalization.hpp"
+#include "tolerances.hpp"
 
 namespace otgen::detail {
 
@@ -62,6 +64,17 @@ void acceleration_brake(const CaseInput& in, Interface interface, double& ramp,
   }
 }
 
+// A ramp designed to end on an acceleration limit does so to the rounding of a0 + j t; made
+// exact, the profile from there keeps that limit (amin = -7e-6 after a ramp from 0.6 missed it
+// by 1.7e-11 of itself).
+double snap_to_limit(double a, double swing, const Limits& limits) noexcept {
+  const double rounding = tolerance::kBrakeEndUlps * std::numeric_limits<double>::epsilon() * swing;
+  for (double limit : {limits.amax, limits.amin}) {
+    if (std::abs(a - limit) <= rounding) return limit;
+  }
+  return a;
+}
+
 }  // namespace
 
 void compute_brake(const AxisProblem& problem, Brake& brake) noexcept {
@@ -92,7 +105,9 @@ void compute_brake(const AxisProblem& problem, Brake& brake) noexcept {
   State s = problem.start;
   for (std::size_t k = 0; k < kBrakePhases; ++k) {
     const double h = brake.t[k], j = brake.j[k];
+    const double a_start = s.a;
     s = {s.p + h * (s.v + h * (s.a / 2 + h * j / 6)), s.v + h * (s.a + h * j / 2), s.a + h * j};
+    s.a = snap_to_limit(s.a, std::max(std::abs(a_start), std::abs(h * j)), problem.limits);
   }
   brake.end = s;
 }

@@ -38,7 +38,12 @@ bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_si
   // velocity far above the acceleration's own scale, 2.6e6 units, leaves its rounding in the
   // differences the durations are made of); the integration below judges what is clamped.
   const double magnitude = std::max({total, 1.0, std::abs(in.v0), std::abs(in.vf)});
-  if (lowest < -tolerance::kNegativeDuration * magnitude) return false;
+  // A start or target on its velocity envelope may lie beyond it by what the input check
+  // allows; a ramp that meets the limit from there lasts the square root of that excess (jerk
+  // 1), negative where it lies beyond: that much is rounding too.
+  const double edge =
+      std::sqrt(2 * tolerance::kInputOnLimit * std::max(std::abs(in.vMax), std::abs(in.vMin)));
+  if (lowest < -std::max(tolerance::kNegativeDuration * magnitude, edge)) return false;
   for (std::size_t k = 0; k < kPhases; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
   if (lowest < 0.0) {
     for (std::size_t k = 0; k < kPhases; ++k) {

@@ -54,6 +54,9 @@ inline constexpr double kInputOnLimit = kLimit / 2;
 // ... and the velocity envelope v +- a^2 / (2 jmax) of a start or target also to this many ulps
 // of the larger of its terms (its own rounding; see input_check.cpp).
 inline constexpr double kEnvelopeRoundingUlps = 4.0;
+// A brake's ramp that ends within this many ulps of its swing from an acceleration limit ends
+// on it (see brake.cpp).
+inline constexpr double kBrakeEndUlps = 8.0;
 // Newton polish of a polynomial root on the original equations: steps, and the relative
 // difference step of its slope.
 inline constexpr int kPolishSteps = 2;
