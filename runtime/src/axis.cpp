@@ -181,10 +181,43 @@ struct Search {
     generated::Durations t;
     detail::Candidate candidate;
     if (!generated::position_step1_durations(case_index, in, root, t)) return;
-    if (detail::validate_candidate(in, info.jerk_signs, t, candidate) ||
-        polish(case_index, in, root, candidate)) {
+    if (detail::validate_candidate(in, info.jerk_signs, t, candidate)) {
+      add(candidate, slot);
+      return;
+    }
+    if (!std::isfinite(candidate.position_error)) return;  // not for the position alone
+    const detail::Candidate missed = candidate;
+    if (polish(case_index, in, root, candidate)) {
+      add(candidate, slot);
+    } else if (candidate = missed; refine_hold(in, info.jerk_signs, candidate)) {
       add(candidate, slot);
     }
+  }
+
+  // A candidate that missed only its end position, with a hold at a small acceleration (amax
+  // = 3.6e-5 beside amin = -3e5): the hold's duration follows from a velocity over that
+  // acceleration, so an ulp of the root moves the position by more than its tolerance, and
+  // the polish cannot place it. The position is linear in the hold's duration, its velocity
+  // barely: one exact Newton step on that hold (the one moving the position most), and the
+  // validation judges the velocity. Bounded: one step.
+  bool refine_hold(const generated::CaseInput& in, const detail::JerkSigns& jerk,
+                   detail::Candidate& candidate) const noexcept {
+    std::size_t hold = kPhases;
+    double slope = 0.0, rest = candidate.duration;
+    for (std::size_t k = 0; k < kPhases; ++k) {
+      rest -= candidate.t[k];
+      if (jerk[k] != 0 || !(candidate.t[k] > 0.0) || candidate.boundary[k].a == 0.0) continue;
+      // A longer hold moves every later phase too: d p / d t_k = v(end of k) + a_k * rest.
+      const double d = candidate.boundary[k + 1].v + candidate.boundary[k].a * rest;
+      if (std::abs(d) > std::abs(slope)) {
+        slope = d;
+        hold = k;
+      }
+    }
+    if (hold == kPhases || !std::isfinite(slope)) return false;
+    generated::Durations t = candidate.t;
+    t[hold] -= candidate.position_error / slope;
+    return detail::validate_candidate(in, jerk, t, candidate);
   }
 };
 
