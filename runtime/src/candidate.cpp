@@ -107,8 +107,11 @@ bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_si
     if (s.v > v_up || s.v < v_down || s.a > a_hi || s.a < a_lo) return false;
     v_up = std::max(v_hi, s.v);  // a remaining excess may only shrink from here on
     v_down = std::min(v_lo, s.v);
+    // (A cruise on a velocity limit holds it exactly, snapped above: no drift to allow.)
+    const bool exact_cruise =
+        j == 0.0 && s.a == 0.0 && position && (s.v == in.vMax || s.v == in.vMin);
     path += h * (std::max(std::abs(v_start), std::abs(s.v)) +
-                 tolerance::kVelocityRoundingInPath * v_swing);
+                 (exact_cruise ? 0.0 : tolerance::kVelocityRoundingInPath * v_swing));
     v_swing += h * std::max(std::abs(a_start), std::abs(s.a));
     v_peak = std::max(v_peak, std::abs(s.v));
     a_peak = std::max(a_peak, std::abs(s.a));
