@@ -198,18 +198,21 @@ struct Search {
   // = 3.6e-5 beside amin = -3e5): the hold's duration follows from a velocity over that
   // acceleration, so an ulp of the root moves the position by more than its tolerance, and
   // the polish cannot place it. The position is linear in the hold's duration, its velocity
-  // barely: one exact Newton step on that hold (the one moving the position most), and the
-  // validation judges the velocity. Bounded: one step.
+  // barely: one exact Newton step on that hold (the one moving the position most per end
+  // velocity), and the validation judges the velocity it moves. Bounded: one step.
   bool refine_hold(const generated::CaseInput& in, const detail::JerkSigns& jerk,
                    detail::Candidate& candidate) const noexcept {
     std::size_t hold = kPhases;
-    double slope = 0.0, rest = candidate.duration;
+    double slope = 0.0, best = 0.0, rest = candidate.duration;
     for (std::size_t k = 0; k < kPhases; ++k) {
       rest -= candidate.t[k];
-      if (jerk[k] != 0 || !(candidate.t[k] > 0.0) || candidate.boundary[k].a == 0.0) continue;
-      // A longer hold moves every later phase too: d p / d t_k = v(end of k) + a_k * rest.
-      const double d = candidate.boundary[k + 1].v + candidate.boundary[k].a * rest;
-      if (std::abs(d) > std::abs(slope)) {
+      const double a = candidate.boundary[k].a;
+      if (jerk[k] != 0 || !(candidate.t[k] > 0.0) || a == 0.0) continue;
+      // A longer hold moves every later phase too: d p / d t_k = v(end of k) + a_k * rest,
+      // and the end velocity by a_k: the hold moving the position most per velocity.
+      const double d = candidate.boundary[k + 1].v + a * rest;
+      if (std::abs(d / a) > best) {
+        best = std::abs(d / a);
         slope = d;
         hold = k;
       }
