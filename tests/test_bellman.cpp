@@ -6,18 +6,21 @@
 //
 // Replans with 1e-7 T left are counted and printed, not failed: there the remainder is a
 // phase shorter than the rounding of the time at which the state was sampled allows to
-// place exactly (a state of a 10 s trajectory sampled 1 us before its end), and a few in 10^4
+// place exactly (a state of a 10 s trajectory sampled 1 us before its end), and a few in 10^5
 // still miss it. So are synchronized replans near the end: there an axis' Step-2 profile a
 // little longer than its own remainder is not always found (ErrorSynchronization) and
-// rounding-split pairs of valid profiles can still block the remainder (3 of 3000 at 1e-4 T).
+// rounding-split pairs of valid profiles can still block the remainder.
 //
 // What the inputs themselves resolve is allowed on top: where the displacement is only a few
 // thousand ulps of the positions, moving the target by the rounding of those positions moves
 // the minimum duration further than 1e-9 T (the duration goes with the cube root of a small
 // displacement). That spread is measured by solving again with the start or the target moved
-// by kResolutionUlps ulps, not assumed. OTGEN_LONG_TESTS=1 runs a hundred times as many problems
-// and does not pass yet: 23 and 40 of 1.9 M one-axis replans (random t, 1e-4 T left) miss,
-// among them starts on an acceleration limit whose remainder is a plateau and a ramp.
+// by kResolutionUlps ulps (the spread of those solves among themselves, so that a miss of the
+// solve under test does not excuse itself), not assumed. OTGEN_LONG_TESTS=1 runs a hundred
+// times as many problems: one axis passes (0 of 1.93 M replans miss at random t and 1e-4 T
+// left; 101 at 1e-7 T left, counted); time-synchronized does not yet (2 ErrorSynchronization
+// of 300 k at random t; near the end 52 errors and 267 off the remainder at 1e-4 T left).
+// `otgen_bellman_census` lists every failing one-axis replan as a solve_axis call.
 #include <gtest/gtest.h>
 
 #include <algorithm>

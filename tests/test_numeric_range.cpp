@@ -198,8 +198,9 @@ bool limits_in_range(const Limits& l) {
 double clamp_limit(double x) { return std::clamp(x, kLimitLow, kLimitHigh); }
 
 // The magnitude of a limit's other side: within a factor 10 of `limit`; in the long run one in
-// four is drawn over the whole range on its own (any asymmetry, up to 1e12), which does not
-// pass yet (about 1 in 1000 problems fails: see the README's long tests).
+// four is drawn over the whole range on its own (any asymmetry, up to 1e12). That run does not
+// pass yet: 1 of its 10^6 problems fails (a velocity 30 ulps of its swing beyond vmin = -2.8e-5,
+// which the runtime's validation allows and the verifier, relative to the limit, does not).
 double other_side(double limit, Rng& rng) {
   if (long_tests() && rng.chance(0.25)) return rng.log_uniform(kLimitLow, kLimitHigh);
   return clamp_limit(limit * rng.log_uniform(0.1, 10.0));
