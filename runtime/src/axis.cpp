@@ -53,6 +53,10 @@ struct Search {
   // check it, would otherwise pass near their manifold where the exact minimum is slower.
   double position_resolution = 0.0;
   bool touching = false;  // roots are the polynomials' touching points (second pass)
+  // The candidate under validation, one per search: its boundary states are zeroed on
+  // construction (State's initializers), which is not worth doing for every slot. Nothing
+  // reads it before a validation that integrated it (position_error finite) writes it whole.
+  detail::Candidate candidate{};
 
   // Adds a valid normalized profile, unless one of equal duration is there already: then
   // the lower slot wins, so the kept profile does not depend on the order of the search.
@@ -114,9 +118,10 @@ struct Search {
   // acceleration's scale makes large). Bounded: one step, then the validation judges.
   bool refine_cruise(const generated::CaseInput& in, const detail::JerkSigns& jerk,
                      detail::Candidate& candidate) const noexcept {
+    // (position_error first: the other fields are the candidate's only once it integrated.)
+    if (!std::isfinite(candidate.position_error)) return false;
     const double v = candidate.boundary[3].v;
-    if (!(candidate.t[3] > 0.0) || candidate.boundary[3].a != 0.0 || !(std::abs(v) > 0.0) ||
-        !std::isfinite(candidate.position_error)) {
+    if (!(candidate.t[3] > 0.0) || candidate.boundary[3].a != 0.0 || !(std::abs(v) > 0.0)) {
       return false;
     }
     generated::Durations t = candidate.t;
@@ -129,7 +134,6 @@ struct Search {
     const int case_index = static_cast<int>(slot % kVelocityCases);
     ++solution.cases_evaluated;
     generated::Durations t;
-    detail::Candidate candidate;
     if (generated::velocity_step1_durations(case_index, in, 0.0, t) &&
         detail::validate_candidate(in, generated::kVelocityStep1Cases[case_index].jerk_signs, t,
                                    candidate, Interface::Velocity)) {
@@ -148,11 +152,10 @@ struct Search {
     const int case_index = generated_case(slot);
     const auto& info = generated::kPositionStep1Cases[case_index];
     ++solution.cases_evaluated;
-    generated::Durations t;
-    detail::Candidate candidate;
-    generated::CasePolynomial poly;
-    const int degree = generated::position_step1_polynomial(case_index, in, poly);
-    if (degree == 0) {
+    // The table's degree is the generated polynomial's (0: explicit durations), so an
+    // explicit case builds no polynomial.
+    if (info.degree == 0) {
+      generated::Durations t;
       if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
       const double resolution = slot >= kFinalRampSlot ? position_resolution : 0.0;
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
@@ -162,6 +165,8 @@ struct Search {
       }
       return;
     }
+    generated::CasePolynomial poly;
+    const int degree = generated::position_step1_polynomial(case_index, in, poly);
     // A profile on a case boundary (one of its durations zero: every remainder of a profile
     // replanned from its own states is one) has its root at an end of the interval, where the
     // rounding of the bounds may exclude it: the interval is widened by that rounding (the
@@ -179,7 +184,6 @@ struct Search {
                 std::uint8_t slot) noexcept {
     const auto& info = generated::kPositionStep1Cases[case_index];
     generated::Durations t;
-    detail::Candidate candidate;
     if (!generated::position_step1_durations(case_index, in, root, t)) return;
     if (detail::validate_candidate(in, info.jerk_signs, t, candidate)) {
       add(candidate, slot);

@@ -23,29 +23,12 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 
 }  // namespace
 
-bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
-                        const generated::Durations& durations, Candidate& out, Interface interface,
-                        double position_resolution) noexcept {
+bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
+                         const generated::Durations& durations, bool any_negative, Candidate& out,
+                         Interface interface, double position_resolution) noexcept {
   const bool position = interface == Interface::Position;
-  out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
-  double total = 0.0, lowest = 0.0;
-  for (double tk : durations) {
-    if (!(std::abs(tk) < tolerance::kLargestDuration)) return false;  // NaN or infinite
-    total += std::abs(tk);
-    lowest = std::min(lowest, tk);
-  }
-  // Rounding of a duration scales with the problem's magnitudes (normalized: O(1), but a
-  // velocity far above the acceleration's own scale, 2.6e6 units, leaves its rounding in the
-  // differences the durations are made of); the integration below judges what is clamped.
-  const double magnitude = std::max({total, 1.0, std::abs(in.v0), std::abs(in.vf)});
-  // A start or target on its velocity envelope may lie beyond it by what the input check
-  // allows; a ramp that meets the limit from there lasts the square root of that excess (jerk
-  // 1), negative where it lies beyond: that much is rounding too.
-  const double edge =
-      std::sqrt(2 * tolerance::kInputOnLimit * std::max(std::abs(in.vMax), std::abs(in.vMin)));
-  if (lowest < -std::max(tolerance::kNegativeDuration * magnitude, edge)) return false;
   for (std::size_t k = 0; k < kPhases; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
-  if (lowest < 0.0) {
+  if (any_negative) {
     for (std::size_t k = 0; k < kPhases; ++k) {
       if (!(out.t[k] < 0.0)) continue;
       // A ramp that rounding made slightly negative is dropped; the next ramp takes over

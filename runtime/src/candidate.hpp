@@ -3,11 +3,15 @@
 // target, and the limits must hold at every phase end and at interior velocity extrema.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 
 #include "generated/case_types.hpp"
 #include "normalization.hpp"
 #include "otgen/types.hpp"
+#include "tolerances.hpp"
 
 namespace otgen::detail {
 
@@ -24,6 +28,11 @@ struct Candidate {
   double position_error;  // integrated end position minus target (normalized)
 };
 
+// validate_candidate past its duration test (any_negative: some duration is below zero).
+bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
+                         const generated::Durations& durations, bool any_negative, Candidate& out,
+                         Interface interface, double position_resolution) noexcept;
+
 // Clamps rounding-level negative durations to zero. Returns false when the candidate is
 // not a valid profile; on success fills `out`.
 // With the velocity interface the position is free and velocity limits do not apply.
@@ -32,10 +41,39 @@ struct Candidate {
 // where the profile's own path is shorter (a sub-cycle remainder far from the origin), and so
 // is one within the timing of a ramp (see validate_candidate). Only for the lone final cases,
 // whose position is checked, not solved for (see axis.cpp).
-bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
-                        const generated::Durations& t, Candidate& out,
-                        Interface interface = Interface::Position,
-                        double position_resolution = 0.0) noexcept;
+// A start or target on its velocity envelope may lie beyond it by what the input check
+// allows; a ramp that meets the limit from there lasts the square root of that excess (jerk
+// 1), negative where it lies beyond: that much is rounding too.
+inline double envelope_edge_ramp(const generated::CaseInput& in) noexcept {
+  return std::sqrt(2 * tolerance::kInputOnLimit * std::max(std::abs(in.vMax), std::abs(in.vMin)));
+}
+
+// Inline: most candidates fail the duration test, and need not pay for a call that sets up
+// the integration.
+inline bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
+                               const generated::Durations& t, Candidate& out,
+                               Interface interface = Interface::Position,
+                               double position_resolution = 0.0) noexcept {
+  out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
+  // One pass without an early exit: the sum (in order) and the least of the durations, and
+  // whether one is NaN or infinite (the same decisions as testing each in turn).
+  double total = 0.0, lowest = 0.0;
+  bool unbounded = false;
+  for (double tk : t) {
+    unbounded |= !(std::abs(tk) < tolerance::kLargestDuration);
+    total += std::abs(tk);
+    lowest = std::min(lowest, tk);
+  }
+  if (unbounded) return false;
+  // Rounding of a duration scales with the problem's magnitudes (normalized: O(1), but a
+  // velocity far above the acceleration's own scale, 2.6e6 units, leaves its rounding in the
+  // differences the durations are made of); the integration judges what is clamped.
+  const double magnitude = std::max({total, 1.0, std::abs(in.v0), std::abs(in.vf)});
+  if (lowest < -tolerance::kNegativeDuration * magnitude && lowest < -envelope_edge_ramp(in)) {
+    return false;
+  }
+  return integrate_candidate(in, jerk_signs, t, lowest < 0.0, out, interface, position_resolution);
+}
 
 // The position_resolution of a problem in normalized units.
 double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept;
