@@ -53,15 +53,11 @@ bool certainly_no_root_quartic(const double* c, double lo, double hi) noexcept {
   return true;
 }
 
-}  // namespace
-
-bool certainly_no_root(const double* c, int degree, double lo, double hi) noexcept {
-  if (degree == 4 && lo < hi && std::isfinite(lo) && std::isfinite(hi)) {
-    return certainly_no_root_quartic(c, lo, hi);
-  }
-  if (degree < 1 || degree >= kMax || !(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) {
-    return false;
-  }
+// Any degree below kMax (D: the degree as a constant, so that the loops unroll; -1: the degree
+// given at run time), for an interval checked finite and nonempty.
+template <int D>
+bool certainly_no_root_general(const double* c, int degree, double lo, double hi) noexcept {
+  if constexpr (D >= 0) degree = D;
   // Taylor shift to lo (synthetic division), tracking magnitudes for the rounding bound.
   double r[kMax] = {}, m[kMax] = {};
   for (int k = 0; k <= degree; ++k) {
@@ -95,6 +91,25 @@ bool certainly_no_root(const double* c, int degree, double lo, double hi) noexce
     if (std::abs(b) <= tolerance::kBernsteinRounding * bm || (b > 0.0) != positive) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool certainly_no_root(const double* c, int degree, double lo, double hi) noexcept {
+  if (degree == 4 && lo < hi && std::isfinite(lo) && std::isfinite(hi)) {
+    return certainly_no_root_quartic(c, lo, hi);
+  }
+  if (degree < 1 || degree >= kMax || !(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) {
+    return false;
+  }
+  switch (degree) {
+    case 2:
+      return certainly_no_root_general<2>(c, degree, lo, hi);
+    case 3:
+      return certainly_no_root_general<3>(c, degree, lo, hi);
+    default:
+      return certainly_no_root_general<-1>(c, degree, lo, hi);
+  }
 }
 
 }  // namespace otgen::detail

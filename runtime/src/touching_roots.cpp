@@ -12,12 +12,28 @@ namespace {
 
 // |p(x)| relative to the size of its terms at max(1, |x|): near zero the constant term alone
 // is no measure of the coefficients' rounding.
+// (D: the degree as a constant, so that the loops unroll; -1: the degree given at run time.)
+template <int D>
 double relative_value(const double* k, int degree, double x) noexcept {
+  if constexpr (D >= 0) degree = D;
   const double reach = std::max(1.0, std::abs(x));
   double value = 0.0, size = 0.0, power = 1.0;
   for (int j = degree; j >= 0; --j) value = value * x + k[j];
   for (int j = 0; j <= degree; ++j, power *= reach) size = std::max(size, std::abs(k[j]) * power);
   return size > 0.0 ? std::abs(value) / size : 0.0;
+}
+
+double relative_value(const double* k, int degree, double x) noexcept {
+  switch (degree) {
+    case 2:
+      return relative_value<2>(k, degree, x);
+    case 3:
+      return relative_value<3>(k, degree, x);
+    case 4:
+      return relative_value<4>(k, degree, x);
+    default:
+      return relative_value<-1>(k, degree, x);
+  }
 }
 
 }  // namespace
