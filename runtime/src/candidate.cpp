@@ -62,6 +62,7 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
   double v_peak = v_swing, a_peak = a_swing;
   double hold_timing = 0.0;  // see below
   out.duration = 0.0;
+#pragma GCC unroll 7  // (a phase of zero duration costs little more than the loop's control)
   for (std::size_t k = 0; k < kPhases; ++k) {
     out.boundary[k] = s;
     const double h = out.t[k];

@@ -59,6 +59,7 @@ inline bool validate_candidate(const generated::CaseInput& in, const JerkSigns& 
   // whether one is NaN or infinite (the same decisions as testing each in turn).
   double total = 0.0, lowest = 0.0;
   bool unbounded = false;
+#pragma GCC unroll 7  // (the loop's control cost as much as its body)
   for (double tk : t) {
     unbounded |= !(std::abs(tk) < tolerance::kLargestDuration);
     total += std::abs(tk);
