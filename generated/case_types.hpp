@@ -27,6 +27,9 @@ struct CasePolynomial {
 
 using Durations = std::array<double, kPhases>;
 
+// A case's durations for the root u; the dispatch of each family is a table of them.
+using DurationsFunction = bool (*)(const CaseInput& in, double u, Durations& t) noexcept;
+
 // The typed contract between the generated tables and the runtime: every property the
 // runtime decides by is an enumerator or a flag here; the names (solver, signs, limits) are for
 // reports and diagnostics only.

@@ -47,26 +47,22 @@ inline int position_brake_polynomial([[maybe_unused]] int index, [[maybe_unused]
   }
 }
 
+// The cases' durations by case index: a table, not a switch, which would inline every
+// case into one function whose register saves each call would pay.
+inline constexpr std::array<DurationsFunction, 7> kPositionBrakeDurations = {{
+    &position_brake_acc_to_amax_durations,
+    &position_brake_acc_to_amax_hold_to_vmin_durations,
+    &position_brake_acc_to_amax_hold_to_vmax_envelope_durations,
+    &position_brake_vel_to_vmax_durations,
+    &position_brake_vel_to_vmin_envelope_durations,
+    &position_brake_vel_to_amin_hold_to_vmax_durations,
+    &position_brake_vel_to_amin_hold_to_vmin_envelope_durations,
+}};
+
 // Durations for the root u (ignored by explicit cases); false where singular.
 inline bool position_brake_durations(int index, const CaseInput& in, double u, Durations& t) noexcept {
-  switch (index) {
-    case 0:
-      return position_brake_acc_to_amax_durations(in, u, t);
-    case 1:
-      return position_brake_acc_to_amax_hold_to_vmin_durations(in, u, t);
-    case 2:
-      return position_brake_acc_to_amax_hold_to_vmax_envelope_durations(in, u, t);
-    case 3:
-      return position_brake_vel_to_vmax_durations(in, u, t);
-    case 4:
-      return position_brake_vel_to_vmin_envelope_durations(in, u, t);
-    case 5:
-      return position_brake_vel_to_amin_hold_to_vmax_durations(in, u, t);
-    case 6:
-      return position_brake_vel_to_amin_hold_to_vmin_envelope_durations(in, u, t);
-    default:
-      return false;
-  }
+  if (index < 0 || index >= kPositionBrakeCaseCount) return false;
+  return kPositionBrakeDurations[static_cast<std::size_t>(index)](in, u, t);
 }
 
 }  // namespace otgen::generated

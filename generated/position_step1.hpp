@@ -110,54 +110,36 @@ inline int position_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
   }
 }
 
+// The cases' durations by case index: a table, not a switch, which would inline every
+// case into one function whose register saves each call would pay.
+inline constexpr std::array<DurationsFunction, 21> kPositionStep1Durations = {{
+    &position_step1_uddu_acc0_acc1_vel_durations,
+    &position_step1_uddu_acc0_acc1_durations,
+    &position_step1_uddu_acc1_vel_durations,
+    &position_step1_uddu_acc0_vel_durations,
+    &position_step1_uddu_vel_durations,
+    &position_step1_uddu_acc1_durations,
+    &position_step1_uddu_acc0_durations,
+    &position_step1_uddu_none_durations,
+    &position_step1_udud_acc0_acc1_vel_durations,
+    &position_step1_udud_acc0_acc1_durations,
+    &position_step1_udud_acc1_vel_durations,
+    &position_step1_udud_acc0_vel_durations,
+    &position_step1_udud_vel_durations,
+    &position_step1_udud_acc1_durations,
+    &position_step1_udud_acc0_durations,
+    &position_step1_udud_none_durations,
+    &position_step1_uddu_ramp_durations,
+    &position_step1_uddu_hold_durations,
+    &position_step1_uddu_cruise_durations,
+    &position_step1_uddu_pair_from_p_durations,
+    &position_step1_uddu_pair_from_v_durations,
+}};
+
 // Durations for the root u (ignored by explicit cases); false where singular.
 inline bool position_step1_durations(int index, const CaseInput& in, double u, Durations& t) noexcept {
-  switch (index) {
-    case 0:
-      return position_step1_uddu_acc0_acc1_vel_durations(in, u, t);
-    case 1:
-      return position_step1_uddu_acc0_acc1_durations(in, u, t);
-    case 2:
-      return position_step1_uddu_acc1_vel_durations(in, u, t);
-    case 3:
-      return position_step1_uddu_acc0_vel_durations(in, u, t);
-    case 4:
-      return position_step1_uddu_vel_durations(in, u, t);
-    case 5:
-      return position_step1_uddu_acc1_durations(in, u, t);
-    case 6:
-      return position_step1_uddu_acc0_durations(in, u, t);
-    case 7:
-      return position_step1_uddu_none_durations(in, u, t);
-    case 8:
-      return position_step1_udud_acc0_acc1_vel_durations(in, u, t);
-    case 9:
-      return position_step1_udud_acc0_acc1_durations(in, u, t);
-    case 10:
-      return position_step1_udud_acc1_vel_durations(in, u, t);
-    case 11:
-      return position_step1_udud_acc0_vel_durations(in, u, t);
-    case 12:
-      return position_step1_udud_vel_durations(in, u, t);
-    case 13:
-      return position_step1_udud_acc1_durations(in, u, t);
-    case 14:
-      return position_step1_udud_acc0_durations(in, u, t);
-    case 15:
-      return position_step1_udud_none_durations(in, u, t);
-    case 16:
-      return position_step1_uddu_ramp_durations(in, u, t);
-    case 17:
-      return position_step1_uddu_hold_durations(in, u, t);
-    case 18:
-      return position_step1_uddu_cruise_durations(in, u, t);
-    case 19:
-      return position_step1_uddu_pair_from_p_durations(in, u, t);
-    case 20:
-      return position_step1_uddu_pair_from_v_durations(in, u, t);
-    default:
-      return false;
-  }
+  if (index < 0 || index >= kPositionStep1CaseCount) return false;
+  return kPositionStep1Durations[static_cast<std::size_t>(index)](in, u, t);
 }
 
 }  // namespace otgen::generated

@@ -530,180 +530,99 @@ inline int position_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
   }
 }
 
+// The cases' durations by case index: a table, not a switch, which would inline every
+// case into one function whose register saves each call would pay.
+inline constexpr std::array<DurationsFunction, 84> kPositionStep2Durations = {{
+    &position_step2_uddu_plateau0_durations,
+    &position_step2_uddu_vel_durations,
+    &position_step2_uddu_acc0_vel_durations,
+    &position_step2_uddu_plateau1_durations,
+    &position_step2_uddu_acc0_plateau1_durations,
+    &position_step2_uddu_plateau0_acc1_durations,
+    &position_step2_uddu_acc1_vel_durations,
+    &position_step2_uddu_acc0_acc1_vel_durations,
+    &position_step2_udud_vel_durations,
+    &position_step2_udud_acc0_vel_durations,
+    &position_step2_udud_plateau1_durations,
+    &position_step2_udud_acc0_plateau1_durations,
+    &position_step2_udud_acc1_vel_durations,
+    &position_step2_udud_acc0_acc1_vel_durations,
+    &position_step2_uddu_t1234_durations,
+    &position_step2_uddu_t2345_durations,
+    &position_step2_uddu_t12345_vel_durations,
+    &position_step2_uddu_t3456_durations,
+    &position_step2_uddu_t13456_vel_durations,
+    &position_step2_uddu_t23456_vel_durations,
+    &position_step2_uddu_t123456_acc0_vel_durations,
+    &position_step2_uddu_t2347_durations,
+    &position_step2_uddu_t12347_vel_durations,
+    &position_step2_uddu_t3457_durations,
+    &position_step2_uddu_t23457_vel_durations,
+    &position_step2_uddu_t14567_vel_durations,
+    &position_step2_uddu_t34567_vel_durations,
+    &position_step2_uddu_t34567_acc1_durations,
+    &position_step2_uddu_t234567_vel_acc1_durations,
+    &position_step2_udud_t1256_durations,
+    &position_step2_udud_t1356_durations,
+    &position_step2_udud_t2356_durations,
+    &position_step2_udud_t12356_acc0_durations,
+    &position_step2_udud_t3456_durations,
+    &position_step2_udud_t13456_acc_mid_durations,
+    &position_step2_udud_t13456_vel_durations,
+    &position_step2_udud_t23456_acc_mid_durations,
+    &position_step2_udud_t23456_vel_durations,
+    &position_step2_udud_t123456_acc0_acc_mid_durations,
+    &position_step2_udud_t123456_acc0_vel_durations,
+    &position_step2_udud_t1257_durations,
+    &position_step2_udud_t1357_durations,
+    &position_step2_udud_t2357_durations,
+    &position_step2_udud_t12357_acc0_durations,
+    &position_step2_udud_t3457_durations,
+    &position_step2_udud_t13457_acc_mid_durations,
+    &position_step2_udud_t23457_acc_mid_durations,
+    &position_step2_udud_t23457_vel_durations,
+    &position_step2_udud_t123457_acc0_acc_mid_durations,
+    &position_step2_udud_t2567_durations,
+    &position_step2_udud_t12567_acc1_durations,
+    &position_step2_udud_t3567_durations,
+    &position_step2_udud_t13567_acc1_durations,
+    &position_step2_udud_t23567_acc1_durations,
+    &position_step2_udud_t123567_acc0_acc1_durations,
+    &position_step2_udud_t14567_vel_durations,
+    &position_step2_udud_t34567_acc_mid_durations,
+    &position_step2_udud_t34567_vel_durations,
+    &position_step2_udud_t34567_acc1_durations,
+    &position_step2_udud_t134567_acc_mid_acc1_durations,
+    &position_step2_udud_t234567_acc_mid_acc1_durations,
+    &position_step2_udud_t234567_vel_acc1_durations,
+    &position_step2_udud_t1234567_acc0_acc_mid_acc1_durations,
+    &position_step2_uddu_plateau0_swing_durations,
+    &position_step2_uddu_vel_alt_durations,
+    &position_step2_uddu_vel_swing_durations,
+    &position_step2_uddu_plateau1_swing_durations,
+    &position_step2_udud_vel_alt_durations,
+    &position_step2_udud_plateau1_alt_durations,
+    &position_step2_uddu_t3457_alt_durations,
+    &position_step2_udud_t1356_alt_durations,
+    &position_step2_udud_t1356_swing_durations,
+    &position_step2_udud_t1257_alt_durations,
+    &position_step2_udud_t1357_alt_durations,
+    &position_step2_udud_t1357_swing_durations,
+    &position_step2_udud_t2357_alt_durations,
+    &position_step2_udud_t2357_swing_durations,
+    &position_step2_udud_t12357_acc0_alt_durations,
+    &position_step2_udud_t12357_acc0_swing_durations,
+    &position_step2_udud_t3457_swing_durations,
+    &position_step2_udud_t13457_acc_mid_alt_durations,
+    &position_step2_udud_t3567_swing_durations,
+    &position_step2_udud_t13567_acc1_alt_durations,
+    &position_step2_udud_t13567_acc1_swing_durations,
+}};
+
 // Durations for the root u (ignored by explicit cases); false where singular.
 inline bool position_step2_durations(int index, const CaseInput& in, double u, Durations& t) noexcept {
-  switch (index) {
-    case 0:
-      return position_step2_uddu_plateau0_durations(in, u, t);
-    case 1:
-      return position_step2_uddu_vel_durations(in, u, t);
-    case 2:
-      return position_step2_uddu_acc0_vel_durations(in, u, t);
-    case 3:
-      return position_step2_uddu_plateau1_durations(in, u, t);
-    case 4:
-      return position_step2_uddu_acc0_plateau1_durations(in, u, t);
-    case 5:
-      return position_step2_uddu_plateau0_acc1_durations(in, u, t);
-    case 6:
-      return position_step2_uddu_acc1_vel_durations(in, u, t);
-    case 7:
-      return position_step2_uddu_acc0_acc1_vel_durations(in, u, t);
-    case 8:
-      return position_step2_udud_vel_durations(in, u, t);
-    case 9:
-      return position_step2_udud_acc0_vel_durations(in, u, t);
-    case 10:
-      return position_step2_udud_plateau1_durations(in, u, t);
-    case 11:
-      return position_step2_udud_acc0_plateau1_durations(in, u, t);
-    case 12:
-      return position_step2_udud_acc1_vel_durations(in, u, t);
-    case 13:
-      return position_step2_udud_acc0_acc1_vel_durations(in, u, t);
-    case 14:
-      return position_step2_uddu_t1234_durations(in, u, t);
-    case 15:
-      return position_step2_uddu_t2345_durations(in, u, t);
-    case 16:
-      return position_step2_uddu_t12345_vel_durations(in, u, t);
-    case 17:
-      return position_step2_uddu_t3456_durations(in, u, t);
-    case 18:
-      return position_step2_uddu_t13456_vel_durations(in, u, t);
-    case 19:
-      return position_step2_uddu_t23456_vel_durations(in, u, t);
-    case 20:
-      return position_step2_uddu_t123456_acc0_vel_durations(in, u, t);
-    case 21:
-      return position_step2_uddu_t2347_durations(in, u, t);
-    case 22:
-      return position_step2_uddu_t12347_vel_durations(in, u, t);
-    case 23:
-      return position_step2_uddu_t3457_durations(in, u, t);
-    case 24:
-      return position_step2_uddu_t23457_vel_durations(in, u, t);
-    case 25:
-      return position_step2_uddu_t14567_vel_durations(in, u, t);
-    case 26:
-      return position_step2_uddu_t34567_vel_durations(in, u, t);
-    case 27:
-      return position_step2_uddu_t34567_acc1_durations(in, u, t);
-    case 28:
-      return position_step2_uddu_t234567_vel_acc1_durations(in, u, t);
-    case 29:
-      return position_step2_udud_t1256_durations(in, u, t);
-    case 30:
-      return position_step2_udud_t1356_durations(in, u, t);
-    case 31:
-      return position_step2_udud_t2356_durations(in, u, t);
-    case 32:
-      return position_step2_udud_t12356_acc0_durations(in, u, t);
-    case 33:
-      return position_step2_udud_t3456_durations(in, u, t);
-    case 34:
-      return position_step2_udud_t13456_acc_mid_durations(in, u, t);
-    case 35:
-      return position_step2_udud_t13456_vel_durations(in, u, t);
-    case 36:
-      return position_step2_udud_t23456_acc_mid_durations(in, u, t);
-    case 37:
-      return position_step2_udud_t23456_vel_durations(in, u, t);
-    case 38:
-      return position_step2_udud_t123456_acc0_acc_mid_durations(in, u, t);
-    case 39:
-      return position_step2_udud_t123456_acc0_vel_durations(in, u, t);
-    case 40:
-      return position_step2_udud_t1257_durations(in, u, t);
-    case 41:
-      return position_step2_udud_t1357_durations(in, u, t);
-    case 42:
-      return position_step2_udud_t2357_durations(in, u, t);
-    case 43:
-      return position_step2_udud_t12357_acc0_durations(in, u, t);
-    case 44:
-      return position_step2_udud_t3457_durations(in, u, t);
-    case 45:
-      return position_step2_udud_t13457_acc_mid_durations(in, u, t);
-    case 46:
-      return position_step2_udud_t23457_acc_mid_durations(in, u, t);
-    case 47:
-      return position_step2_udud_t23457_vel_durations(in, u, t);
-    case 48:
-      return position_step2_udud_t123457_acc0_acc_mid_durations(in, u, t);
-    case 49:
-      return position_step2_udud_t2567_durations(in, u, t);
-    case 50:
-      return position_step2_udud_t12567_acc1_durations(in, u, t);
-    case 51:
-      return position_step2_udud_t3567_durations(in, u, t);
-    case 52:
-      return position_step2_udud_t13567_acc1_durations(in, u, t);
-    case 53:
-      return position_step2_udud_t23567_acc1_durations(in, u, t);
-    case 54:
-      return position_step2_udud_t123567_acc0_acc1_durations(in, u, t);
-    case 55:
-      return position_step2_udud_t14567_vel_durations(in, u, t);
-    case 56:
-      return position_step2_udud_t34567_acc_mid_durations(in, u, t);
-    case 57:
-      return position_step2_udud_t34567_vel_durations(in, u, t);
-    case 58:
-      return position_step2_udud_t34567_acc1_durations(in, u, t);
-    case 59:
-      return position_step2_udud_t134567_acc_mid_acc1_durations(in, u, t);
-    case 60:
-      return position_step2_udud_t234567_acc_mid_acc1_durations(in, u, t);
-    case 61:
-      return position_step2_udud_t234567_vel_acc1_durations(in, u, t);
-    case 62:
-      return position_step2_udud_t1234567_acc0_acc_mid_acc1_durations(in, u, t);
-    case 63:
-      return position_step2_uddu_plateau0_swing_durations(in, u, t);
-    case 64:
-      return position_step2_uddu_vel_alt_durations(in, u, t);
-    case 65:
-      return position_step2_uddu_vel_swing_durations(in, u, t);
-    case 66:
-      return position_step2_uddu_plateau1_swing_durations(in, u, t);
-    case 67:
-      return position_step2_udud_vel_alt_durations(in, u, t);
-    case 68:
-      return position_step2_udud_plateau1_alt_durations(in, u, t);
-    case 69:
-      return position_step2_uddu_t3457_alt_durations(in, u, t);
-    case 70:
-      return position_step2_udud_t1356_alt_durations(in, u, t);
-    case 71:
-      return position_step2_udud_t1356_swing_durations(in, u, t);
-    case 72:
-      return position_step2_udud_t1257_alt_durations(in, u, t);
-    case 73:
-      return position_step2_udud_t1357_alt_durations(in, u, t);
-    case 74:
-      return position_step2_udud_t1357_swing_durations(in, u, t);
-    case 75:
-      return position_step2_udud_t2357_alt_durations(in, u, t);
-    case 76:
-      return position_step2_udud_t2357_swing_durations(in, u, t);
-    case 77:
-      return position_step2_udud_t12357_acc0_alt_durations(in, u, t);
-    case 78:
-      return position_step2_udud_t12357_acc0_swing_durations(in, u, t);
-    case 79:
-      return position_step2_udud_t3457_swing_durations(in, u, t);
-    case 80:
-      return position_step2_udud_t13457_acc_mid_alt_durations(in, u, t);
-    case 81:
-      return position_step2_udud_t3567_swing_durations(in, u, t);
-    case 82:
-      return position_step2_udud_t13567_acc1_alt_durations(in, u, t);
-    case 83:
-      return position_step2_udud_t13567_acc1_swing_durations(in, u, t);
-    default:
-      return false;
-  }
+  if (index < 0 || index >= kPositionStep2CaseCount) return false;
+  return kPositionStep2Durations[static_cast<std::size_t>(index)](in, u, t);
 }
 
 }  // namespace otgen::generated

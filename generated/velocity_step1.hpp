@@ -32,16 +32,17 @@ inline int velocity_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
   }
 }
 
+// The cases' durations by case index: a table, not a switch, which would inline every
+// case into one function whose register saves each call would pay.
+inline constexpr std::array<DurationsFunction, 2> kVelocityStep1Durations = {{
+    &velocity_step1_ud_acc0_durations,
+    &velocity_step1_ud_none_durations,
+}};
+
 // Durations for the root u (ignored by explicit cases); false where singular.
 inline bool velocity_step1_durations(int index, const CaseInput& in, double u, Durations& t) noexcept {
-  switch (index) {
-    case 0:
-      return velocity_step1_ud_acc0_durations(in, u, t);
-    case 1:
-      return velocity_step1_ud_none_durations(in, u, t);
-    default:
-      return false;
-  }
+  if (index < 0 || index >= kVelocityStep1CaseCount) return false;
+  return kVelocityStep1Durations[static_cast<std::size_t>(index)](in, u, t);
 }
 
 }  // namespace otgen::generated

@@ -218,96 +218,57 @@ inline int velocity_step2_polynomial([[maybe_unused]] int index, [[maybe_unused]
   }
 }
 
+// The cases' durations by case index: a table, not a switch, which would inline every
+// case into one function whose register saves each call would pay.
+inline constexpr std::array<DurationsFunction, 42> kVelocityStep2Durations = {{
+    &velocity_step2_uddu_t123_durations,
+    &velocity_step2_uddu_t134_durations,
+    &velocity_step2_uddu_t234_durations,
+    &velocity_step2_uddu_t1234_acc0_durations,
+    &velocity_step2_uddu_t345_durations,
+    &velocity_step2_uddu_t1345_vel_durations,
+    &velocity_step2_uddu_t2345_vel_durations,
+    &velocity_step2_uddu_t12345_acc0_vel_durations,
+    &velocity_step2_uddu_t1456_vel_durations,
+    &velocity_step2_uddu_t3456_vel_durations,
+    &velocity_step2_uddu_t127_durations,
+    &velocity_step2_uddu_t137_durations,
+    &velocity_step2_uddu_t237_durations,
+    &velocity_step2_uddu_t1237_acc0_durations,
+    &velocity_step2_uddu_t347_durations,
+    &velocity_step2_uddu_t1347_acc_mid_durations,
+    &velocity_step2_uddu_t1347_vel_durations,
+    &velocity_step2_uddu_t2347_acc_mid_durations,
+    &velocity_step2_uddu_t2347_vel_durations,
+    &velocity_step2_uddu_t12347_acc0_acc_mid_durations,
+    &velocity_step2_uddu_t12347_acc0_vel_durations,
+    &velocity_step2_uddu_t1457_vel_durations,
+    &velocity_step2_uddu_t3457_vel_durations,
+    &velocity_step2_uddu_t14567_vel_acc1_durations,
+    &velocity_step2_uddu_t34567_vel_acc1_durations,
+    &velocity_step2_udud_t256_durations,
+    &velocity_step2_udud_t356_durations,
+    &velocity_step2_udud_t1456_vel_durations,
+    &velocity_step2_udud_t3456_acc_mid_durations,
+    &velocity_step2_udud_t3456_vel_durations,
+    &velocity_step2_udud_t257_durations,
+    &velocity_step2_udud_t357_durations,
+    &velocity_step2_udud_t1457_vel_durations,
+    &velocity_step2_udud_t3457_acc_mid_durations,
+    &velocity_step2_udud_t3457_vel_durations,
+    &velocity_step2_udud_t2567_acc1_durations,
+    &velocity_step2_udud_t3567_acc1_durations,
+    &velocity_step2_udud_t14567_vel_acc1_durations,
+    &velocity_step2_udud_t34567_acc_mid_acc1_durations,
+    &velocity_step2_udud_t34567_vel_acc1_durations,
+    &velocity_step2_uddu_t137_alt_durations,
+    &velocity_step2_udud_t357_alt_durations,
+}};
+
 // Durations for the root u (ignored by explicit cases); false where singular.
 inline bool velocity_step2_durations(int index, const CaseInput& in, double u, Durations& t) noexcept {
-  switch (index) {
-    case 0:
-      return velocity_step2_uddu_t123_durations(in, u, t);
-    case 1:
-      return velocity_step2_uddu_t134_durations(in, u, t);
-    case 2:
-      return velocity_step2_uddu_t234_durations(in, u, t);
-    case 3:
-      return velocity_step2_uddu_t1234_acc0_durations(in, u, t);
-    case 4:
-      return velocity_step2_uddu_t345_durations(in, u, t);
-    case 5:
-      return velocity_step2_uddu_t1345_vel_durations(in, u, t);
-    case 6:
-      return velocity_step2_uddu_t2345_vel_durations(in, u, t);
-    case 7:
-      return velocity_step2_uddu_t12345_acc0_vel_durations(in, u, t);
-    case 8:
-      return velocity_step2_uddu_t1456_vel_durations(in, u, t);
-    case 9:
-      return velocity_step2_uddu_t3456_vel_durations(in, u, t);
-    case 10:
-      return velocity_step2_uddu_t127_durations(in, u, t);
-    case 11:
-      return velocity_step2_uddu_t137_durations(in, u, t);
-    case 12:
-      return velocity_step2_uddu_t237_durations(in, u, t);
-    case 13:
-      return velocity_step2_uddu_t1237_acc0_durations(in, u, t);
-    case 14:
-      return velocity_step2_uddu_t347_durations(in, u, t);
-    case 15:
-      return velocity_step2_uddu_t1347_acc_mid_durations(in, u, t);
-    case 16:
-      return velocity_step2_uddu_t1347_vel_durations(in, u, t);
-    case 17:
-      return velocity_step2_uddu_t2347_acc_mid_durations(in, u, t);
-    case 18:
-      return velocity_step2_uddu_t2347_vel_durations(in, u, t);
-    case 19:
-      return velocity_step2_uddu_t12347_acc0_acc_mid_durations(in, u, t);
-    case 20:
-      return velocity_step2_uddu_t12347_acc0_vel_durations(in, u, t);
-    case 21:
-      return velocity_step2_uddu_t1457_vel_durations(in, u, t);
-    case 22:
-      return velocity_step2_uddu_t3457_vel_durations(in, u, t);
-    case 23:
-      return velocity_step2_uddu_t14567_vel_acc1_durations(in, u, t);
-    case 24:
-      return velocity_step2_uddu_t34567_vel_acc1_durations(in, u, t);
-    case 25:
-      return velocity_step2_udud_t256_durations(in, u, t);
-    case 26:
-      return velocity_step2_udud_t356_durations(in, u, t);
-    case 27:
-      return velocity_step2_udud_t1456_vel_durations(in, u, t);
-    case 28:
-      return velocity_step2_udud_t3456_acc_mid_durations(in, u, t);
-    case 29:
-      return velocity_step2_udud_t3456_vel_durations(in, u, t);
-    case 30:
-      return velocity_step2_udud_t257_durations(in, u, t);
-    case 31:
-      return velocity_step2_udud_t357_durations(in, u, t);
-    case 32:
-      return velocity_step2_udud_t1457_vel_durations(in, u, t);
-    case 33:
-      return velocity_step2_udud_t3457_acc_mid_durations(in, u, t);
-    case 34:
-      return velocity_step2_udud_t3457_vel_durations(in, u, t);
-    case 35:
-      return velocity_step2_udud_t2567_acc1_durations(in, u, t);
-    case 36:
-      return velocity_step2_udud_t3567_acc1_durations(in, u, t);
-    case 37:
-      return velocity_step2_udud_t14567_vel_acc1_durations(in, u, t);
-    case 38:
-      return velocity_step2_udud_t34567_acc_mid_acc1_durations(in, u, t);
-    case 39:
-      return velocity_step2_udud_t34567_vel_acc1_durations(in, u, t);
-    case 40:
-      return velocity_step2_uddu_t137_alt_durations(in, u, t);
-    case 41:
-      return velocity_step2_udud_t357_alt_durations(in, u, t);
-    default:
-      return false;
-  }
+  if (index < 0 || index >= kVelocityStep2CaseCount) return false;
+  return kVelocityStep2Durations[static_cast<std::size_t>(index)](in, u, t);
 }
 
 }  // namespace otgen::generated

@@ -187,6 +187,9 @@ struct CasePolynomial {
 
 using Durations = std::array<double, kPhases>;
 
+// A case's durations for the root u; the dispatch of each family is a table of them.
+using DurationsFunction = bool (*)(const CaseInput& in, double u, Durations& t) noexcept;
+
 // The typed contract between the generated tables and the runtime: every property the
 // runtime decides by is an enumerator or a flag here; the names (solver, signs, limits) are for
 // reports and diagnostics only.
@@ -386,15 +389,18 @@ std::string case_table(const std::string& family,
        << "_polynomial(in, poly);\n      return poly.degree;\n";
   }
   os << "    default:\n      return 0;\n  }\n}\n\n"
+     << "// The cases' durations by case index: a table, not a switch, which would inline every\n"
+     << "// case into one function whose register saves each call would pay.\n"
+     << "inline constexpr std::array<DurationsFunction, " << cases.size() << "> k" << upper
+     << "Durations = {{\n";
+  for (const auto* c : cases) os << "    &" << c->solver_name() << "_durations,\n";
+  os << "}};\n\n"
      << "// Durations for the root u (ignored by explicit cases); false where singular.\n"
      << "inline bool " << family
-     << "_durations(int index, const CaseInput& in, double u, "
-        "Durations& t) noexcept {\n  switch (index) {\n";
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    os << "    case " << i << ":\n      return " << cases[i]->solver_name()
-       << "_durations(in, u, t);\n";
-  }
-  os << "    default:\n      return false;\n  }\n}\n\n}  // namespace otgen::generated\n";
+     << "_durations(int index, const CaseInput& in, double u, Durations& t) noexcept {\n"
+     << "  if (index < 0 || index >= k" << upper << "CaseCount) return false;\n"
+     << "  return k" << upper << "Durations[static_cast<std::size_t>(index)](in, u, t);\n"
+     << "}\n\n}  // namespace otgen::generated\n";
   return os.str();
 }
 
