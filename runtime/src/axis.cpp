@@ -165,6 +165,12 @@ struct Search {
       }
       return;
     }
+    evaluate_polynomial(case_index, in, slot);
+  }
+
+  // (Out of line: the explicit cases, most of the slots, then need no frame for the roots.)
+  [[gnu::noinline]] void evaluate_polynomial(int case_index, const generated::CaseInput& in,
+                                             std::uint8_t slot) noexcept {
     generated::CasePolynomial poly;
     const int degree = generated::position_step1_polynomial(case_index, in, poly);
     // A profile on a case boundary (one of its durations zero: every remainder of a profile
