@@ -36,6 +36,8 @@ constexpr Family kVelocityFamily{generated::kVelocityStep2CaseCount,
                                  &generated::velocity_step2_polynomial,
                                  &generated::velocity_step2_durations, Interface::Velocity};
 
+static_assert(generated::kVelocityStep2CaseCount <= generated::kPositionStep2CaseCount);
+
 // The limits a fixed-duration case reports (a free plateau or cruise reaches none). Both
 // acceleration limits without the velocity limit (T123567_ACC0_ACC1) report ACC0, as they
 // always have: kept so that the typed table changes no result.
@@ -49,9 +51,12 @@ ReachedLimits reported_limits(const generated::LimitFlags& f) noexcept {
 enum class Pass { Plain, Refined, Touching };
 
 // One fixed-duration case in one direction: its first candidate that is valid and lasts tf.
+// `refinable` is set where a candidate of a plausible shape did not validate: only such a
+// case can succeed in the refined pass (a candidate that validates as it is would have
+// succeeded in the plain pass already, the same computation).
 bool try_case(const Family& family, const AxisProblem& problem, const detail::Scale& scale,
               const generated::CaseInput& in, Direction direction, int index, Pass pass,
-              Profile& out) noexcept {
+              Profile& out, bool& refinable) noexcept {
   const bool touching = pass == Pass::Touching;
   const double tf = in.tf;
   const auto& info = family.cases[index];
@@ -105,10 +110,12 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
           c = kept;
         }
       }
-    } else if (!(pass != Pass::Plain && detail::plausible_shape(t, tf) && refine() && lasts())) {
+    } else {
       // A candidate of the right shape that misses the final state by the digits a long
       // hold multiplies is refined on the shape's own equations (second pass).
-      continue;
+      if (!detail::plausible_shape(t, tf)) continue;
+      refinable = true;
+      if (!(pass != Pass::Plain && refine() && lasts())) continue;
     }
     detail::fill_profile(c, info, direction, problem, scale, out);
     out.limits = reported_limits(info.limits);
@@ -120,8 +127,9 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
 
 // The first fixed-duration case that gives a valid profile of the duration: the previous
 // cycle's (slot) first, then every case toward `first`, then the other direction; where
-// none does, again with refinement, then with the polynomials' touching points. Counts every
-// case tried in `tried`.
+// none does, again with refinement (only the cases that had a plausible candidate), then
+// with the polynomials' touching points. Counts every case tried in `tried`: at most
+// 6 * cases (2 * cases per pass; the preferred case replaces its plain try).
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
             int preferred_slot, std::size_t& tried) noexcept {
   const detail::Scale scale = detail::scale_of(problem, duration);
@@ -135,14 +143,17 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
     in = detail::normalized_input(problem, scale, d);
     in.tf = duration / scale.time;
   }
-  const auto input_of = [&](Direction d) -> const generated::CaseInput& {
-    return inputs[d == Direction::Up ? 0 : 1];
-  };
+  const auto side = [](Direction d) { return d == Direction::Up ? 0 : 1; };
+  // Per direction and case: a plausible candidate missed in the plain pass (try_case).
+  bool refinable[2][generated::kPositionStep2CaseCount] = {};
+  int preferred = -1;  // the preferred case, by direction: 0 .. 2 * cases - 1
   if (preferred_slot >= 0 && preferred_slot < 2 * cases) {
+    preferred = preferred_slot;
     const Direction d = preferred_slot < cases ? Direction::Up : Direction::Down;
+    const int i = preferred_slot % cases;
     ++tried;
-    if (try_case(family, problem, scale, input_of(d), d, preferred_slot % cases, Pass::Plain,
-                 out)) {
+    if (try_case(family, problem, scale, inputs[side(d)], d, i, Pass::Plain, out,
+                 refinable[side(d)][i])) {
       out.duration = duration;
       return true;
     }
@@ -153,8 +164,14 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   for (const Pass pass : {Pass::Plain, Pass::Refined, Pass::Touching}) {
     for (const Direction direction : {first, second}) {
       for (int i = 0; i < cases; ++i) {
+        bool& may_refine = refinable[side(direction)][i];
+        // Tried plain already (the same computation), or nothing to refine: skipped.
+        const int slot = i + (direction == Direction::Down ? cases : 0);
+        if (pass == Pass::Plain && slot == preferred) continue;
+        if (pass == Pass::Refined && !may_refine) continue;
         ++tried;
-        if (try_case(family, problem, scale, input_of(direction), direction, i, pass, out)) {
+        if (try_case(family, problem, scale, inputs[side(direction)], direction, i, pass, out,
+                     may_refine)) {
           out.duration = duration;
           return true;
         }
