@@ -716,7 +716,8 @@ TEST(Api, StepTwoShapesAreCounted) {
   EXPECT_GE(solutions[0].cases_evaluated, 1u);
   std::size_t tried = 0;
   Profile p;
-  ASSERT_EQ(solve_fixed_duration(problems[0], duration, p, Direction::Up, -1, &tried),
+  ASSERT_EQ(solve_fixed_duration(problems[0], duration, p, solutions[0].optimal.direction, -1,
+                                 &tried, &solutions[0].optimal),
             Result::Working);
   EXPECT_EQ(tried, solutions[0].shapes_evaluated);
   // A plain solve tried no Step-2 shape.

@@ -12,6 +12,7 @@
 #include "profile_builder.hpp"
 #include "root_finding.hpp"
 #include "shape_refinement.hpp"
+#include "step2_order.hpp"
 #include "tolerances.hpp"
 
 namespace otgen {
@@ -126,12 +127,14 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
 }
 
 // The first fixed-duration case that gives a valid profile of the duration: the previous
-// cycle's (slot) first, then every case toward `first`, then the other direction; where
+// cycle's (slot) first, then every case toward `first` in `order` (the likely shapes first),
+// then the other direction; where
 // none does, again with refinement (only the cases that had a plausible candidate), then
 // with the polynomials' touching points. Counts every case tried in `tried`: at most
 // 6 * cases (2 * cases per pass; the preferred case replaces its plain try).
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
-            int preferred_slot, std::size_t& tried) noexcept {
+            int preferred_slot, const detail::PositionShapeOrder& order,
+            std::size_t& tried) noexcept {
   const detail::Scale scale = detail::scale_of(problem, duration);
   const Family& family =
       problem.interface == Interface::Velocity ? kVelocityFamily : kPositionFamily;
@@ -163,7 +166,8 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   // accuracy than a candidate that validates as it is, so every case is tried plain first.
   for (const Pass pass : {Pass::Plain, Pass::Refined, Pass::Touching}) {
     for (const Direction direction : {first, second}) {
-      for (int i = 0; i < cases; ++i) {
+      for (int n = 0; n < cases; ++n) {
+        const int i = order[static_cast<std::size_t>(n)];
         bool& may_refine = refinable[side(direction)][i];
         // Tried plain already (the same computation), or nothing to refine: skipped.
         const int slot = i + (direction == Direction::Down ? cases : 0);
@@ -184,20 +188,26 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
-                            Direction first, int preferred_slot,
-                            std::size_t* shapes_tried) noexcept {
+                            Direction first, int preferred_slot, std::size_t* shapes_tried,
+                            const Profile* own_optimum) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
+  // The velocity interface's cases are the first indices of the index order.
+  const auto limits = own_optimum ? static_cast<std::size_t>(own_optimum->limits) : 0;
+  const detail::PositionShapeOrder& order =
+      own_optimum && problem.interface == Interface::Position && limits < detail::kReachedLimitCases
+          ? detail::kPositionShapeOrders[limits]
+          : detail::kPositionIndexOrder;
   std::size_t unused = 0;
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
   if (!detail::start_outside_limits(problem)) {
-    return search(problem, duration, out, first, preferred_slot, tried)
+    return search(problem, duration, out, first, preferred_slot, order, tried)
                ? Result::Working
                : Result::ErrorSynchronization;
   }
   // Outside only by the envelope: met before the velocity crosses its limit, or braked.
   if (!detail::start_beyond_limits(problem) &&
-      search(problem, duration, out, first, preferred_slot, tried)) {
+      search(problem, duration, out, first, preferred_slot, order, tried)) {
     return Result::Working;
   }
   detail::Brake brake;
@@ -205,7 +215,7 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
   AxisProblem rest = problem;
   rest.start = brake.end;
   const double remaining = duration - (brake.t[0] + brake.t[1]);
-  if (!(remaining > 0.0) || !search(rest, remaining, out, first, preferred_slot, tried))
+  if (!(remaining > 0.0) || !search(rest, remaining, out, first, preferred_slot, order, tried))
     return Result::ErrorSynchronization;
   out.brake_t = brake.t;
   out.brake_j = brake.j;

@@ -136,12 +136,13 @@ Result profiles_of_duration(const SynchronizationAxes& axes, double duration) no
       }
     }
     if (found) continue;
-    // The axis' own optimum usually moves the way its slower profile has to; the case that
-    // gave it its profile in the last cycle goes first (in a control loop the continuation
+    // The axis' own optimum usually moves the way its slower profile has to, and its reached
+    // limits say which shapes are likely (step2_order.hpp); the case that gave it its profile
+    // in the last cycle goes first (in a control loop the continuation
     // of that profile is found again: no switching between shapes of the same duration).
     int& last = axes.orders.empty() ? unused_slot : axes.orders[k].fixed_duration_slot;
     const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction, last,
-                                          &axes.solutions[k].shapes_evaluated);
+                                          &axes.solutions[k].shapes_evaluated, &s.optimal);
     if (is_error(r)) return r;
     last = p.slot;
   }

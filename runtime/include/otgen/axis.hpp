@@ -65,9 +65,14 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution,
 // profiles numbers the Step-2 cases) is tried before all others: in a control loop the
 // continuation of the last cycle's profile is then found again, not another shape of the
 // same duration. `shapes_tried`, when given, is incremented once per (case, direction, pass)
-// tried (the work done, for benchmarks).
+// tried (the work done, for benchmarks). `own_optimum`, the axis' Step-1 optimum when given,
+// orders the position cases: the shapes that usually give its slower profiles first (which
+// of several valid profiles of the duration is found may depend on it, never whether one
+// is). At most 6 * 84 tries per search (position; 6 * 42 velocity), two searches where the
+// start is outside the limits (before and after the brake): docs/performance.md.
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
                             Direction first = Direction::Up, int preferred_slot = -1,
-                            std::size_t* shapes_tried = nullptr) noexcept;
+                            std::size_t* shapes_tried = nullptr,
+                            const Profile* own_optimum = nullptr) noexcept;
 
 }  // namespace otgen
