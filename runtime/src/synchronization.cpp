@@ -110,41 +110,52 @@ Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& 
 
 namespace {
 
-// Every enabled axis' profile of exactly `duration`: a valid Step-1 profile of that duration
+// One enabled axis' profile of exactly `duration`: a valid Step-1 profile of that duration
 // as it is, otherwise Step 2.
-Result profiles_of_duration(const SynchronizationAxes& axes, double duration) noexcept {
-  const std::span<const AxisProblem> problems = axes.problems;
-  const std::span<const AxisSolution> solutions = axes.solutions;
+Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k,
+                           double duration) noexcept {
+  // A valid Step-1 profile of the synchronization time (the slowest axis' optimum, or the
+  // end of an inoperative interval) is taken as it is; otherwise Step 2.
+  Profile& p = axes.profiles[k];
+  const AxisSolution& s = axes.solutions[k];
+  for (std::size_t i = 0; i < s.valid_count; ++i) {
+    if (std::abs(s.valid[i].duration - duration) <=
+        tolerance::kSynchronizationRounding * std::max(1.0, duration)) {
+      p = s.valid[i];
+      return Result::Working;
+    }
+  }
+  // The axis' own optimum usually moves the way its slower profile has to, and its reached
+  // limits say which shapes are likely (step2_order.hpp); the case that gave it its profile
+  // in the last cycle goes first (in a control loop the continuation of that profile is
+  // found again: no switching between shapes of the same duration).
   int unused_slot = -1;
+  int& last = axes.orders.empty() ? unused_slot : axes.orders[k].fixed_duration_slot;
+  const Result r = solve_fixed_duration(axes.problems[k], duration, p, s.optimal.direction, last,
+                                        &axes.solutions[k].shapes_evaluated, &s.optimal);
+  if (is_error(r)) return r;
+  last = p.slot;
+  return Result::Working;
+}
+
+// Every enabled axis' profile of exactly `duration`. The axes marked in `first` are solved
+// before the others: where one of them has no profile, the others' work is saved.
+Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
+                            const std::array<bool, kMaxSynchronizedAxes>& first = {}) noexcept {
+  const std::span<const AxisProblem> problems = axes.problems;
   for (std::size_t k = 0; k < problems.size(); ++k) {
+    if (axes.enabled[k]) continue;
     Profile& p = axes.profiles[k];
-    if (!axes.enabled[k]) {
-      p = Profile{};
-      p.start = problems[k].start;
-      p.boundary.fill(problems[k].start);
-      continue;
+    p = Profile{};
+    p.start = problems[k].start;
+    p.boundary.fill(problems[k].start);
+  }
+  for (const bool marked : {true, false}) {
+    for (std::size_t k = 0; k < problems.size(); ++k) {
+      if (!axes.enabled[k] || first[k] != marked) continue;
+      const Result r = profile_of_duration(axes, k, duration);
+      if (is_error(r)) return r;
     }
-    // A valid Step-1 profile of the synchronization time (the slowest axis' optimum, or the
-    // end of an inoperative interval) is taken as it is; otherwise Step 2.
-    const AxisSolution& s = solutions[k];
-    bool found = false;
-    for (std::size_t i = 0; i < s.valid_count && !found; ++i) {
-      if (std::abs(s.valid[i].duration - duration) <=
-          tolerance::kSynchronizationRounding * std::max(1.0, duration)) {
-        p = s.valid[i];
-        found = true;
-      }
-    }
-    if (found) continue;
-    // The axis' own optimum usually moves the way its slower profile has to, and its reached
-    // limits say which shapes are likely (step2_order.hpp); the case that gave it its profile
-    // in the last cycle goes first (in a control loop the continuation
-    // of that profile is found again: no switching between shapes of the same duration).
-    int& last = axes.orders.empty() ? unused_slot : axes.orders[k].fixed_duration_slot;
-    const Result r = solve_fixed_duration(problems[k], duration, p, s.optimal.direction, last,
-                                          &axes.solutions[k].shapes_evaluated, &s.optimal);
-    if (is_error(r)) return r;
-    last = p.slot;
   }
   return Result::Working;
 }
@@ -157,11 +168,13 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
   const std::size_t count = axes.problems.size();
   const std::span<const AxisSolution> solutions = axes.solutions;
   std::array<AxisDurations, kMaxSynchronizedAxes> reachable{};
+  std::array<std::size_t, kMaxSynchronizedAxes> axis_of{};  // reachable[i] is of axis_of[i]
   std::size_t active = 0;
   double slowest = request.minimum > 0.0 ? request.minimum : 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     if (!axes.enabled[k]) continue;
     axes.solutions[k].shapes_evaluated = 0;  // profiles_of_duration counts this call's
+    axis_of[active] = k;
     reachable[active++] = reachable_durations(solutions[k]);
     slowest = std::max(slowest, solutions[k].optimal.duration);
   }
@@ -172,7 +185,13 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     // its end is one) splits by rounding into two valid profiles around the true duration,
     // and the sliver between them is no real interval. Where every axis has a validated
     // profile of that minimum, it is the synchronization time.
-    if (!is_error(profiles_of_duration(axes, slowest))) {
+    // The axes whose valid profiles block that minimum go first: they are the ones that
+    // usually have no profile of it.
+    std::array<bool, kMaxSynchronizedAxes> blocked{};
+    for (std::size_t i = 0; i < active; ++i) {
+      blocked[axis_of[i]] = blocking(slowest, {&reachable[i], 1}) != nullptr;
+    }
+    if (!is_error(profiles_of_duration(axes, slowest, blocked))) {
       duration = slowest;
       return Result::Working;
     }
