@@ -128,10 +128,10 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
 
 // The first fixed-duration case that gives a valid profile of the duration: the previous
 // cycle's (slot) first, then every case toward `first` in `order` (the likely shapes first),
-// then the other direction; where
-// none does, again with refinement (only the cases that had a plausible candidate), then
-// with the polynomials' touching points. Counts every case tried in `tried`: at most
-// 6 * cases (2 * cases per pass; the preferred case replaces its plain try).
+// then the other direction; where none does, again with refinement (only the cases that had
+// a plausible candidate), then with the polynomials' touching points. Counts every case
+// tried in `tried`: at most 6 * cases (2 * cases per pass; the preferred case replaces its
+// plain try).
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
             int preferred_slot, const detail::PositionShapeOrder& order,
             std::size_t& tried) noexcept {
