@@ -4,12 +4,10 @@
 // sub-cycle remainder: 1e-4 T and 1e-7 T left), for one axis (solve_axis) and for several
 // time-synchronized axes (Generator::calculate), on the random problems of the property tests.
 //
-// Replans with 1e-7 T left are counted and printed, not failed: there the remainder is a
-// phase shorter than the rounding of the time at which the state was sampled allows to
-// place exactly (a state of a 10 s trajectory sampled 1 us before its end), and a few in 10^5
-// still miss it. So are synchronized replans near the end: there an axis' Step-2 profile a
-// little longer than its own remainder is not always found (ErrorSynchronization) and
-// rounding-split pairs of valid profiles can still block the remainder.
+// One axis must pass at all three times. Synchronized replans are checked at the random t
+// only, and counted near the end: there an axis' Step-2 profile a little longer than its own
+// remainder is not always found (ErrorSynchronization) and rounding-split pairs of valid
+// profiles can still block the remainder.
 //
 // What the inputs themselves resolve is allowed on top: where the displacement is only a few
 // thousand ulps of the positions, moving the target by the rounding of those positions moves
@@ -17,10 +15,11 @@
 // displacement). That spread is measured by solving again with the start or the target moved
 // by kResolutionUlps ulps (the spread of those solves among themselves, so that a miss of the
 // solve under test does not excuse itself), not assumed. OTGEN_LONG_TESTS=1 runs a hundred
-// times as many problems: one axis passes (0 of 1.93 M replans miss at random t and 1e-4 T
-// left; 101 at 1e-7 T left, counted); time-synchronized does not yet (2 ErrorSynchronization
-// of 300 k at random t; near the end 52 errors and 267 off the remainder at 1e-4 T left).
-// `otgen_bellman_census` lists every failing one-axis replan as a solve_axis call.
+// times as many problems: one axis passes (0 of 5.8 M replans miss); time-synchronized does
+// not yet (of 300 k problems, 2 ErrorSynchronization at the random t: an axis asked for 4700
+// times its own minimum, which Step 2 does not find; near the end 52 errors and 260 off the
+// remainder at 1e-4 T left). `otgen_bellman_census` lists every failing one-axis replan as a
+// solve_axis call.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,9 +47,9 @@ std::size_t problem_count(std::size_t default_count) {
 #endif
 }
 
-// The kinds that must pass: one axis at a random t and 1e-4 T before the end; synchronized
-// axes at a random t (the later ones are counted, see above).
-constexpr std::size_t kCheckedKindsOneAxis = 2;
+// The kinds that must pass: one axis at every replan time; synchronized axes at a random t
+// (the later ones are counted, see above).
+constexpr std::size_t kCheckedKindsOneAxis = kReplanKinds;
 constexpr std::size_t kCheckedKindsSynchronized = 1;
 
 // "N (a / b / c)": a total and its split over the first `kinds` replan kinds.
