@@ -15,11 +15,10 @@
 // displacement). That spread is measured by solving again with the start or the target moved
 // by kResolutionUlps ulps (the spread of those solves among themselves, so that a miss of the
 // solve under test does not excuse itself), not assumed. OTGEN_LONG_TESTS=1 runs a hundred
-// times as many problems: one axis passes (0 of 5.8 M replans miss); time-synchronized does
-// not yet (of 300 k problems, 2 ErrorSynchronization at the random t: an axis asked for 4700
-// times its own minimum, which Step 2 does not find; near the end 52 errors and 260 off the
-// remainder at 1e-4 T left). `otgen_bellman_census` lists every failing one-axis replan as a
-// solve_axis call.
+// times as many problems and passes: one axis 0 misses in 5.8 M replans; time-synchronized 0
+// at the random t of 300 k problems, and near the end (counted) 47 errors and 291 off the
+// remainder at 1e-4 T left, 1136 and 142 at 1e-7 T left. `otgen_bellman_census` lists every
+// failing one-axis replan as a solve_axis call.
 #include <gtest/gtest.h>
 
 #include <algorithm>

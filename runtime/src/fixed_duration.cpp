@@ -185,6 +185,32 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   return false;
 }
 
+// Where no shape has a profile of the duration from a moving start, the acceleration is first
+// ramped to zero at maximum jerk (in the pre-trajectory, Profile::brake_t), and the rest is
+// searched from there. A duration thousands of times the axis' own minimum (a tiny motion
+// whose first ramp already meets the target) leaves the shapes a creep at a velocity of
+// 1e-13 of the start's, which their polynomials, written in the start's magnitudes, do not
+// resolve; from the settled state the creep is in its own units. Only after the plain search
+// failed, so no profile it finds changes.
+bool settle_then_search(const AxisProblem& problem, double duration, Profile& out, Direction first,
+                        int preferred_slot, const detail::PositionShapeOrder& order,
+                        std::size_t& tried) noexcept {
+  const double a0 = problem.start.a;
+  const double ramp = std::abs(a0) / problem.limits.jmax;
+  if (a0 == 0.0 || !(ramp < duration)) return false;
+  const double jerk = a0 > 0.0 ? -problem.limits.jmax : problem.limits.jmax;
+  const State& s = problem.start;
+  AxisProblem rest = problem;
+  rest.start = {s.p + ramp * (s.v + ramp * (s.a / 2 + ramp * jerk / 6)),
+                s.v + ramp * (s.a + ramp * jerk / 2), 0.0};
+  if (!search(rest, duration - ramp, out, first, preferred_slot, order, tried)) return false;
+  out.brake_t = {ramp, 0.0};
+  out.brake_j = {jerk, 0.0};
+  out.start = problem.start;
+  out.duration = duration;
+  return true;
+}
+
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
@@ -201,7 +227,8 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
   std::size_t unused = 0;
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
   if (!detail::start_outside_limits(problem)) {
-    return search(problem, duration, out, first, preferred_slot, order, tried)
+    if (search(problem, duration, out, first, preferred_slot, order, tried)) return Result::Working;
+    return settle_then_search(problem, duration, out, first, preferred_slot, order, tried)
                ? Result::Working
                : Result::ErrorSynchronization;
   }

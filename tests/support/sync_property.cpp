@@ -336,7 +336,12 @@ std::string verify_axis(const AxisCase& c, const Profile& profile, double durati
   auto add = [&out](const std::string& s) { out += (out.empty() ? "" : "; ") + s; };
   if (!ok(report, tol))
     add("not verified: " + failures(report, tol) + " [" + describe(report) + "]");
-  if (!c.degenerated && profile.brake_duration() != 0.0) {
+  // (Step 2 may settle a moving start's acceleration first: one ramp at maximum jerk onto
+  // zero acceleration, see solve_fixed_duration.)
+  const bool settling = profile.brake_t[1] == 0.0 && profile.boundary[0].a == 0.0 &&
+                        std::fabs(profile.brake_j[0]) == p.limits.jmax &&
+                        profile.brake_j[0] * profile.start.a < 0.0;
+  if (!c.degenerated && profile.brake_duration() != 0.0 && !settling) {
     add(printf_string("a brake of %.17g s for a start inside the limits",
                       profile.brake_duration()));
   }
