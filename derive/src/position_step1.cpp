@@ -198,22 +198,19 @@ CaseDerivation lone_phase_case(const Symbols& s, const char* limits, std::size_t
 
 // Two final ramps of opposite jerk, phases 1 and 3 of the UDDU template (up then down; the
 // DOWN direction gives down then up), every other phase of zero duration: the remainder of a
-// profile replanned inside the ramp before its last one. The acceleration ties t3 to t1; one
-// of the other end conditions fixes t1 and the validation checks the third. The templates
-// (UDDU NONE) use both together, in polynomials that square the velocities, and so resolve the
-// pair poorly where either condition is ill-conditioned:
-// - PAIR_FROM_P: t1 from the position (a cubic, linear in the velocities), for a velocity far
-//   above the acceleration's scale (1e6 normalized: the rounding of v^2 swamps the remainder);
-// - PAIR_FROM_V: t1 from the velocity (the peak a0 + t1 is a square root), for a displacement
-//   of a few thousand ulps of the positions, whose rounding the position check then allows.
-CaseDerivation ramp_pair_case(const Symbols& s, bool from_position) {
+// profile replanned inside the ramp before its last one. The acceleration ties t3 to t1 and the
+// position, linear in the velocities, fixes t1 (a cubic); the validation checks the velocity.
+// The templates reach the pair only through polynomials that square the velocities, whose
+// rounding swamps it where the velocity is far above the acceleration's scale (1e6
+// normalized). (The pair from the velocity instead is the pinned UDUD NONE template.)
+CaseDerivation ramp_pair_case(const Symbols& s) {
   CaseDerivation c;
   c.signs = "UDDU";
-  c.limits = from_position ? "PAIR_FROM_P" : "PAIR_FROM_V";
+  c.limits = "PAIR_FROM_P";
   c.jerk_signs = control_jerk_signs(false);
   std::array<ex, 7> t{};
   t.fill(0);
-  t[0] = from_position ? ex(s.u) : ex(s.A1 - s.a0);
+  t[0] = s.u;
   t[2] = s.t3;
   t[2] = solve_linear(integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs)[6].a - s.af, s.t3);
   c.durations = t;
@@ -223,17 +220,8 @@ CaseDerivation ramp_pair_case(const Symbols& s, bool from_position) {
   known_t.fill(0);
   known_t[0] = GiNaC::numeric(1, 2);
   known_t[2] = GiNaC::numeric(3, 4);
-  c.known = CaseDerivation::KnownProfile{known_t,
-                                         GiNaC::numeric(1, 3),
-                                         GiNaC::numeric(1, 4),
-                                         1,
-                                         -1,
-                                         from_position ? GiNaC::numeric(1, 2) : 0};
-  if (!from_position) {
-    c.definitions.push_back(
-        solve_pure_quadratic(GiNaC::expand(states[6].v - s.vf), s.A1, c.jerk_signs[0]));
-    return c;
-  }
+  c.known = CaseDerivation::KnownProfile{known_t, GiNaC::numeric(1, 3), GiNaC::numeric(1, 4), 1,
+                                         -1,      GiNaC::numeric(1, 2)};
   c.unknown = "t1 (duration of the first ramp)";
   c.root_phase = 0;
   c.coefficients = polynomial_coefficients(GiNaC::expand(states[6].p - s.dp), s.u, s.inputs());
@@ -251,7 +239,7 @@ CaseDerivation ramp_pair_case(const Symbols& s, bool from_position) {
 //   synchronized profiles end at a free level);
 // - CRUISE: a cruise at the start's velocity, from the position (inside a final cruise: a
 //   target met at its velocity, on a limit or not);
-// - PAIR_FROM_P, PAIR_FROM_V: two ramps (ramp_pair_case).
+// - PAIR_FROM_P: two ramps, t1 from the position (ramp_pair_case).
 std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
   using GiNaC::numeric;
   return {
@@ -263,8 +251,7 @@ std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
           numeric(1, 4)),
       lone_phase_case(
           s, "CRUISE", 3, s.t4, 0, [&](const SymbolicState& e) { return e.p - s.dp; }, 0),
-      ramp_pair_case(s, true),
-      ramp_pair_case(s, false),
+      ramp_pair_case(s),
   };
 }
 

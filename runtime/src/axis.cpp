@@ -24,10 +24,10 @@ namespace {
 constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
-// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise and the two final
-// ramp pairs, each up and down (the remainders near an end, see derive/src/position_step1.cpp).
+// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise and the final
+// ramp pair, each up and down (the remainders near an end, see derive/src/position_step1.cpp).
 constexpr int kFinalRampCase = static_cast<int>(generated::PositionStep1Case::UdduRamp);
-constexpr int kFinalCases = 5;
+constexpr int kFinalCases = 4;
 static_assert(kFinalRampCase == 2 * kStep1Cases);
 static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase].final_piece ==
@@ -38,8 +38,8 @@ static_assert(generated::kPositionStep1Cases[kFinalRampCase + 2].final_piece ==
               generated::FinalPiece::Cruise);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase + 3].final_piece ==
               generated::FinalPiece::RampPairFromPosition);
-static_assert(generated::kPositionStep1Cases[kFinalRampCase + 4].final_piece ==
-              generated::FinalPiece::RampPairFromVelocity);
+// The pinned UDUD NONE template: the final ramp pair from the velocity (its peak a0 + t1).
+constexpr int kRampPairFromVelocityCase = static_cast<int>(generated::PositionStep1Case::UdudNone);
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
 
 struct Search {
@@ -47,10 +47,12 @@ struct Search {
   const detail::Scale& scale;
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
-  // The positions' own resolution (see validate_candidate), allowed to the lone final cases
-  // only: a remainder near its end lies on their manifold to the rounding of its state. The
-  // cases whose position is solved for need none, and the pinned UDUD templates, which only
-  // check it, would otherwise pass near their manifold where the exact minimum is slower.
+  // The positions' own resolution (see validate_candidate), allowed to the final pieces whose
+  // position is checked, not solved for (the lone ramp, hold and cruise, and UDUD NONE, the
+  // ramp pair from the velocity): a remainder near its end lies on their manifold to the
+  // rounding of its state. There a profile within it can be faster than the exact minimum of
+  // the rounded inputs (the exact reference counts those). The other pinned UDUD templates
+  // get none.
   double position_resolution = 0.0;
   bool touching = false;  // roots are the polynomials' touching points (second pass)
   // The candidate under validation, one per search: its boundary states are zeroed on
@@ -142,7 +144,7 @@ struct Search {
   }
 
   // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above, then
-  // the lone final ramp, hold, cruise and ramp pairs (each up, then down).
+  // the lone final ramp, hold, cruise and ramp pair (each up, then down).
   static int generated_case(std::uint8_t slot) noexcept {
     if (slot >= kFinalRampSlot) return kFinalRampCase + (slot - kFinalRampSlot) / 2;
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
@@ -157,7 +159,8 @@ struct Search {
     if (info.degree == 0) {
       generated::Durations t;
       if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
-      const double resolution = slot >= kFinalRampSlot ? position_resolution : 0.0;
+      const bool final_piece = slot >= kFinalRampSlot || case_index == kRampPairFromVelocityCase;
+      const double resolution = final_piece ? position_resolution : 0.0;
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
                                      resolution) ||
           refine_cruise(in, info.jerk_signs, candidate)) {
@@ -282,7 +285,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
     }
-    // The lone final ramp, hold and cruise and the ramp pairs: the remainders of profiles
+    // The lone final ramp, hold and cruise and the ramp pair: the remainders of profiles
     // replanned inside their last phases, which the templates reach only where they are
     // ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {

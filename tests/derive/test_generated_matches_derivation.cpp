@@ -147,7 +147,6 @@ void expect_typed_table(const std::vector<CaseDerivation>& cases,
                                 : c.limits == "HOLD"        ? g::FinalPiece::Hold
                                 : c.limits == "CRUISE"      ? g::FinalPiece::Cruise
                                 : c.limits == "PAIR_FROM_P" ? g::FinalPiece::RampPairFromPosition
-                                : c.limits == "PAIR_FROM_V" ? g::FinalPiece::RampPairFromVelocity
                                                             : g::FinalPiece::None;
     EXPECT_EQ(info.final_piece, piece) << name;
     EXPECT_EQ(info.degree, c.degree()) << name;
