@@ -35,6 +35,10 @@ const char* result_name(Result r) noexcept {
       return "ErrorSynchronization";
     case Result::ErrorUnsupported:
       return "unsupported";
+    case Result::ErrorTargetBeyondLimits:
+      return "ErrorTargetBeyondLimits";
+    case Result::ErrorTargetNotInterceptable:
+      return "ErrorTargetNotInterceptable";
   }
   return "unknown";
 }

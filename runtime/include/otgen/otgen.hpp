@@ -26,8 +26,10 @@
 #include <span>
 
 #include "otgen/axis.hpp"
+#include "otgen/interception.hpp"
 #include "otgen/phase_synchronization.hpp"
 #include "otgen/synchronization.hpp"
+#include "otgen/target_motion.hpp"
 #include "otgen/trajectory_queries.hpp"
 #include "otgen/types.hpp"
 
@@ -79,6 +81,10 @@ struct InputParameter : AxisCount<DOFs> {
   // earlier than it.
   std::array<bool, kCapacity> synchronized = filled(true);
   std::array<Interface, kCapacity> interface = filled_with(Interface::Position);  // per axis
+  // Per axis: Fixed, the target as given; or Moving, `target` is the state now of a target
+  // that moves on with constant acceleration target.a, and the axes meet it at the earliest
+  // time they can (target_motion.hpp). Re-predict it every cycle by giving its new state.
+  std::array<TargetMotion, kCapacity> target_motion = filled_with(TargetMotion::Fixed);
   // The synchronized axes take at least this long (seconds; 0: no minimum). With
   // Synchronization::None, or no synchronized axis, each axis does on its own.
   double minimum_duration = 0.0;
@@ -180,8 +186,9 @@ bool same_request(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) 
     const Limits& y = b.limits[k];
     if (!same_state(a.target[k], b.target[k]) || a.enabled[k] != b.enabled[k] ||
         a.synchronized[k] != b.synchronized[k] || a.interface[k] != b.interface[k] ||
-        !same_limit(x.vmax, y.vmax) || !same_limit(x.vmin, y.vmin) || !same_limit(x.amax, y.amax) ||
-        !same_limit(x.amin, y.amin) || !same_limit(x.jmax, y.jmax)) {
+        a.target_motion[k] != b.target_motion[k] || !same_limit(x.vmax, y.vmax) ||
+        !same_limit(x.vmin, y.vmin) || !same_limit(x.amax, y.amax) || !same_limit(x.amin, y.amin) ||
+        !same_limit(x.jmax, y.jmax)) {
       return false;
     }
   }
@@ -206,6 +213,8 @@ bool same_input(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) no
 
 template <std::size_t DOFs>
 class Generator {
+  static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
+
  public:
   explicit Generator(double cycle_time) noexcept : cycle_time_(cycle_time) {}
   double cycle_time() const noexcept { return cycle_time_; }
@@ -283,7 +292,143 @@ class Generator {
            (request.step <= 0.0 || duration == std::round(duration / request.step) * request.step);
   }
 
+  // Whether axis k is time- or phase-synchronized with the others (a moving target is never
+  // at rest: TimeIfNecessary synchronizes it).
+  static bool is_synchronized(const InputParameter<DOFs>& input, std::size_t k,
+                              const bool* moving) noexcept {
+    const Synchronization sync = input.synchronization;
+    const bool target_at_rest =
+        !(moving && moving[k]) && input.target[k].v == 0.0 && input.target[k].a == 0.0;
+    return sync != Synchronization::None && input.synchronized[k] &&
+           !(sync == Synchronization::TimeIfNecessary && target_at_rest);
+  }
+
   Result plan(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory) noexcept {
+    for (std::size_t k = 0; k < input.size() && k < kCapacity; ++k) {
+      if (input.enabled[k] && input.target_motion[k] == TargetMotion::Moving) {
+        return plan_interception(input, trajectory);
+      }
+    }
+    return plan_fixed(input, trajectory);
+  }
+
+  // Moving targets: planned in each one's frame (target_motion.hpp), the motion added back;
+  // where an accelerating target's relaxed frame breaks the absolute velocity limits, the
+  // earliest T is searched (interception.hpp).
+  Result plan_interception(const InputParameter<DOFs>& input,
+                           Trajectory<DOFs>& trajectory) noexcept {
+    const std::size_t n = input.size();
+    if (n > kCapacity) return Result::ErrorInvalidInput;
+    relative_ = input;
+    std::array<bool, kCapacity> moving{};
+    std::array<bool, kCapacity> relaxed{};
+    std::array<TimeWindow, kCapacity> windows{};
+    std::array<AxisProblem, kCapacity> absolute{};
+    bool any_relaxed = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      absolute[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
+      if (!input.enabled[k]) continue;
+      Result r = complete_limits(absolute[k]);
+      if (is_error(r)) return r;
+      if (input.target_motion[k] != TargetMotion::Moving) continue;
+      r = check_target_motion(absolute[k], windows[k]);
+      if (is_error(r)) return r;
+      const RelativeProblem rel = relative_problem(absolute[k], windows[k]);
+      relative_.current[k] = rel.problem.start;
+      relative_.target[k] = rel.problem.target;
+      relative_.limits[k] = rel.problem.limits;
+      relative_.target_motion[k] = TargetMotion::Fixed;
+      moving[k] = true;
+      relaxed[k] = !rel.exact;
+      any_relaxed = any_relaxed || relaxed[k];
+    }
+    const Result r = plan_fixed(relative_, trajectory, moving.data());
+    if (!is_error(r)) {
+      for (std::size_t k = 0; k < n; ++k) {
+        if (moving[k]) add_target_motion(trajectory.profiles_[k], input.target[k]);
+      }
+    }
+    if (!any_relaxed) return r;
+    // A relaxed axis whose trajectory keeps the absolute velocity limits met its target at
+    // the earliest time (a lower bound that is feasible); otherwise search from that bound.
+    std::array<bool, kCapacity> search{};
+    bool search_synchronized = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      search[k] = relaxed[k] && (is_error(r) || !keeps_velocity_limits(trajectory.profiles_[k],
+                                                                       absolute[k].limits));
+      search_synchronized =
+          search_synchronized || (search[k] && is_synchronized(input, k, moving.data()));
+    }
+    return search_interception(input, absolute, moving, windows, search, search_synchronized,
+                               is_error(r) ? 0.0 : trajectory.duration_, trajectory);
+  }
+
+  // The axes `search` marks found no interception in the relaxed frame: each free one is
+  // searched alone, then the synchronized ones together (all of them when one of them is
+  // marked), from the relaxed plan's durations as lower bounds.
+  Result search_interception(const InputParameter<DOFs>& input,
+                             const std::array<AxisProblem, kCapacity>& absolute,
+                             const std::array<bool, kCapacity>& moving,
+                             const std::array<TimeWindow, kCapacity>& windows,
+                             const std::array<bool, kCapacity>& search, bool search_synchronized,
+                             double relaxed_duration, Trajectory<DOFs>& trajectory) noexcept {
+    const std::size_t n = input.size();
+    const bool discrete = input.duration_discretization == DurationDiscretization::Discrete;
+    const double step = discrete ? cycle_time_ : 0.0;
+    double free_longest = 0.0;
+    std::array<bool, kCapacity> group{};
+    double group_end = std::numeric_limits<double>::infinity();
+    std::size_t group_count = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!input.enabled[k]) continue;
+      Profile& p = trajectory.profiles_[k];
+      if (is_synchronized(input, k, moving.data())) {
+        group[k] = true;
+        ++group_count;
+        if (moving[k]) group_end = std::min(group_end, windows[k].end);
+        continue;
+      }
+      if (search[k]) {
+        const DurationRequest own{input.minimum_duration, step};
+        double duration = 0.0;
+        const Result r = intercept_by_search(axes_of(absolute, kAxisEnabled, k, 1, trajectory),
+                                             std::span<const bool>(moving.data() + k, 1),
+                                             relaxed_duration > 0.0 ? p.duration : 0.0,
+                                             windows[k].end, own, duration);
+        if (is_error(r)) return r;
+      }
+      free_longest = std::max(free_longest, p.duration);
+    }
+    trajectory.duration_ = free_longest;
+    if (group_count == 0) return Result::Working;
+    if (!search_synchronized) {
+      for (std::size_t k = 0; k < n; ++k) {
+        if (group[k])
+          trajectory.duration_ = std::max(trajectory.duration_, trajectory.profiles_[k].duration);
+      }
+      return Result::Working;
+    }
+    // The synchronized axes in the absolute frame (phase synchronization is not searched:
+    // time synchronization instead).
+    const bool phase = input.synchronization == Synchronization::Phase ||
+                       input.synchronization == Synchronization::StraightLine;
+    trajectory.sync_applied_ = Synchronization::Time;
+    trajectory.phase_fallback_ = phase ? PhaseFallback::Unsupported : PhaseFallback::None;
+    const DurationRequest request{std::max(input.minimum_duration, free_longest), step};
+    double duration = 0.0;
+    const Result r = intercept_by_search(axes_of(absolute, group.data(), 0, n, trajectory),
+                                         std::span<const bool>(moving.data(), n), relaxed_duration,
+                                         group_end, request, duration);
+    if (is_error(r)) return r;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!group[k]) continue;
+      trajectory.duration_ = std::max(trajectory.duration_, trajectory.profiles_[k].duration);
+    }
+    return r;
+  }
+
+  Result plan_fixed(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory,
+                    const bool* moving = nullptr) noexcept {
     static_assert(kCapacity <= kMaxSynchronizedAxes);
     const std::size_t n = input.size();
     if (n > kCapacity) return Result::ErrorInvalidInput;
@@ -309,9 +454,7 @@ class Generator {
       if (!input.enabled[k]) continue;
       const Result r = complete_limits(problems[k]);
       if (is_error(r)) return r;
-      const bool target_at_rest = input.target[k].v == 0.0 && input.target[k].a == 0.0;
-      synchronized[k] = sync != Synchronization::None && input.synchronized[k] &&
-                        !(sync == Synchronization::TimeIfNecessary && target_at_rest);
+      synchronized[k] = is_synchronized(input, k, moving);
       synchronized_count += synchronized[k] ? 1 : 0;
     }
     double free_longest = 0.0;
@@ -414,7 +557,6 @@ class Generator {
     return p;
   }
 
-  static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
   static constexpr bool kAxisEnabled[1] = {true};
   double cycle_time_;
   // What the trajectory being followed was planned for, its current state advanced to the
@@ -427,6 +569,7 @@ class Generator {
   std::uint64_t cycles_ = 0;  // along the trajectory being followed
   std::array<CaseOrder, kCapacity> orders_{};
   std::array<AxisSolution, kCapacity> solutions_{};
+  InputParameter<DOFs> relative_{};  // scratch: the input seen from moving targets
 };
 
 }  // namespace otgen

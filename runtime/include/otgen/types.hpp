@@ -27,6 +27,10 @@ enum class Result : int {
   ErrorNoProfile = -209,          // no valid profile found (internal failure)
   ErrorSynchronization = -210,    // no profile of the synchronization duration found
   ErrorUnsupported = -211,        // not returned any more (every synchronization exists)
+  ErrorTargetBeyondLimits = -212,      // a moving target's own motion is beyond the limits
+                                       // whenever it could be met (target_motion.hpp)
+  ErrorTargetNotInterceptable = -213,  // a moving target leaves the velocity limits before
+                                       // any time at which the axes could meet it
 };
 
 // The magnitudes the arithmetic supports: states up to kMaxMagnitude (denormal residuals
@@ -85,6 +89,12 @@ constexpr std::size_t kPhases = 7;
 // What the target fixes: the full state (position interface) or only velocity and
 // acceleration (velocity interface, position free).
 enum class Interface : std::uint8_t { Position = 0, Velocity = 1 };
+
+// How an axis' target moves. Fixed: the target state is met as given (a point, passed with
+// the given velocity and acceleration). Moving: the target state is that of a body moving
+// with constant acceleration target.a, given at the time of the calculation; the trajectory
+// meets it at the earliest time T it can, in its state at T (target_motion.hpp).
+enum class TargetMotion : std::uint8_t { Fixed = 0, Moving = 1 };
 
 constexpr std::size_t kBrakePhases = 2;
 

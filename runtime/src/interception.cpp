@@ -1,0 +1,115 @@
+#include "otgen/interception.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "otgen/target_motion.hpp"
+
+namespace otgen {
+
+namespace {
+
+// The axes' problems toward their targets' states at a candidate T, and whether T is feasible.
+class InterceptionProblems {
+ public:
+  InterceptionProblems(const SynchronizationAxes& axes, std::span<const bool> moving) noexcept
+      : axes_(axes), moving_(moving) {}
+
+  // Every enabled axis can be at its target's state at T in exactly T.
+  bool feasible(double duration) noexcept {
+    aim_at(duration);
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < size(); ++k) {
+      if (!axes_.enabled[k]) continue;
+      CaseOrder* order = axes_.orders.empty() ? nullptr : &axes_.orders[k];
+      if (is_error(solve_axis(at_[k], axes_.solutions[k], order))) return false;
+      durations_[count++] = reachable_durations(axes_.solutions[k]);
+    }
+    const DurationRequest exactly{duration, 0.0};
+    return synchronization_time(std::span(durations_.data(), count), exactly) == duration;
+  }
+
+  // The axes of the synchronization toward the targets' states at the last T given.
+  SynchronizationAxes aimed() const noexcept {
+    SynchronizationAxes out = axes_;
+    out.problems = std::span<const AxisProblem>(at_.data(), size());
+    return out;
+  }
+
+  void aim_at(double duration) noexcept {
+    for (std::size_t k = 0; k < size(); ++k) {
+      at_[k] = axes_.problems[k];
+      if (moving_[k]) at_[k].target = target_state_at(axes_.problems[k].target, duration);
+    }
+  }
+
+ private:
+  std::size_t size() const noexcept { return axes_.problems.size(); }
+  const SynchronizationAxes& axes_;
+  std::span<const bool> moving_;
+  std::array<AxisProblem, kMaxSynchronizedAxes> at_{};
+  std::array<AxisDurations, kMaxSynchronizedAxes> durations_{};
+};
+
+// The candidate durations: continuous, or the multiples m * step.
+struct Candidates {
+  double step = 0.0;
+  double at(double index) const noexcept { return step > 0.0 ? index * step : index; }
+  double index_at_or_after(double t) const noexcept {
+    if (!(step > 0.0)) return t;
+    double m = std::ceil(t / step);
+    if (m > 0.0 && (m - 1.0) * step >= t) m -= 1.0;
+    if (m * step < t) m += 1.0;
+    return m;
+  }
+  // Between two indices, or none left (they are neighbours).
+  bool middle(double lo, double hi, double& mid) const noexcept {
+    mid = step > 0.0 ? std::floor(lo + (hi - lo) / 2) : lo + (hi - lo) / 2;
+    return mid > lo && mid < hi;
+  }
+};
+
+}  // namespace
+
+Result intercept_by_search(const SynchronizationAxes& axes, std::span<const bool> moving,
+                           double lower, double upper, const DurationRequest& request,
+                           double& duration) noexcept {
+  if (!axes.consistent() || moving.size() != axes.problems.size()) {
+    return Result::ErrorInvalidInput;
+  }
+  InterceptionProblems problems(axes, moving);
+  const Candidates candidates{request.step};
+  double lo = candidates.index_at_or_after(std::max(lower, request.minimum));
+  if (!(candidates.at(lo) <= upper)) return Result::ErrorTargetNotInterceptable;
+  double hi = lo;
+  bool found = problems.feasible(candidates.at(lo));
+  if (!found) {
+    // Step up geometrically (from a positive start) over the window, then bisect.
+    const double first = std::max(candidates.at(lo), upper * 0x1p-40);
+    const double ratio = std::isfinite(upper)
+                             ? std::max(1.0 + 1.0 / kInterceptionScanSteps,
+                                        std::pow(upper / first, 1.0 / kInterceptionScanSteps))
+                             : 1.0 + 1.0 / kInterceptionScanSteps;
+    double t = first;
+    for (int i = 0; i < 2 * kInterceptionScanSteps && !found; ++i) {
+      t = std::min(t * ratio, upper);
+      hi = std::max(candidates.index_at_or_after(t), lo + (request.step > 0.0 ? 1.0 : 0.0));
+      if (candidates.at(hi) > upper) break;
+      found = problems.feasible(candidates.at(hi));
+      if (!found) lo = hi;
+      if (t >= upper) break;
+    }
+    if (!found) return Result::ErrorTargetNotInterceptable;
+    for (double mid = 0.0; candidates.middle(lo, hi, mid);) {
+      (problems.feasible(candidates.at(mid)) ? hi : lo) = mid;
+    }
+  }
+  const double at = candidates.at(hi);
+  problems.aim_at(at);
+  const Result r = synchronize_time(problems.aimed(), {at, request.step}, duration);
+  if (is_error(r)) return r;
+  // The targets were aimed at their states at `at`: another duration would miss them.
+  return duration == at ? r : Result::ErrorSynchronization;
+}
+
+}  // namespace otgen
