@@ -232,5 +232,12 @@ TEST(Interception, AcceleratingTimeSynchronized) {
   }
 }
 
+// Phase synchronization in the target frame: a straight line relative to the targets (its
+// duration is not the earliest interception, so only the meeting and the limits are checked).
+TEST(Interception, PhaseSynchronized) {
+  run(3, Motion::ConstantVelocity, Synchronization::Phase, problem_count(40), 20);
+  run(3, Motion::Accelerating, Synchronization::Phase, problem_count(40), 21);
+}
+
 }  // namespace
 }  // namespace otgen

@@ -1,9 +1,11 @@
 #include "otgen/interception.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "otgen/target_motion.hpp"
+#include "tolerances.hpp"
 
 namespace otgen {
 
@@ -15,7 +17,9 @@ class InterceptionProblems {
   InterceptionProblems(const SynchronizationAxes& axes, std::span<const bool> moving) noexcept
       : axes_(axes), moving_(moving) {}
 
-  // Every enabled axis can be at its target's state at T in exactly T.
+  // Every enabled axis can be at its target's state at T in exactly T: T passes the
+  // reachable durations of every axis (synchronization_time, to its rounding), and the
+  // synchronization finds each axis' profile of that duration (written to the profiles).
   bool feasible(double duration) noexcept {
     aim_at(duration);
     std::size_t count = 0;
@@ -26,7 +30,14 @@ class InterceptionProblems {
       durations_[count++] = reachable_durations(axes_.solutions[k]);
     }
     const DurationRequest exactly{duration, 0.0};
-    return synchronization_time(std::span(durations_.data(), count), exactly) == duration;
+    if (synchronization_time(std::span(durations_.data(), count), exactly) != duration) {
+      return false;
+    }
+    double synchronized = 0.0;
+    if (is_error(synchronize_time_solved(aimed(), exactly, synchronized))) return false;
+    // The targets were aimed at their states at T: the synchronization may take a profile
+    // within its rounding of it (an inoperative interval's end moves with the target).
+    return std::fabs(synchronized - duration) <= tolerance::kSynchronizationRounding * duration;
   }
 
   // The axes of the synchronization toward the targets' states at the last T given.
@@ -104,12 +115,15 @@ Result intercept_by_search(const SynchronizationAxes& axes, std::span<const bool
       (problems.feasible(candidates.at(mid)) ? hi : lo) = mid;
     }
   }
+  // The profiles of the last feasible candidate.
   const double at = candidates.at(hi);
-  problems.aim_at(at);
-  const Result r = synchronize_time(problems.aimed(), {at, request.step}, duration);
-  if (is_error(r)) return r;
-  // The targets were aimed at their states at `at`: another duration would miss them.
-  return duration == at ? r : Result::ErrorSynchronization;
+  if (!problems.feasible(at)) return Result::ErrorSynchronization;
+  duration = 0.0;
+  for (std::size_t k = 0; k < axes.problems.size(); ++k) {
+    axes.min_durations[k] = axes.enabled[k] ? axes.solutions[k].optimal.duration : 0.0;
+    if (axes.enabled[k]) duration = std::max(duration, axes.profiles[k].duration);
+  }
+  return Result::Working;
 }
 
 }  // namespace otgen
