@@ -76,17 +76,20 @@ RelativeProblem relative_problem(const AxisProblem& absolute, const TimeWindow& 
   return out;
 }
 
-void add_target_motion(Profile& profile, const State& target) noexcept {
+void add_target_motion(Profile& profile, const State& start, const State& target) noexcept {
   const auto add = [&](State& s, double t) {
     const State m = target_state_at(target, t);
     s = {s.p + m.p, s.v + m.v, s.a + m.a};
   };
-  add(profile.start, 0.0);
   double t = profile.brake_duration();
   for (std::size_t k = 0; k <= kPhases; ++k) {
     add(profile.boundary[k], t);
     if (k < kPhases) t += profile.t[k];
   }
+  // The profile starts at the axis' own state, bit for bit (not at its difference from the
+  // target's, added back).
+  profile.start = start;
+  if (profile.brake_duration() == 0.0) profile.boundary[0] = start;
 }
 
 bool keeps_velocity_limits(const Profile& profile, const Limits& limits) noexcept {

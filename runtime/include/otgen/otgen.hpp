@@ -345,7 +345,7 @@ class Generator {
     const Result r = plan_fixed(relative_, trajectory, moving.data());
     if (!is_error(r)) {
       for (std::size_t k = 0; k < n; ++k) {
-        if (moving[k]) add_target_motion(trajectory.profiles_[k], input.target[k]);
+        if (moving[k]) add_target_motion(trajectory.profiles_[k], input.current[k], input.target[k]);
       }
     }
     if (!any_relaxed) return r;

@@ -45,9 +45,9 @@ struct RelativeProblem {
 };
 RelativeProblem relative_problem(const AxisProblem& absolute, const TimeWindow& window) noexcept;
 
-// Adds the target's motion back to a profile planned in its frame: the absolute profile
-// (same jerks and durations; past its end it moves on with the target).
-void add_target_motion(Profile& profile, const State& target) noexcept;
+// Adds the target's motion back to a profile planned in its frame from the absolute `start`:
+// the absolute profile (same jerks and durations; past its end it moves on with the target).
+void add_target_motion(Profile& profile, const State& start, const State& target) noexcept;
 
 // Whether the profile's velocity stays within [vmin, vmax] (each to kLimit of it) from 0 to
 // its end.
