@@ -2,6 +2,7 @@
 // the shell, in a fresh temporary directory), plus a few unit tests of its JSON reader.
 // Tests marked "needs the solver" pass once the runtime's validate/solve are implemented.
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -267,6 +268,23 @@ std::vector<BadInputCase> bad_input_cases() {
        good_rows() + "b" + '\0' + "c,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n",
        normal,
        {"problems.csv:3: field 'id'", "\\x00"}},
+      {"UnknownTargetMotion",
+       true,
+       std::string(kHeader) + ",target\n" +
+           "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1,flying\n",
+       normal,
+       {"problems.csv:2: field 'target'", "'flying'", "fixed or moving"}},
+      {"ExtraFieldAfterTarget",
+       true,
+       std::string(kHeader) + ",target,speed\n" +
+           "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1,moving,3\n",
+       normal,
+       {"problems.csv:1: header", "'speed'"}},
+      {"MissingTargetField",
+       true,
+       std::string(kHeader) + ",target\n" + "b,time,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n",
+       normal,
+       {"problems.csv:2: field 'target'", "missing"}},
       {"UnknownOption",
        true,
        good_rows(),
@@ -771,6 +789,30 @@ TEST_F(CliTest, SyncNoneSolvesEveryAxisOnItsOwn) {
   EXPECT_NE(segments.find("m,1,1,"), std::string::npos) << segments;
   EXPECT_LT(segments.find("m,0,1,"), segments.find("m,1,1,"));
   EXPECT_EQ(segments.find(",-0\n"), std::string::npos) << segments;
+}
+
+// The optional `target` column: a moving target is met at the earliest time, in its state
+// then; the fixed target at that state takes exactly as long (it is the same problem).
+TEST_F(CliTest, BatchMeetsMovingTargets) {
+  write("problems.csv", std::string(kHeader) +
+                            ",target\n"
+                            "m,time,position,0,0,0,0,1,0.5,0,1,-1,1,-1,1,moving\n"
+                            "m,time,position,1,0,0,0,2,0,0,1,-1,1,-1,1,fixed\n"
+                            "fast,none,position,0,0,0,0,1,1.5,0,1,-1,1,-1,1,moving\n");
+  RunResult r = run({"batch", "problems.csv", "-o", "results.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0][1], "ok");
+  EXPECT_EQ(rows[1][1], "ErrorTargetBeyondLimits");  // faster than the axis may move
+  const double t = std::stod(rows[0][2]);
+  write("fixed.csv", std::string(kHeader) + "\n" + "f,none,position,0,0,0,0," +
+                         fmt::format("{:.17g}", 1 + 0.5 * t) + ",0.5,0,1,-1,1,-1,1\n");
+  r = run({"batch", "fixed.csv", "-o", "fixed_results.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  rows = result_rows("fixed_results.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_NEAR(std::stod(rows[0][2]), t, 1e-9 * t);
 }
 
 // A degenerated start (v0 = 2 beyond vmax = 1): the segments file starts with the brake

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cli_error.hpp"
+#include "otgen/target_motion.hpp"
 #include "problem_solver.hpp"
 #include "verifier/verifier.hpp"
 
@@ -33,7 +34,11 @@ void compare_duration(SetAccuracy& set, const std::string& id, double duration, 
 void check_profiles(SetAccuracy& set, const Problem& problem, const ProblemResult& result) {
   for (std::size_t k = 0; k < problem.axes.size(); ++k) {
     // The tests' verifier (docs/method.md section 9), from the problem's own start.
-    const AxisProblem& axis = problem.axes[k];
+    // A moving target is met in its state at the end of the axis' profile.
+    AxisProblem axis = problem.axes[k];
+    if (k < problem.motions.size() && problem.motions[k] == TargetMotion::Moving) {
+      axis.target = target_state_at(axis.target, result.profiles[k].duration);
+    }
     const verify::VerifyReport r = verify::verify_profile(axis, result.profiles[k]);
     const bool position_checked = axis.interface == Interface::Position;
     const long double p_error = position_checked ? r.error_p : 0.0;

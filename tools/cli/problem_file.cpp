@@ -1,6 +1,7 @@
 #include "problem_file.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <array>
 #include <unordered_map>
@@ -33,6 +34,19 @@ Interface parse_interface(const CsvReader& reader, std::string_view word) {
                                              printable(word)));
 }
 
+// The optional 16th column: how the target moves.
+constexpr std::string_view kTargetColumn = "target";
+constexpr std::array<std::string_view, 16> kColumnsWithTarget = {
+    "id", "sync", "interface", "dof",  "p0",   "v0",   "a0",   "pf",
+    "vf", "af",   "vmax",      "vmin", "amax", "amin", "jmax", kTargetColumn};
+
+TargetMotion parse_target_motion(const CsvReader& reader, std::string_view word) {
+  if (word == "fixed") return TargetMotion::Fixed;
+  if (word == "moving") return TargetMotion::Moving;
+  reader.fail_field(kTargetColumn,
+                    fmt::format("unknown word '{}' (expected fixed or moving)", printable(word)));
+}
+
 AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_view>& f,
                        Interface interface) {
   const auto num = [&](std::size_t column) { return reader.number(f[column], kColumns[column]); };
@@ -45,12 +59,28 @@ AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_vi
 }
 
 std::vector<Problem> read_problems(CsvReader& reader) {
-  reader.read_header(kColumns, /*allow_extra=*/false);
+  const std::vector<std::string> header = reader.read_header(kColumns, /*allow_extra=*/true);
+  // One optional column after the fifteen: the target's motion.
+  if (header.size() > kColumns.size() &&
+      (header[kColumns.size()] != kTargetColumn || header.size() > kColumnsWithTarget.size())) {
+    const std::string_view extra =
+        header.size() > kColumnsWithTarget.size() && header[kColumns.size()] == kTargetColumn
+            ? header[kColumnsWithTarget.size()]
+            : header[kColumns.size()];
+    reader.fail(
+        fmt::format("header: unexpected extra field '{}' (the header must be '{}', "
+                    "optionally followed by ',{}')",
+                    printable(extra), fmt::join(kColumns, ","), kTargetColumn));
+  }
+  const bool with_target = header.size() == kColumnsWithTarget.size();
+  const std::span<const std::string_view> columns =
+      with_target ? std::span<const std::string_view>(kColumnsWithTarget)
+                  : std::span<const std::string_view>(kColumns);
   std::vector<Problem> problems;
   std::unordered_map<std::string, std::size_t> first_lines;  // id -> line of its first row
   std::vector<std::string_view> fields;
   while (reader.next_row(fields)) {
-    reader.check_field_count(fields, kColumns);
+    reader.check_field_count(fields, columns);
     const std::string_view id = fields[0];
     if (id.empty()) reader.fail_field("id", "empty");
     reader.check_printable(id, "id");
@@ -58,6 +88,8 @@ std::vector<Problem> read_problems(CsvReader& reader) {
     const Interface interface = parse_interface(reader, fields[2]);
     const std::size_t dof = reader.index(fields[3], "dof");
     const AxisProblem axis = parse_axis(reader, fields, interface);
+    const TargetMotion motion =
+        with_target ? parse_target_motion(reader, fields[kColumns.size()]) : TargetMotion::Fixed;
 
     const bool continues = !problems.empty() && problems.back().id == id;
     if (!continues) {
@@ -72,7 +104,7 @@ std::vector<Problem> read_problems(CsvReader& reader) {
         reader.fail_field(
             "dof", fmt::format("the first row of problem '{}' must be axis 0, not {}", id, dof));
       }
-      problems.push_back(Problem{std::string(id), sync, interface, {}, reader.line()});
+      problems.push_back(Problem{std::string(id), sync, interface, {}, {}, reader.line()});
     }
     Problem& problem = problems.back();
     if (continues) {
@@ -92,6 +124,7 @@ std::vector<Problem> read_problems(CsvReader& reader) {
       }
     }
     problem.axes.push_back(axis);
+    problem.motions.push_back(motion);
   }
   return problems;
 }

@@ -1,6 +1,7 @@
 // The problem CSV format of the reference sets (see tests/data/README.md):
-//   id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax
-// one row per axis; consecutive rows with the same id form one problem.
+//   id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax[,target]
+// one row per axis; consecutive rows with the same id form one problem. The optional last
+// column `target` is `fixed` or `moving` per axis.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "otgen/axis.hpp"
+#include "otgen/types.hpp"
 
 namespace otgen::cli {
 
@@ -23,7 +25,10 @@ struct Problem {
   Sync sync = Sync::Time;
   Interface interface = Interface::Position;
   std::vector<AxisProblem> axes;  // indexed by the `dof` column; each with `interface`
-  std::size_t line = 0;           // line of the problem's first row
+  // Per axis, from the optional `target` column (fixed when absent): a moving target's row
+  // gives its state now (pf, vf, af), met at the earliest time (otgen/target_motion.hpp).
+  std::vector<TargetMotion> motions;
+  std::size_t line = 0;  // line of the problem's first row
 };
 
 // Reads and checks a whole problem file. File-level errors (cannot open, empty, wrong

@@ -5,9 +5,63 @@
 #include <exception>
 #include <thread>
 
+#include "otgen/otgen.hpp"
+
 namespace otgen::cli {
 
-ProblemSolver::ProblemSolver() : scratch_(std::make_unique<AxisSolution>()) {}
+struct ProblemSolver::Planner {
+  Generator<kDynamicDOFs> generator{0.001};  // the cycle time is not used (Continuous)
+  InputParameter<kDynamicDOFs> input;
+  Trajectory<kDynamicDOFs> trajectory;
+};
+
+// The planner is large (a solution per possible axis): allocated once, here, so that no
+// solve allocates.
+ProblemSolver::ProblemSolver()
+    : planner_(std::make_unique<Planner>()), scratch_(std::make_unique<AxisSolution>()) {}
+ProblemSolver::~ProblemSolver() = default;
+
+void ProblemSolver::solve_moving(const Problem& problem, ProblemResult& result) {
+  const std::size_t axes = problem.axes.size();
+  if (axes > kMaxSynchronizedAxes) {
+    result.status = Result::ErrorInvalidInput;
+    return;
+  }
+  InputParameter<kDynamicDOFs>& in = planner_->input;
+  in = InputParameter<kDynamicDOFs>(axes);
+  for (std::size_t k = 0; k < axes; ++k) {
+    in.current[k] = problem.axes[k].start;
+    in.target[k] = problem.axes[k].target;
+    in.limits[k] = problem.axes[k].limits;
+    in.interface[k] = problem.axes[k].interface;
+    in.target_motion[k] = problem.motions[k];
+  }
+  switch (problem.sync) {
+    case Sync::Time:
+      in.synchronization = Synchronization::Time;
+      break;
+    case Sync::Phase:
+      in.synchronization = Synchronization::Phase;
+      break;
+    case Sync::StraightLine:
+      in.synchronization = Synchronization::StraightLine;
+      break;
+    case Sync::None:
+      in.synchronization = Synchronization::None;
+      break;
+  }
+  Trajectory<kDynamicDOFs>& t = planner_->trajectory;
+  result.status = planner_->generator.calculate(in, t);
+  if (is_error(result.status)) return;
+  result.status = Result::Working;
+  result.duration = t.duration();
+  result.sync_applied = t.synchronization_applied();
+  result.phase_fallback = t.phase_fallback();
+  for (std::size_t k = 0; k < axes; ++k) {
+    result.profiles[k] = t.profile(k);
+    result.axis_durations[k] = t.independent_min_durations()[k];
+  }
+}
 
 void ProblemSolver::prepare(const Problem& problem, ProblemResult& result) {
   result.axis_durations.assign(problem.axes.size(), 0.0);
@@ -20,6 +74,11 @@ void ProblemSolver::forget_case_orders() noexcept {
 
 void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
   const std::size_t axes = problem.axes.size();
+  if (std::find(problem.motions.begin(), problem.motions.end(), TargetMotion::Moving) !=
+      problem.motions.end()) {
+    solve_moving(problem, result);
+    return;
+  }
   // Both interfaces go to the runtime: each AxisProblem carries the problem's interface.
   if (orders_.size() < axes) orders_.resize(axes);  // grows only on a new, larger dof count
   result.sync_applied = problem.sync == Sync::None ? Synchronization::None : Synchronization::Time;

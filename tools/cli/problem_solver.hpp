@@ -26,6 +26,7 @@ struct ProblemResult {
 class ProblemSolver {
  public:
   ProblemSolver();
+  ~ProblemSolver();
 
   // Sizes `result` for `problem` so that solve() does not allocate.
   static void prepare(const Problem& problem, ProblemResult& result);
@@ -40,9 +41,14 @@ class ProblemSolver {
   // runtime's); phase-synchronized or straight-line (synchronize_phase, with its fallback to
   // time synchronization). sync_applied says what the profiles are; a single axis is
   // trivially synchronized as asked.
+  // A problem with a moving target (Problem::motions) goes through Generator, which meets
+  // it at the earliest time (otgen/target_motion.hpp).
   void solve(const Problem& problem, ProblemResult& result);
 
  private:
+  void solve_moving(const Problem& problem, ProblemResult& result);
+  struct Planner;  // Generator, input and trajectory of kDynamicDOFs
+  std::unique_ptr<Planner> planner_;
   std::vector<CaseOrder> orders_;          // per axis index, kept across problems
   std::vector<AxisSolution> solutions_;    // per axis index, for synchronization
   std::unique_ptr<AxisSolution> scratch_;  // large: on the heap, reused
