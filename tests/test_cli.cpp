@@ -23,6 +23,7 @@
 #include "atomic_file.hpp"
 #include "beul_table.hpp"
 #include "cli_error.hpp"
+#include "number_format.hpp"
 #include "op_count_report.hpp"
 #include "op_counts.hpp"
 #include "verifier/verifier.hpp"
@@ -1122,6 +1123,44 @@ TEST_F(CliTest, PlanReportsThePhaseFallback) {
 }
 
 // Without synchronization each axis keeps its own duration; T is the longest.
+// A target 1 ahead moving away at 0.5 (limits 1): met at the earliest time, in its state then.
+TEST_F(CliTest, PlanMeetsAMovingTarget) {
+  const RunResult r = run({"plan", "--start", "0,0,0", "--target", "1,0.5,0", "--limits",
+                           "1,-1,1,-1,1", "--target-motion", "moving"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double t = plan_number(r.out, "T");
+  EXPECT_NEAR(plan_number(r.out, "[0] T"), t, 1e-12) << r.out;
+  // Where the target is then: p = 1 + 0.5 T, v = 0.5.
+  EXPECT_EQ(plan_text(r.out, "[0] final"),
+            fmt::format("p {} v 0.5 a 0", otgen::cli::format_double(1 + 0.5 * t)))
+      << r.out;
+  const RunResult bad = run({"plan", "--start", "0,0,0", "--target", "1,2,0", "--limits",
+                             "1,-1,1,-1,1", "--target-motion", "moving"});
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("ErrorTargetBeyondLimits"), std::string::npos) << bad.err;
+}
+
+// Two axes through two waypoints: three legs, each ending where its waypoint is.
+TEST_F(CliTest, PlanThroughWaypoints) {
+  const RunResult r =
+      run({"plan", "--start", "0,0,0", "--target", "3,0,0", "--start", "0,0,0", "--target",
+           "-1,0,0", "--limits", "1,-1,1,-1,1", "--waypoint", "1,0.5,0", "--waypoint", "2,0,0",
+           "--waypoint", "2,0.5,0", "--waypoint", "0,-0.5,0"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(plan_number(r.out, "legs"), 3.0) << r.out;
+  EXPECT_EQ(plan_text(r.out, "[0.0] final"), "p 1 v 0.5 a 0") << r.out;
+  EXPECT_EQ(plan_text(r.out, "[0.1] final"), "p 2 v 0 a 0") << r.out;
+  EXPECT_EQ(plan_text(r.out, "[1.1] final"), "p 0 v -0.5 a 0") << r.out;
+  EXPECT_EQ(plan_text(r.out, "[2.0] final"), "p 3 v 0 a 0") << r.out;
+  // Time-synchronized legs begin together.
+  EXPECT_EQ(plan_number(r.out, "[1.0] begin"), plan_number(r.out, "[1.1] begin")) << r.out;
+  const RunResult odd =
+      run({"plan", "--start", "0,0,0", "--target", "3,0,0", "--start", "0,0,0", "--target",
+           "-1,0,0", "--limits", "1,-1,1,-1,1", "--waypoint", "1,0.5,0"});
+  EXPECT_EQ(odd.exit_code, 2);
+  EXPECT_NE(odd.err.find("once per axis for each waypoint"), std::string::npos) << odd.err;
+}
+
 TEST_F(CliTest, PlanWithoutSynchronization) {
   const RunResult r = run({"plan", "--start", "0,0,0", "--target", "5,0,0", "--start", "0,0,0",
                            "--target", "2,0,0", "--limits", kFig2Limits, "--sync", "none"});

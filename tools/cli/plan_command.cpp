@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "number_format.hpp"
 #include "otgen/axis.hpp"
 #include "otgen/otgen.hpp"
+#include "otgen/waypoints.hpp"
 #include "profile_samples.hpp"
 #include "sync_text.hpp"
 
@@ -48,13 +50,25 @@ std::string usage() {
       "  --sync S            several axes: time (default: all axes end together), phase\n"
       "                      (a straight line when Kroeger's conditions hold), straight_line\n"
       "                      or none (each axis on its own)\n"
+      "  --target-motion M   fixed (default) or moving, once per axis or once for all: a\n"
+      "                      moving target's P,V,A is its state now, and it moves on with\n"
+      "                      constant acceleration A; the axes meet it at the earliest time\n"
+      "  --waypoint P,V,A    a waypoint to pass before the target, once per axis (axis k of\n"
+      "                      waypoint i is occurrence i * axes + k); repeat for more\n"
+      "  --waypoint-motion M fixed (default) or moving, once per --waypoint or once for all\n"
+      "                      (a moving waypoint's state is given at the start)\n"
+      "                      With waypoints, 'legs' gives their number + 1 and each leg's\n"
+      "                      lines are prefixed '[i.k] ' (leg i, axis k), 'begin' first.\n"
       "  --samples FILE.csv  write t,p,v,a,j at 1000 evenly spaced times (several axes:\n"
       "                      t,p_0,v_0,a_0,j_0,p_1,...)\n"
       "  --plot FILE.svg     plot p, v, a, j with gnuplot (gnuplot-nox), one curve per axis\n",
       kMaxSynchronizedAxes);
 }
 
-constexpr std::array<OptionSpec, 7> kOptions = {{
+constexpr std::array<OptionSpec, 10> kOptions = {{
+    {"target-motion", "--target-motion", "", true, true},
+    {"waypoint", "--waypoint", "", true, true},
+    {"waypoint-motion", "--waypoint-motion", "", true, true},
     {"start", "--start", "", true, true},
     {"target", "--target", "", true, true},
     {"limits", "--limits", "", true, true},
@@ -167,7 +181,7 @@ std::vector<AxisProblem> parse_axes(const ParsedArgs& parsed) {
 }
 
 // The single-axis lines; with several axes each line starts with `prefix` ("[k] ").
-void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_count,
+void print_profile(std::ostream& out, const Profile& profile, std::optional<std::size_t> valid,
                    Interface interface, std::string_view prefix = "") {
   if (interface == Interface::Velocity) fmt::print(out, "{}interface  velocity\n", prefix);
   if (profile.brake_duration() > 0.0) {
@@ -183,12 +197,18 @@ void print_profile(std::ostream& out, const Profile& profile, std::size_t valid_
   const State end = profile.final_state();
   fmt::print(out, "{}final      p {} v {} a {}\n", prefix, format_double(end.p),
              format_double(end.v), format_double(end.a));
-  fmt::print(out, "{}valid      {} profile{}\n", prefix, valid_count, valid_count == 1 ? "" : "s");
+  // (Of the axis' own time-optimal problem: not printed for a moving target.)
+  if (valid) fmt::print(out, "{}valid      {} profile{}\n", prefix, *valid, *valid == 1 ? "" : "s");
 }
 
-// What a plan yields: one profile per axis and the data of the printout and plot.
+inline constexpr std::size_t kMaxPlanLegs = 16;
+using PlanChain = WaypointTrajectory<kDynamicDOFs, kMaxPlanLegs>;
+
+// What a plan yields: one profile per axis (the first leg's, with waypoints: then `chain`
+// holds them all) and the data of the printout and plot.
 struct Plan {
   std::vector<Profile> profiles;
+  std::shared_ptr<const PlanChain> chain;
   double duration = 0.0;
   std::string title;
 };
@@ -227,12 +247,15 @@ std::optional<Plan> plan_one_axis(const AxisProblem& problem, std::ostream& out,
 // Several axes through Generator<kDynamicDOFs>. Each axis is first checked and solved on
 // its own (its message names the axis; its 'valid' line counts its own time-optimal
 // profiles). Returns nullopt (after the message on `err`) when there is no trajectory.
-std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems, Synchronization sync,
+// A moving target's axis is not solved on its own (its target is where the target will be).
+std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems,
+                              const std::vector<TargetMotion>& motions, Synchronization sync,
                               std::ostream& out, std::ostream& err) {
   const std::size_t axes = problems.size();
-  std::vector<std::size_t> valid_counts(axes, 0);
+  std::vector<std::optional<std::size_t>> valid_counts(axes);
   auto solution = std::make_unique<AxisSolution>();
   for (std::size_t k = 0; k < axes; ++k) {
+    if (motions[k] == TargetMotion::Moving) continue;
     const char* message = nullptr;
     if (const Result check = validate_axis_problem(problems[k], &message); is_error(check)) {
       fmt::print(err, "otgen plan: axis {}: {}: {}\n", k, result_name(check),
@@ -252,6 +275,7 @@ std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems, Synchron
     input.target[k] = problems[k].target;
     input.limits[k] = problems[k].limits;
     input.interface[k] = problems[k].interface;
+    input.target_motion[k] = motions[k];
   }
   input.synchronization = sync;
   // Large (a solution per possible axis): on the heap. The cycle time is not used here.
@@ -278,6 +302,87 @@ std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems, Synchron
   plan.title =
       fmt::format("{} axes, {} synchronization, T = {:.6g} s", axes, sync_text, plan.duration);
   return plan;
+}
+
+// Through waypoints (calculate_waypoints): every leg's axes with their begin and profile.
+std::optional<Plan> plan_waypoints(const std::vector<AxisProblem>& problems,
+                                   const std::vector<TargetMotion>& motions,
+                                   const std::vector<Waypoint<kDynamicDOFs>>& waypoints,
+                                   Synchronization sync, std::ostream& out, std::ostream& err) {
+  const std::size_t axes = problems.size();
+  if (waypoints.size() + 1 > kMaxPlanLegs) {
+    throw CliError(
+        fmt::format("otgen plan: {} waypoints: at most {}", waypoints.size(), kMaxPlanLegs - 1),
+        kExitUsage);
+  }
+  auto input = std::make_unique<InputParameter<kDynamicDOFs>>(axes);
+  for (std::size_t k = 0; k < axes; ++k) {
+    input->current[k] = problems[k].start;
+    input->target[k] = problems[k].target;
+    input->limits[k] = problems[k].limits;
+    input->interface[k] = problems[k].interface;
+    input->target_motion[k] = motions[k];
+  }
+  input->synchronization = sync;
+  auto generator = std::make_unique<Generator<kDynamicDOFs>>(0.001);
+  auto chain = std::make_shared<PlanChain>();
+  auto scratch = std::make_unique<InputParameter<kDynamicDOFs>>();
+  auto leg = std::make_unique<Trajectory<kDynamicDOFs>>();
+  if (const Result r = calculate_waypoints(*generator, *input, waypoints, *chain, *scratch, *leg);
+      is_error(r)) {
+    fmt::print(err, "otgen plan: no trajectory through the waypoints: {}\n", result_name(r));
+    return std::nullopt;
+  }
+  fmt::print(out, "axes       {}\n", axes);
+  fmt::print(out, "legs       {}\n", chain->leg_count());
+  fmt::print(out, "T          {}\n", format_double(chain->duration()));
+  for (std::size_t i = 0; i < chain->leg_count(); ++i) {
+    for (std::size_t k = 0; k < axes; ++k) {
+      const std::string prefix = fmt::format("[{}.{}] ", i, k);
+      fmt::print(out, "{}begin      {}\n", prefix, format_double(chain->leg_begin(i, k)));
+      print_profile(out, chain->profile(i, k), std::nullopt, problems[k].interface, prefix);
+    }
+  }
+  Plan plan;
+  for (std::size_t k = 0; k < axes; ++k) plan.profiles.push_back(chain->profile(0, k));
+  plan.duration = chain->duration();
+  plan.chain = chain;
+  plan.title =
+      fmt::format("{} ax{} through {} waypoint{}, T = {:.6g} s", axes, axes == 1 ? "is" : "es",
+                  waypoints.size(), waypoints.size() == 1 ? "" : "s", plan.duration);
+  return plan;
+}
+
+TargetMotion parse_motion(const std::optional<std::string>& word, std::string_view option) {
+  if (!word || *word == "fixed") return TargetMotion::Fixed;
+  if (*word == "moving") return TargetMotion::Moving;
+  throw CliError(fmt::format("otgen plan: option '--{}': unknown word '{}' (expected fixed or "
+                             "moving)",
+                             option, *word),
+                 kExitUsage);
+}
+
+// The waypoints of the command line: --waypoint given a multiple of the axis count times,
+// --waypoint-motion once per waypoint or once for all.
+std::vector<Waypoint<kDynamicDOFs>> parse_waypoints(const ParsedArgs& parsed, std::size_t axes) {
+  const std::vector<std::string> given = parsed.values("waypoint");
+  if (given.size() % axes != 0) {
+    throw CliError(fmt::format("otgen plan: option '--waypoint' given {} times for {} ax{}: "
+                               "give it once per axis for each waypoint",
+                               given.size(), axes, axes == 1 ? "is" : "es"),
+                   kExitUsage);
+  }
+  std::vector<Waypoint<kDynamicDOFs>> waypoints(given.size() / axes);
+  const auto motions = per_axis_values(parsed, "waypoint-motion", waypoints.size(), true);
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    for (std::size_t k = 0; k < axes; ++k) {
+      const std::string option = fmt::format("'--waypoint' ({} of waypoint {})", k, i);
+      const auto w = parse_numbers<3>(given[i * axes + k], "waypoint", {"p", "v", "a"}, option);
+      waypoints[i].state[k] = {w[0], w[1], w[2]};
+      waypoints[i].motion[k] = parse_motion(motions[i], "waypoint-motion");
+    }
+  }
+  return waypoints;
 }
 
 }  // namespace
@@ -309,9 +414,19 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
                                *plot_path));
   }
 
-  const bool several = problems.size() > 1;
+  std::vector<TargetMotion> motions;
+  for (const auto& word : per_axis_values(parsed, "target-motion", problems.size(), true)) {
+    motions.push_back(parse_motion(word, "target-motion"));
+  }
+  const std::vector<Waypoint<kDynamicDOFs>> waypoints = parse_waypoints(parsed, problems.size());
+  const bool moving =
+      std::find(motions.begin(), motions.end(), TargetMotion::Moving) != motions.end();
+  // One axis to a fixed target: the solver on its own; anything else through Generator.
+  const bool several = problems.size() > 1 || moving || !waypoints.empty();
   const std::optional<Plan> plan =
-      several ? plan_axes(problems, sync, out, err) : plan_one_axis(problems[0], out, err);
+      !waypoints.empty() ? plan_waypoints(problems, motions, waypoints, sync, out, err)
+      : several          ? plan_axes(problems, motions, sync, out, err)
+                         : plan_one_axis(problems[0], out, err);
   if (!plan) return kExitFailure;
 
   // Both outputs are staged first and committed together: a failure leaves neither.
@@ -322,7 +437,12 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
     // Without --samples the plot still needs the data: a temporary file next to the plot.
     samples.emplace(samples_path ? std::filesystem::path(*samples_path)
                                  : std::filesystem::path(*plot_path).concat(".samples.csv"));
-    if (several) {
+    if (plan->chain) {
+      const PlanChain& chain = *plan->chain;
+      write_samples(
+          samples->stream(), problems.size(), plan->duration,
+          [&](std::size_t k, double t, double* jerk) { return chain.at_time(k, t, jerk); });
+    } else if (several) {
       write_samples(samples->stream(), plan->profiles, plan->duration);
     } else {
       write_samples(samples->stream(), plan->profiles[0]);

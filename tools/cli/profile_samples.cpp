@@ -34,22 +34,30 @@ void write_samples(std::ostream& os, const Profile& profile, std::size_t count) 
   }
 }
 
-void write_samples(std::ostream& os, std::span<const Profile> profiles, double duration,
+void write_samples(std::ostream& os, std::size_t axes, double duration, const AxisSampler& state_at,
                    std::size_t count) {
   os << 't';
-  for (std::size_t k = 0; k < profiles.size(); ++k) fmt::print(os, ",p_{0},v_{0},a_{0},j_{0}", k);
+  for (std::size_t k = 0; k < axes; ++k) fmt::print(os, ",p_{0},v_{0},a_{0},j_{0}", k);
   os << '\n';
   std::vector<double> row;
   for (std::size_t i = 0; i < count; ++i) {
     const double time = sample_time(i, count, duration);
     row.assign(1, time);
-    for (const Profile& profile : profiles) {
+    for (std::size_t k = 0; k < axes; ++k) {
       double jerk = 0.0;
-      const State s = profile.at_time(time, &jerk);
+      const State s = state_at(k, time, &jerk);
       row.insert(row.end(), {s.p, s.v, s.a, jerk});
     }
     os << join_doubles(row, ",") << '\n';
   }
+}
+
+void write_samples(std::ostream& os, std::span<const Profile> profiles, double duration,
+                   std::size_t count) {
+  write_samples(
+      os, profiles.size(), duration,
+      [&](std::size_t k, double time, double* jerk) { return profiles[k].at_time(time, jerk); },
+      count);
 }
 
 }  // namespace otgen::cli

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <ostream>
 #include <span>
 
@@ -20,6 +21,11 @@ void write_samples(std::ostream& os, const Profile& profile,
 // `count` samples from t = 0 to t = duration inclusive (an axis that has arrived holds its
 // final motion).
 void write_samples(std::ostream& os, std::span<const Profile> profiles, double duration,
+                   std::size_t count = kDefaultSampleCount);
+
+// The same for any trajectory of `axes` axes: state_at(k, t, &jerk) is axis k's state at t.
+using AxisSampler = std::function<State(std::size_t, double, double*)>;
+void write_samples(std::ostream& os, std::size_t axes, double duration, const AxisSampler& state_at,
                    std::size_t count = kDefaultSampleCount);
 
 }  // namespace otgen::cli

@@ -53,11 +53,14 @@ class WaypointTrajectory {
   // States of all axes at `time`: each in the leg that time falls in for it (after its last
   // leg it continues with its final motion).
   void at_time(double time, std::array<State, kCapacity>& states) const noexcept {
-    for (std::size_t k = 0; k < axes_ && legs_ > 0; ++k) {
-      std::size_t i = 0;
-      while (i + 1 < legs_ && time >= begin_[i + 1][k]) ++i;
-      states[k] = profile_[i][k].at_time(time - begin_[i][k]);
-    }
+    for (std::size_t k = 0; k < axes_; ++k) states[k] = at_time(k, time);
+  }
+  // Axis k's state (and jerk) at `time`.
+  State at_time(std::size_t k, double time, double* jerk = nullptr) const noexcept {
+    if (legs_ == 0) return {};
+    std::size_t i = 0;
+    while (i + 1 < legs_ && time >= begin_[i + 1][k]) ++i;
+    return profile_[i][k].at_time(time - begin_[i][k], jerk);
   }
 
  private:
