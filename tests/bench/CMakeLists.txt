@@ -21,3 +21,8 @@ if(OTGEN_HAVE_CALLGRIND_H)
   target_link_libraries(otgen_callgrind_solve PRIVATE otgen_bench_sets)
   target_compile_options(otgen_callgrind_solve PRIVATE -O3)
 endif()
+
+# Interception against a fixed target of the same family (bench_intercept.cpp).
+add_executable(otgen_bench_intercept bench_intercept.cpp)
+target_link_libraries(otgen_bench_intercept PRIVATE otgen_bench_sets benchmark::benchmark)
+target_compile_options(otgen_bench_intercept PRIVATE -O3)
