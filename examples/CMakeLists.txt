@@ -1,5 +1,6 @@
 # Example programs, built on the runtime alone (like an embedder would use otgen).
 add_subdirectory(kroeger)
+add_subdirectory(beul_behnke)
 
 # Numbered examples of the C++ API: each checks its own result and exits non-zero when it is
 # wrong, so ctest runs them as tests.
