@@ -296,7 +296,7 @@ std::string csv_plans(const Flight& f) {
 std::string script(const Flight& f) {
   const std::string base = "disturbance_" + f.name;
   std::string gp = gp_header(base + ".svg", 1000, 1200);
-  gp += "set lmargin 12\nset rmargin 4\nset key outside right top\n";
+  gp += "set lmargin 12\nset rmargin 4\nset key inside right top opaque box\n";
   gp += fmt::format(
       "set multiplot layout 4,1 title {}\n",
       gp_string(f.kind == Kind::Gust
@@ -322,6 +322,7 @@ std::string script(const Flight& f) {
       "using 1:11 with lines lw 1 lc 'black' title 'commanded v_y'\n",
       csv, plans);
   gp += f.kind == Kind::Gust ? "set ylabel 'a_y [m/s^2]'\n" : "set ylabel 'a_y [m/s^2], n [m/s]'\n";
+  gp += "set yrange [-1.5:1.5]\n";
   gp += fmt::format(
       "plot {0} skip 1 using 1:13 with lines lw 1.5 lc 'black' title 'commanded a_y', {0} skip "
       "1 using 1:16 with steps lw 1.5 lc rgb '#ff7f0e' title '{1}', 1 with lines dt 2 lc 'grey' "

@@ -361,26 +361,30 @@ std::string x_script(const Flight& without, const Flight& with) {
   return gp;
 }
 
-std::string path_script(const Flight& without, const Flight& with) {
-  std::string gp = gp_header("moving_target_path.svg", 1000, 700);
-  gp += "set size ratio -1\nset key below\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n";
+std::string path_script() {
+  std::string gp = gp_header("moving_target_path.svg", 1100, 520);
+  gp +=
+      "set size ratio -1\nset key outside below maxrows 3\nset xlabel 'x [m]'\n"
+      "set ylabel 'y [m]'\nset xrange [-0.2:7.2]\nset yrange [-0.1:1.3]\n";
+  gp += fmt::format("set title {}\n",
+                    gp_string("Fig. 3 / 4: the path to 10 s, replanned every 0.2 s (points: every "
+                              "second; start (0, 0), target from (2, 1) at (0.5, 0) m/s)"));
+  const std::string w = gp_string("moving_target_with.csv"),
+                    wo = gp_string("moving_target_without.csv"),
+                    wp = gp_string("moving_target_with_plans.csv"),
+                    wop = gp_string("moving_target_without_plans.csv");
   gp += fmt::format(
-      "set multiplot layout 2,1 title {}\n",
-      gp_string("Fig. 3 / 4: the path, replanned every 0.2 s (start (0, 0), target from (2, 1))"));
-  for (const Flight* f : {&without, &with}) {
-    const std::string base = f->predicted ? "moving_target_with" : "moving_target_without";
-    gp += fmt::format("set title {}\n", gp_string(f->name));
-    gp += fmt::format(
-        "plot {0} skip 1 using 2:3 with lines lw 1 lc rgb '#9ecae1' title 'replanned "
-        "trajectories', {1} skip 1 every ::0::1000 using 2:3 with lines lw 2.5 lc rgb '#d62728' "
-        "title 'flown', {1} skip 1 every ::0::1000 using 10:11 with lines lw 1.5 dt 2 lc 'black' "
-        "title 'target', {1} skip 1 every 100::0::1000 using 2:3 with points pt 7 ps 0.8 lc rgb "
-        "'#d62728' title 'MAV at "
-        "t = 0, 1, 2, ... s', {1} skip 1 every 100::0::1000 using 10:11 with points pt 6 ps 0.8 lc "
-        "'black' title 'target at t = 0, 1, 2, ... s'\n",
-        gp_string(base + "_plans.csv"), gp_string(base + ".csv"));
-  }
-  gp += "unset multiplot\nset output\n";
+      "plot {2} skip 1 using 2:3 with lines lw 1 lc rgb '#fcbba1' title 'replanned, without "
+      "prediction', {3} skip 1 using 2:3 with lines lw 1 lc rgb '#9ecae1' title 'replanned, with "
+      "prediction', {1} skip 1 every ::0::1000 using 2:3 with lines lw 2.5 lc rgb '#d62728' "
+      "title 'flown without prediction', {0} skip 1 every ::0::1000 using 2:3 with lines lw 2 "
+      "lc rgb '#1f77b4' title 'flown with prediction', {0} skip 1 every ::0::1000 using 10:11 "
+      "with lines lw 1.5 dt 2 lc 'black' title 'target', {1} skip 1 every 100::0::1000 using "
+      "2:3 with points pt 7 ps 1 lc rgb '#d62728' notitle, {0} skip 1 every 100::0::1000 using "
+      "2:3 with points pt 6 ps 1.5 lc rgb '#1f77b4' notitle, {0} skip 1 every 100::0::1000 "
+      "using 10:11 with points pt 2 ps 1 lc 'black' notitle\n",
+      w, wo, wop, wp);
+  gp += "set output\n";
   return gp;
 }
 
@@ -426,7 +430,7 @@ bool run_moving_target(const std::filesystem::path& gnuplot, StagedOutput& outpu
       write_text(output.add(base + "_plans.csv"), csv_plans(*f));
     }
     plot(gnuplot, output, "moving_target_x", x_script(without, with));
-    plot(gnuplot, output, "moving_target_path", path_script(without, with));
+    plot(gnuplot, output, "moving_target_path", path_script());
     plot(gnuplot, output, "moving_target_error", error_script());
   }
   return all_passed(checks);
