@@ -17,23 +17,35 @@ class InterceptionProblems {
   InterceptionProblems(const SynchronizationAxes& axes, std::span<const bool> moving) noexcept
       : axes_(axes), moving_(moving) {}
 
-  // Every enabled axis can be at its target's state at T in exactly T: T passes the
-  // reachable durations of every axis (synchronization_time, to its rounding), and the
-  // synchronization finds each axis' profile of that duration (written to the profiles).
-  bool feasible(double duration) noexcept {
+  // T passes the reachable durations of every enabled axis toward its target's state at T
+  // (Step 1; synchronization_time, to its rounding). Records gap(): T less the largest of
+  // the axes' minimum durations (negative: some axis cannot be there that early).
+  bool reachable(double duration) noexcept {
     aim_at(duration);
     std::size_t count = 0;
+    double slowest = 0.0;
     for (std::size_t k = 0; k < size(); ++k) {
       if (!axes_.enabled[k]) continue;
       CaseOrder* order = axes_.orders.empty() ? nullptr : &axes_.orders[k];
-      if (is_error(solve_axis(at_[k], axes_.solutions[k], order))) return false;
-      durations_[count++] = reachable_durations(axes_.solutions[k]);
+      if (is_error(solve_axis(at_[k], axes_.solutions[k], order))) {
+        gap_ = 0.0;  // no measure: bisect
+        return false;
+      }
+      durations_[count] = reachable_durations(axes_.solutions[k]);
+      slowest = std::max(slowest, durations_[count++].t_min);
     }
+    gap_ = duration - slowest;
     const DurationRequest exactly{duration, 0.0};
-    if (synchronization_time(std::span(durations_.data(), count), exactly) != duration) {
-      return false;
-    }
+    return synchronization_time(std::span(durations_.data(), count), exactly) == duration;
+  }
+  double gap() const noexcept { return gap_; }
+
+  // Reachable, and the synchronization finds each axis' profile of exactly T (written to the
+  // profiles).
+  bool feasible(double duration) noexcept {
+    if (!reachable(duration)) return false;
     double synchronized = 0.0;
+    const DurationRequest exactly{duration, 0.0};
     if (is_error(synchronize_time_solved(aimed(), exactly, synchronized))) return false;
     // The targets were aimed at their states at T: the synchronization may take a profile
     // within its rounding of it (an inoperative interval's end moves with the target).
@@ -60,6 +72,7 @@ class InterceptionProblems {
   std::span<const bool> moving_;
   std::array<AxisProblem, kMaxSynchronizedAxes> at_{};
   std::array<AxisDurations, kMaxSynchronizedAxes> durations_{};
+  double gap_ = 0.0;
 };
 
 // The candidate durations: continuous, or the multiples m * step.
@@ -79,6 +92,48 @@ struct Candidates {
     return mid > lo && mid < hi;
   }
 };
+
+// The first feasible candidate in (lo, hi], lo infeasible and hi feasible: the bracket is
+// narrowed on reachability (Step 1 only), by regula falsi on the gap where the boundary is an
+// axis' minimum duration crossing T (Illinois: the end that stays has its gap halved), else
+// by bisection, to the resolution of T (at most kRefineSteps candidates). The result is
+// confirmed with the Step-2 profiles; where they miss it (an interval's end within the
+// synchronization's rounding), a candidate that far later, else hi as it was.
+constexpr int kRefineSteps = 128;
+
+double refine(InterceptionProblems& problems, const Candidates& candidates, double lo,
+              double hi) noexcept {
+  const double feasible_hi = hi;
+  problems.reachable(candidates.at(lo));
+  double gap_lo = problems.gap();
+  problems.reachable(candidates.at(hi));
+  double gap_hi = problems.gap();
+  int kept = 0;  // which end stayed last: -1 lo, +1 hi
+  for (int i = 0; i < kRefineSteps; ++i) {
+    double mid = 0.0;
+    if (!candidates.middle(lo, hi, mid)) break;
+    if (candidates.step <= 0.0 && gap_lo < 0.0 && gap_hi >= 0.0) {
+      const double secant = lo + (hi - lo) * (gap_lo / (gap_lo - gap_hi));
+      if (secant > lo && secant < hi) mid = secant;
+    }
+    if (problems.reachable(candidates.at(mid))) {
+      hi = mid;
+      gap_hi = problems.gap();
+      if (kept == -1) gap_lo /= 2;
+      kept = -1;
+    } else {
+      lo = mid;
+      gap_lo = problems.gap();
+      if (kept == 1) gap_hi /= 2;
+      kept = 1;
+    }
+  }
+  if (problems.feasible(candidates.at(hi))) return hi;
+  const double later =
+      candidates.step > 0.0 ? hi + 1.0 : hi * (1 + 4 * tolerance::kSynchronizationRounding);
+  if (later < feasible_hi && problems.feasible(candidates.at(later))) return later;
+  return feasible_hi;
+}
 
 }  // namespace
 
@@ -111,11 +166,9 @@ Result intercept_by_search(const SynchronizationAxes& axes, std::span<const bool
       if (t >= upper) break;
     }
     if (!found) return Result::ErrorTargetNotInterceptable;
-    for (double mid = 0.0; candidates.middle(lo, hi, mid);) {
-      (problems.feasible(candidates.at(mid)) ? hi : lo) = mid;
-    }
+    hi = refine(problems, candidates, lo, hi);
   }
-  // The profiles of the last feasible candidate.
+  // The profiles of the feasible candidate.
   const double at = candidates.at(hi);
   if (!problems.feasible(at)) return Result::ErrorSynchronization;
   duration = 0.0;
