@@ -118,7 +118,12 @@ void bind_enums(py::module_& m) {
       .value("ErrorOutOfRange", otgen::Result::ErrorOutOfRange)
       .value("ErrorNoProfile", otgen::Result::ErrorNoProfile)
       .value("ErrorSynchronization", otgen::Result::ErrorSynchronization)
-      .value("ErrorUnsupported", otgen::Result::ErrorUnsupported);
+      .value("ErrorUnsupported", otgen::Result::ErrorUnsupported)
+      .value("ErrorTargetBeyondLimits", otgen::Result::ErrorTargetBeyondLimits)
+      .value("ErrorTargetNotInterceptable", otgen::Result::ErrorTargetNotInterceptable);
+  py::enum_<otgen::TargetMotion>(m, "TargetMotion")
+      .value("Fixed", otgen::TargetMotion::Fixed)
+      .value("Moving", otgen::TargetMotion::Moving);
   py::enum_<otgen::Interface>(m, "Interface")
       .value("Position", otgen::Interface::Position)
       .value("Velocity", otgen::Interface::Velocity);
@@ -246,6 +251,17 @@ void bind_input(py::module_& m) {
             }
             set_axes(in.interface, in.size(), value.cast<std::vector<otgen::Interface>>(),
                      "interface");
+          })
+      .def_property(
+          "target_motion", [](const Input& in) { return axes(in.target_motion, in.size()); },
+          [](Input& in, const py::object& value) {
+            // One motion for every axis, or a list of them.
+            if (py::isinstance<otgen::TargetMotion>(value)) {
+              in.target_motion.fill(value.cast<otgen::TargetMotion>());
+              return;
+            }
+            set_axes(in.target_motion, in.size(), value.cast<std::vector<otgen::TargetMotion>>(),
+                     "target_motion");
           })
       .def_readwrite("synchronization", &Input::synchronization)
       .def_readwrite("minimum_duration", &Input::minimum_duration)

@@ -201,3 +201,20 @@ def test_position_extrema_and_first_time_at_position():
     assert trajectory.calculation_duration >= 0.0
     with pytest.raises(IndexError):
         trajectory.position_extrema(1)
+
+
+def test_moving_target_is_met_in_its_state_then():
+    inp = otgen.InputParameter(1)
+    inp.current = [otgen.State()]
+    inp.target = [otgen.State(1.0, 0.5)]  # 1 ahead, moving on at 0.5
+    inp.limits = otgen.Limits(1.0, -1.0, 1.0, -1.0, 1.0)
+    inp.target_motion = otgen.TargetMotion.Moving
+    assert inp.target_motion == [otgen.TargetMotion.Moving]
+    trajectory = otgen.Generator(0.001).calculate(inp)
+    end = trajectory.at_time(trajectory.duration)[0]
+    assert end.p == pytest.approx(1.0 + 0.5 * trajectory.duration, abs=1e-12)
+    assert end.v == pytest.approx(0.5, abs=1e-12)
+    inp.target = [otgen.State(1.0, 1.5)]  # faster than the axis may move
+    with pytest.raises(otgen.Error) as info:
+        otgen.Generator(0.001).calculate(inp)
+    assert info.value.result == otgen.Result.ErrorTargetBeyondLimits
