@@ -1,10 +1,11 @@
 // Waypoint sequences (waypoints.hpp): every leg meets its waypoint (moving ones in their state
 // when met, counted from the calculation) within the limits, checked by the independent
 // verifier from the leg's own start; the legs join without a jump; no waypoints is the plain
-// calculation.
+// calculation. OTGEN_LONG_TESTS=1 runs a hundred times as many chains.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,7 +37,9 @@ State random_state(Rng& rng, const Limits& l, bool at_rest) {
 
 TEST(Waypoints, LegsMeetTheirWaypoints) {
   std::size_t chains = 0, legs = 0, moving_met = 0;
-  for (std::uint64_t i = 0; i < 300; ++i) {
+  const char* long_tests = std::getenv("OTGEN_LONG_TESTS");
+  const std::uint64_t count = long_tests && std::string(long_tests) == "1" ? 30000 : 300;
+  for (std::uint64_t i = 0; i < count; ++i) {
     Rng rng(606 + 1000003 * i);
     auto input = std::make_unique<Input>();
     input->synchronization = i % 3 == 0 ? Synchronization::None : Synchronization::Time;
