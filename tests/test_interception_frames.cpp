@@ -111,6 +111,45 @@ TEST(InterceptionFrames, ZeroMotionIsTheFixedTarget) {
   }
 }
 
+// The velocity interface: a target velocity that ramps on (a moving target's velocity and
+// acceleration, the position free) is met in its velocity and acceleration at T, and no
+// earlier (a scan of fixed-duration profiles toward its state at earlier times).
+TEST(InterceptionFrames, VelocityInterfaceMeetsARampingVelocity) {
+  for (std::uint64_t i = 0; i < 200; ++i) {
+    Rng rng(313 + 1000003 * i);
+    InputParameter<1> input;
+    input.interface[0] = Interface::Velocity;
+    const Limits l = random_limits(rng);
+    input.limits[0] = {Limits::kUnset, Limits::kUnset, l.amax, l.amin, l.jmax};
+    input.current[0] = {0.0, rng.uniform(-2, 2), rng.uniform(0.5 * l.amin, 0.5 * l.amax)};
+    input.target[0] = {0.0, rng.uniform(-2, 2), rng.uniform(0.5 * l.amin, 0.5 * l.amax)};
+    input.target_motion[0] = TargetMotion::Moving;
+    Generator<1> generator(0.001);
+    Trajectory<1> t;
+    ASSERT_EQ(generator.calculate(input, t), Result::Working) << i;
+    const double at = t.duration();
+    const State want = target_state_at(input.target[0], at);
+    const State got = t.profile(0).final_state();
+    EXPECT_NEAR(got.v, want.v, 1e-9 * (1 + std::fabs(want.v))) << i;
+    EXPECT_NEAR(got.a, want.a, 1e-9 * (1 + std::fabs(want.a))) << i;
+    // No earlier time: 200 evenly spaced below T, none with a fixed-duration profile that
+    // ends in the target's velocity and acceleration then.
+    for (int s = 1; s < 200; ++s) {
+      const double earlier = at * s / 200;
+      AxisProblem fixed{input.current[0], target_state_at(input.target[0], earlier),
+                        input.limits[0], Interface::Velocity};
+      fixed.limits.vmax = kMaxMagnitude;
+      fixed.limits.vmin = -kMaxMagnitude;
+      Profile p;
+      if (is_error(solve_fixed_duration(fixed, earlier, p))) continue;
+      const State end = p.final_state();
+      EXPECT_FALSE(std::fabs(end.v - fixed.target.v) <= 1e-9 * (1 + std::fabs(fixed.target.v)) &&
+                   std::fabs(end.a - fixed.target.a) <= 1e-9 * (1 + std::fabs(fixed.target.a)))
+          << i << ": met at " << earlier << " before " << at;
+    }
+  }
+}
+
 TEST(InterceptionFrames, TargetsThatCannotBeMet) {
   InputParameter<1> input;
   input.limits[0] = {1.0, -1.0, 1.0, -1.0, 1.0};

@@ -47,7 +47,9 @@ Result check_target_motion(const AxisProblem& absolute, TimeWindow& window) noex
   if (!finite(target)) return Result::ErrorNonFiniteInput;
   const Limits& l = absolute.limits;
   if (!(target.a < l.amax && target.a > l.amin)) return Result::ErrorTargetBeyondLimits;
-  window = target_velocity_window(target, l);
+  // The velocity interface is not constrained by the velocity limits.
+  window = absolute.interface == Interface::Velocity ? TimeWindow{0.0, kInfinity}
+                                                     : target_velocity_window(target, l);
   return window.empty() ? Result::ErrorTargetBeyondLimits : Result::Working;
 }
 
@@ -61,6 +63,8 @@ RelativeProblem relative_problem(const AxisProblem& absolute, const TimeWindow& 
   rel.target = {};
   rel.limits.amax = absolute.limits.amax - target.a;
   rel.limits.amin = absolute.limits.amin - target.a;
+  // The velocity interface's velocity limits do not constrain it: kept as they are, exact.
+  if (absolute.interface == Interface::Velocity) return out;
   if (target.a == 0.0) {
     rel.limits.vmax = absolute.limits.vmax - target.v;
     rel.limits.vmin = absolute.limits.vmin - target.v;

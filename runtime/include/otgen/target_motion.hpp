@@ -31,14 +31,16 @@ TimeWindow target_velocity_window(const State& target, const Limits& limits) noe
 
 // ErrorTargetBeyondLimits where the target's own motion cannot be matched: its acceleration
 // not strictly inside (amin, amax), a constant velocity not strictly inside (vmin, vmax), or
-// an accelerating target whose velocity is outside the limits at every t >= 0. Also
+// an accelerating target whose velocity is outside the limits at every t >= 0 (the velocity
+// interface: only the acceleration). Also
 // ErrorNonFiniteInput for a non-finite target. Otherwise Working, and the window.
 Result check_target_motion(const AxisProblem& absolute, TimeWindow& window) noexcept;
 
 // The axis problem seen from its moving target: start relative to the target's state now,
 // target (0, 0, 0), acceleration limits shifted by target.a, velocity limits shifted by
 // target.v where target.a == 0 (then `exact`), else widened to every relative velocity the
-// absolute limits allow within `window` (`exact` false: a relaxation).
+// absolute limits allow within `window` (`exact` false: a relaxation). The velocity
+// interface, which its velocity limits do not constrain, keeps them: exact.
 struct RelativeProblem {
   AxisProblem problem;
   bool exact = true;
