@@ -99,6 +99,7 @@ std::vector<CaseDerivation> derive_all(const Symbols& s) {
   for (auto& c : derive_position_brake(s)) all.push_back(c);
   for (auto& c : derive_position_step2(s)) all.push_back(c);
   for (auto& c : derive_velocity_step2(s)) all.push_back(c);
+  for (auto& c : derive_free_step1(s)) all.push_back(c);
   return all;
 }
 

@@ -132,10 +132,11 @@ Instance known_instance(const CaseDerivation& c, const Symbols& s) {
   ex total = 0;
   for (const ex& tk : in.t) total += tk;
   in.inputs =
-      lst{s.dp == states[6].p, s.v0 == k.v0,          s.a0 == k.a0,           s.vf == states[6].v,
-          s.af == states[6].a, s.vMax == numeric(50), s.vMin == numeric(-50), s.aMax == k.aMax,
+      lst{s.dp == states[6].p, s.v0 == k.v0,     s.a0 == k.a0,           s.vf == states[6].v,
+          s.af == states[6].a, s.vMax == k.vMax, s.vMin == numeric(-50), s.aMax == k.aMax,
           s.aMin == k.aMin,    s.tf == total};
   in.A1 = states[0].a;  // the level after phase 1 (a peak that a definition may give)
+  in.A5 = k.A5;
   return in;
 }
 

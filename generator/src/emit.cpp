@@ -45,6 +45,10 @@ void lower_inputs(Lowered& l, const derive::Symbols& s) {
 }
 
 std::string describe_family(const derive::CaseDerivation& c) {
+  if (!c.free.empty()) {
+    return std::string(c.family.starts_with("velocity") ? "Velocity" : "Position") +
+           " interface, step 1 (time-optimal) with free final " + c.free;
+  }
   if (c.family == "velocity_step1") return "Velocity interface, step 1 (time-optimal)";
   if (c.family == "velocity_step2") return "Velocity interface, step 2 (fixed duration)";
   if (c.step == 2) return "Position interface, step 2 (fixed duration)";

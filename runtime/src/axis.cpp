@@ -8,7 +8,11 @@
 
 #include "brake.hpp"
 #include "candidate.hpp"
+#include "generated/position_free_a.hpp"
+#include "generated/position_free_v.hpp"
+#include "generated/position_free_va.hpp"
 #include "generated/position_step1.hpp"
+#include "generated/velocity_free_a.hpp"
 #include "generated/velocity_step1.hpp"
 #include "input_check.hpp"
 #include "normalization.hpp"
@@ -41,6 +45,48 @@ static_assert(generated::kPositionStep1Cases[kFinalRampCase + 3].final_piece ==
 // The pinned UDUD NONE template: the final ramp pair from the velocity (its peak a0 + t1).
 constexpr int kRampPairFromVelocityCase = static_cast<int>(generated::PositionStep1Case::UdudNone);
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
+
+// A generated family, for the searches with free target components (typed tables; the
+// runtime never reads a case's name).
+struct Family {
+  const generated::CaseInfo* cases;
+  int count;
+  int (*polynomial)(int, const generated::CaseInput&, generated::CasePolynomial&) noexcept;
+  bool (*durations)(int, const generated::CaseInput&, double, generated::Durations&) noexcept;
+};
+
+template <std::size_t N>
+constexpr Family family_of(const std::array<generated::CaseInfo, N>& cases,
+                           int (*polynomial)(int, const generated::CaseInput&,
+                                             generated::CasePolynomial&) noexcept,
+                           bool (*durations)(int, const generated::CaseInput&, double,
+                                             generated::Durations&) noexcept) {
+  return {cases.data(), static_cast<int>(N), polynomial, durations};
+}
+
+constexpr Family kPositionStep1Family =
+    family_of(generated::kPositionStep1Cases, &generated::position_step1_polynomial,
+              &generated::position_step1_durations);
+constexpr Family kPositionFreeAFamily =
+    family_of(generated::kPositionFreeACases, &generated::position_free_a_polynomial,
+              &generated::position_free_a_durations);
+constexpr Family kPositionFreeVFamily =
+    family_of(generated::kPositionFreeVCases, &generated::position_free_v_polynomial,
+              &generated::position_free_v_durations);
+constexpr Family kPositionFreeVAFamily =
+    family_of(generated::kPositionFreeVaCases, &generated::position_free_va_polynomial,
+              &generated::position_free_va_durations);
+constexpr Family kVelocityFreeAFamily =
+    family_of(generated::kVelocityFreeACases, &generated::velocity_free_a_polynomial,
+              &generated::velocity_free_a_durations);
+
+// Slots of a free-component search (for the tie of equal durations only: the lower wins):
+// 2 * case + direction in the free family, then the fixed-target cases with the final
+// velocity on its limit, then the lone final pieces.
+constexpr std::uint8_t kFreeOnLimitSlot = 64;
+constexpr std::uint8_t kFreeFinalSlot = 128;
+static_assert(2 * generated::kPositionFreeACaseCount <= kFreeOnLimitSlot);
+static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFreeFinalSlot);
 
 struct Search {
   const AxisProblem& problem;
@@ -76,7 +122,6 @@ struct Search {
       if (solution.valid_count == kMaxValidProfiles) return;
       target = &solution.valid[solution.valid_count++];
     }
-    Profile& p = *target;
     const bool final_case = problem.interface == Interface::Position && slot >= kFinalRampSlot;
     const std::size_t base = slot % kCaseSlots;  // (UDUD slots follow the UDDU ones)
     const Direction direction =
@@ -86,10 +131,122 @@ struct Search {
     const auto& info = problem.interface == Interface::Position
                            ? generated::kPositionStep1Cases[generated_case(slot)]
                            : generated::kVelocityStep1Cases[base % cases_per_direction];
+    store(c, info, direction, slot, duration, *target);
+  }
+
+  void store(const detail::Candidate& c, const generated::CaseInfo& info, Direction direction,
+             std::uint8_t slot, double duration, Profile& p) const noexcept {
     detail::fill_profile(c, info, direction, problem, scale, p);
     p.duration = duration;
     p.limits = detail::reached_limits(info.limits);  // (the final pieces reach none)
     p.slot = slot;
+  }
+
+  // The same for a search with free components: the case's info and direction given.
+  void add_free(const detail::Candidate& c, const generated::CaseInfo& info, Direction direction,
+                std::uint8_t slot) noexcept {
+    const double duration = c.duration * scale.time;
+    Profile* target = nullptr;
+    for (std::size_t i = 0; i < solution.valid_count && !target; ++i) {
+      Profile& q = solution.valid[i];
+      if (std::abs(q.duration - duration) <= tolerance::kSameDuration * duration) {
+        if (slot > q.slot) return;
+        target = &q;
+      }
+    }
+    if (!target) {
+      if (solution.valid_count == kMaxValidProfiles) return;
+      target = &solution.valid[solution.valid_count++];
+    }
+    store(c, info, direction, slot, duration, *target);
+  }
+
+  // One case of a family with free components `free` (what the validation leaves out) from
+  // the normalized input `in`: its roots (or its explicit durations), each validated, a
+  // missed position polished (Newton on the integrated end position, kPolishSteps).
+  void evaluate_free_case(const Family& family, int case_index, const generated::CaseInput& in,
+                          Direction direction, std::uint8_t slot, FreeComponents free,
+                          double resolution = 0.0) noexcept {
+    const generated::CaseInfo& info = family.cases[case_index];
+    ++solution.cases_evaluated;
+    const Interface interface = problem.interface;
+    generated::Durations t;
+    if (info.degree == 0) {
+      if (family.durations(case_index, in, 0.0, t) &&
+          detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, resolution,
+                                     free)) {
+        add_free(candidate, info, direction, slot);
+      }
+      return;
+    }
+    generated::CasePolynomial poly;
+    const int degree = family.polynomial(case_index, in, poly);
+    double roots[detail::kMaxRoots];
+    const int n = detail::roots_in_interval(
+        poly.c.data(), degree, poly.lo, poly.hi,
+        touching ? detail::RootKind::Touching : detail::RootKind::Crossing,
+        detail::IntervalEnds::Widened, roots);
+    for (int i = 0; i < n; ++i) {
+      double u = roots[i];
+      if (!family.durations(case_index, in, u, t)) continue;
+      if (detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, 0.0, free)) {
+        add_free(candidate, info, direction, slot);
+        continue;
+      }
+      if (interface != Interface::Position) continue;
+      for (int step = 0; step < tolerance::kPolishSteps; ++step) {
+        if (!std::isfinite(candidate.position_error) || candidate.position_error == 0.0) break;
+        const double h = tolerance::kPolishDifference * std::max(1.0, std::abs(u));
+        detail::Candidate shifted;
+        if (!family.durations(case_index, in, u + h, t)) break;
+        detail::validate_candidate(in, info.jerk_signs, t, shifted, interface, 0.0, free);
+        const double slope = (shifted.position_error - candidate.position_error) / h;
+        if (!(std::abs(slope) > 0.0) || !std::isfinite(slope)) break;
+        u -= candidate.position_error / slope;
+        if (!family.durations(case_index, in, u, t)) break;
+        if (detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, 0.0, free)) {
+          add_free(candidate, info, direction, slot);
+          break;
+        }
+      }
+    }
+  }
+
+  // Step 1 with free components (derive/src/free_step1.cpp): the family of the free set in
+  // both directions; a free velocity also ends on a velocity limit (the fixed-target cases,
+  // or those of a free acceleration, with vf on the limit: the direction's vMax); the lone
+  // final ramp, hold and cruise (remainders replanned near the end), validated like the rest.
+  void evaluate_free(const generated::CaseInput (&inputs)[2]) noexcept {
+    const FreeComponents free = problem.free;
+    const bool position = problem.interface == Interface::Position;
+    const Family& family = !position           ? kVelocityFreeAFamily
+                           : !free.velocity    ? kPositionFreeAFamily
+                           : free.acceleration ? kPositionFreeVAFamily
+                                               : kPositionFreeVFamily;
+    for (int d = 0; d < 2; ++d) {
+      const Direction direction = d == 0 ? Direction::Up : Direction::Down;
+      for (int k = 0; k < family.count; ++k) {
+        evaluate_free_case(family, k, inputs[d], direction, static_cast<std::uint8_t>(2 * k + d),
+                           free);
+      }
+      if (!position) continue;
+      if (free.velocity) {
+        generated::CaseInput on_limit = inputs[d];
+        on_limit.vf = on_limit.vMax;
+        const FreeComponents rest{false, free.acceleration};
+        const Family& fixed = free.acceleration ? kPositionFreeAFamily : kPositionStep1Family;
+        const int count = free.acceleration ? fixed.count : static_cast<int>(kStep1Cases);
+        for (int k = 0; k < count; ++k) {
+          evaluate_free_case(fixed, k, on_limit, direction,
+                             static_cast<std::uint8_t>(kFreeOnLimitSlot + 2 * k + d), rest);
+        }
+      }
+      for (int k = 0; k < kFinalCases - 1; ++k) {  // (ramp, hold, cruise: explicit)
+        evaluate_free_case(kPositionStep1Family, kFinalRampCase + k, inputs[d], direction,
+                           static_cast<std::uint8_t>(kFreeFinalSlot + 2 * k + d), free,
+                           position_resolution);
+      }
+    }
   }
 
   // Newton on the original equations: the polynomial's root is refined on the integrated
@@ -253,7 +410,13 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   search.position_resolution = detail::position_resolution(problem, scale);
   static const CaseOrder kCold;
 
-  if (problem.interface == Interface::Velocity) {
+  if (problem.free.any()) {
+    search.evaluate_free(inputs);
+    if (solution.valid_count == 0) {
+      search.touching = true;  // (as below: a root rounding lifted off the axis)
+      search.evaluate_free(inputs);
+    }
+  } else if (problem.interface == Interface::Velocity) {
     search.cases_per_direction = kVelocityCases;
     for (std::uint8_t slot = 0; slot < 2 * kVelocityCases; ++slot) {
       search.evaluate_velocity(slot, inputs[slot < kVelocityCases ? 0 : 1]);
@@ -274,7 +437,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // Every slot is evaluated: the fixed order is as good as any and predicts better.
     for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
   }
-  if (problem.interface == Interface::Position) {
+  if (problem.interface == Interface::Position && !problem.free.any()) {
     // The explicit UDUD templates: in Step 1 only degenerate profiles, but those include
     // remainders that the UDDU parametrizations reach only at a singular point (a lone ramp,
     // where the swing of UDDU NONE is zero). Also for a target at rest: its profile is unique,
@@ -292,7 +455,8 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       search.evaluate(kFinalRampSlot + k, inputs[k % 2]);
     }
   }
-  if (solution.valid_count == 0 && problem.interface == Interface::Position) {
+  if (solution.valid_count == 0 && problem.interface == Interface::Position &&
+      !problem.free.any()) {
     // On a case boundary rounding may have lifted the root off the axis: try the
     // polynomials' touching points (a second pass only where the first found nothing).
     search.touching = true;
@@ -311,11 +475,11 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   // A target at rest has one valid profile and no inoperative durations: a slower candidate
   // that passed the validation by its tolerance would block durations the axis can take.
   if (problem.interface == Interface::Position && problem.target.v == 0.0 &&
-      problem.target.a == 0.0) {
+      problem.target.a == 0.0 && !problem.free.any()) {
     solution.valid_count = 1;
   }
   solution.optimal = solution.valid[0];
-  if (order && problem.interface == Interface::Position)
+  if (order && problem.interface == Interface::Position && !problem.free.any())
     order->move_to_front(solution.optimal.slot);
   return Result::Working;
 }
@@ -332,18 +496,21 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
 // duration. (A start a few ulps off its target is a motion: the exact reference needs it.)
 bool at_target(const AxisProblem& p) noexcept {
   const bool position = p.interface == Interface::Velocity || p.start.p == p.target.p;
+  const bool velocity = p.free.velocity || p.start.v == p.target.v;
   const bool acceleration =
-      p.start.a == p.target.a ||
+      p.free.acceleration || p.start.a == p.target.a ||
       std::abs(p.start.a - p.target.a) < p.limits.jmax * std::numeric_limits<double>::min();
-  return position && p.start.v == p.target.v && acceleration;
+  return position && velocity && acceleration;
 }
 
 }  // namespace
 
-Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
+Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* order) noexcept {
   solution.shapes_evaluated = 0;  // (Step 2 counts its own, in synchronize_time_solved)
-  const Result valid = validate_axis_problem(problem, nullptr);
+  const Result valid = validate_axis_problem(given, nullptr);
   if (is_error(valid)) return valid;
+  // Free components' target values are ignored: zero from here on (the scale, the inputs).
+  const AxisProblem problem = detail::without_free_values(given);
   if (at_target(problem)) {
     // Zero duration. A moving start can also come back to itself by a loop (out and back
     // to the same position, velocity and acceleration): those profiles follow the zero one,
@@ -351,8 +518,10 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
     std::size_t loops = 0;
     solution.cases_evaluated = 0;  // (the loop search below counts its own)
     // (With the velocity interface only an acceleration moves the state.)
-    const bool moving = problem.start.a != 0.0 ||
-                        (problem.interface == Interface::Position && problem.start.v != 0.0);
+    // (With free components the loops are of no use: synchronization fixes them first.)
+    const bool moving = !problem.free.any() &&
+                        (problem.start.a != 0.0 ||
+                         (problem.interface == Interface::Position && problem.start.v != 0.0));
     if (moving && !detail::start_outside_limits(problem) &&
         !is_error(solve_inside(problem, solution, nullptr))) {
       for (std::size_t i = 0; i < solution.valid_count; ++i) {

@@ -25,7 +25,8 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 
 bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                          const generated::Durations& durations, bool any_negative, Candidate& out,
-                         Interface interface, double position_resolution) noexcept {
+                         Interface interface, double position_resolution,
+                         FreeComponents free) noexcept {
   const bool position = interface == Interface::Position;
   for (std::size_t k = 0; k < kPhases; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
   if (any_negative) {
@@ -127,8 +128,10 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
                                 ? position_resolution + ramp_timing + hold_rounding
                                 : 0.0;
   return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path + resolution) &&
-         std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing + kResidual &&
-         std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing + kResidual;
+         (free.velocity ||
+          std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing + kResidual) &&
+         (free.acceleration ||
+          std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing + kResidual);
 }
 
 double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept {

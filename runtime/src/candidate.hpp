@@ -31,11 +31,13 @@ struct Candidate {
 // validate_candidate past its duration test (any_negative: some duration is below zero).
 bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                          const generated::Durations& durations, bool any_negative, Candidate& out,
-                         Interface interface, double position_resolution) noexcept;
+                         Interface interface, double position_resolution,
+                         FreeComponents free = {}) noexcept;
 
 // Clamps rounding-level negative durations to zero. Returns false when the candidate is
 // not a valid profile; on success fills `out`.
-// With the velocity interface the position is free and velocity limits do not apply.
+// With the velocity interface the position is free and velocity limits do not apply; a free
+// target component (`free`) is not compared with the target.
 // `position_resolution` (normalized) is what the start and target positions themselves
 // resolve (a few ulps of their magnitude): a final position within it is on the target even
 // where the profile's own path is shorter (a sub-cycle remainder far from the origin), and so
@@ -53,7 +55,8 @@ inline double envelope_edge_ramp(const generated::CaseInput& in) noexcept {
 inline bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                                const generated::Durations& t, Candidate& out,
                                Interface interface = Interface::Position,
-                               double position_resolution = 0.0) noexcept {
+                               double position_resolution = 0.0,
+                               FreeComponents free = {}) noexcept {
   out.position_error = std::numeric_limits<double>::quiet_NaN();  // set once integrated
   // One pass without an early exit: the sum (in order) and the least of the durations, and
   // whether one is NaN or infinite (the same decisions as testing each in turn).
@@ -73,7 +76,8 @@ inline bool validate_candidate(const generated::CaseInput& in, const JerkSigns& 
   if (lowest < -tolerance::kNegativeDuration * magnitude && lowest < -envelope_edge_ramp(in)) {
     return false;
   }
-  return integrate_candidate(in, jerk_signs, t, lowest < 0.0, out, interface, position_resolution);
+  return integrate_candidate(in, jerk_signs, t, lowest < 0.0, out, interface, position_resolution,
+                             free);
 }
 
 // The position_resolution of a problem in normalized units.

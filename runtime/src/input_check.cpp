@@ -49,7 +49,10 @@ bool start_beyond_limits(const AxisProblem& p) noexcept {
 
 }  // namespace detail
 
-Result validate_axis_problem(const AxisProblem& p, const char** message) noexcept {
+Result validate_axis_problem(const AxisProblem& given, const char** message) noexcept {
+  // Free target components are not checked (their values are ignored); nor is the target's
+  // envelope when its velocity is free (it ends where the motion does).
+  const AxisProblem p = detail::without_free_values(given);
   const char* unused = nullptr;
   const char*& msg = message ? *message : unused;
   const Limits& l = p.limits;
@@ -107,8 +110,16 @@ Result validate_axis_problem(const AxisProblem& p, const char** message) noexcep
     return Result::ErrorUnreachableTarget;
   }
   if (p.interface == Interface::Position &&
-      (outside(p.target.v, l.vmin, l.vmax) || envelope_outside(p.target.v, p.target.a, l, -1))) {
+      (outside(p.target.v, l.vmin, l.vmax) ||
+       (!p.free.velocity && envelope_outside(p.target.v, p.target.a, l, -1)))) {
     msg = "the target state cannot be reached without crossing a velocity limit";
+    return Result::ErrorUnreachableTarget;
+  }
+  // A free velocity with a fixed acceleration: the acceleration must be reachable at some
+  // velocity inside the limits (the most favourable one: vmax for af > 0, vmin below).
+  if (p.interface == Interface::Position && p.free.velocity && !p.free.acceleration &&
+      envelope_outside(p.target.a > 0.0 ? l.vmax : l.vmin, p.target.a, l, -1)) {
+    msg = "the target acceleration cannot be reached at any velocity inside the limits";
     return Result::ErrorUnreachableTarget;
   }
   msg = "ok";

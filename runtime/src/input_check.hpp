@@ -17,4 +17,13 @@ bool start_outside_limits(const AxisProblem& p) noexcept;
 // every limit and is tried before the brake.
 bool start_beyond_limits(const AxisProblem& p) noexcept;
 
+// The problem with the target values of its free components set to zero: they are ignored
+// (may be NaN), and the solve never reads them (the scale, the inputs of the solvers).
+inline AxisProblem without_free_values(const AxisProblem& p) noexcept {
+  AxisProblem q = p;
+  if (p.free.velocity) q.target.v = 0.0;
+  if (p.free.acceleration) q.target.a = 0.0;
+  return q;
+}
+
 }  // namespace otgen::detail

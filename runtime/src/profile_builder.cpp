@@ -15,8 +15,8 @@ namespace {
 void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   State& end = p.boundary[kPhases];
   if (problem.interface == Interface::Position) end.p = problem.target.p;
-  end.v = problem.target.v;
-  end.a = problem.target.a;
+  if (!problem.free.velocity) end.v = problem.target.v;  // (a free one ends as integrated)
+  if (!problem.free.acceleration) end.a = problem.target.a;
   double half = 0.0;
   for (double h : p.t) half += h / 2;
   std::size_t middle = 0;

@@ -200,4 +200,35 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
   return profiles_of_duration(axes, duration);
 }
 
+Result fix_free_components(const AxisProblem& problem, const Profile& optimum, int attempt,
+                           AxisProblem& fixed) noexcept {
+  fixed = problem;
+  fixed.free = {};
+  if (!problem.free.any()) return validate_axis_problem(fixed, nullptr);
+  const State end = optimum.final_state();
+  const Limits& l = problem.limits;
+  if (problem.free.velocity) fixed.target.v = attempt == 0 ? end.v : 0.0;
+  if (problem.free.acceleration) fixed.target.a = attempt == 0 ? end.a : 0.0;
+  if (problem.free.velocity && problem.interface == Interface::Velocity) {
+    fixed.target.v = problem.start.v;  // (nothing to reach: the start's own velocity)
+  }
+  double& v = fixed.target.v;
+  double& a = fixed.target.a;
+  if (problem.free.acceleration) a = std::clamp(a, l.amin, l.amax);
+  if (problem.interface == Interface::Position) {
+    if (problem.free.velocity) v = std::clamp(v, l.vmin, l.vmax);
+    // Arriving at (v, a) from inside: v - a |a| / (2 jmax) within the velocity limits.
+    const double swing = a * std::abs(a) / (2 * l.jmax);
+    if (problem.free.acceleration) {
+      // Shrink the acceleration until its envelope is inside (a = 0: v within its limits).
+      if (v - swing < l.vmin) a = std::sqrt(2 * l.jmax * std::max(v - l.vmin, 0.0));
+      if (v - swing > l.vmax) a = -std::sqrt(2 * l.jmax * std::max(l.vmax - v, 0.0));
+    } else if (problem.free.velocity) {
+      v = std::clamp(v, l.vmin + swing, l.vmax + swing);
+      v = std::clamp(v, l.vmin, l.vmax);
+    }
+  }
+  return validate_axis_problem(fixed, nullptr);
+}
+
 }  // namespace otgen

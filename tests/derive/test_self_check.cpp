@@ -20,9 +20,32 @@ TEST(SelfCheck, EveryStep1CasePasses) {
 TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   const Symbols s;
   const auto all = derive_all(s);
-  ASSERT_EQ(all.size(),
-            20u + 2u + 7u + derive_position_step2(s).size() + derive_velocity_step2(s).size());
+  ASSERT_EQ(all.size(), 20u + 2u + 7u + derive_position_step2(s).size() +
+                            derive_velocity_step2(s).size() + derive_free_step1(s).size());
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
+}
+
+// Free target components (derive/src/free_step1.cpp): free a, the eight reached-limit cases;
+// free v and free v, a, four each (no ACC1); the velocity interface's free a, two. Their
+// profiles end early: the phases the optimality conditions remove are identically zero.
+TEST(SelfCheck, FreeComponentCasesEndEarly) {
+  const Symbols s;
+  const auto cases = derive_free_step1(s);
+  ASSERT_EQ(cases.size(), 8u + 4u + 4u + 2u);
+  std::set<std::string> names;
+  for (const auto& c : cases) {
+    names.insert(c.solver_name());
+    std::size_t first_gone = 6;  // free a: t7
+    if (c.family == "position_free_v") first_gone = 5;
+    if (c.family == "position_free_va") first_gone = 4;
+    if (c.family == "velocity_free_a") first_gone = 2;
+    for (std::size_t k = first_gone; k < 7; ++k) {
+      EXPECT_TRUE(c.durations[k].is_zero()) << c.solver_name() << " t" << k + 1;
+    }
+    EXPECT_FALSE(c.durations[0].is_zero()) << c.solver_name();
+    EXPECT_EQ(self_check(c, s), "") << c.solver_name();
+  }
+  EXPECT_EQ(names.size(), cases.size());
 }
 
 // Step 2 is enumerated; the reached-limit shapes (Beul & Behnke's synchronized cases among

@@ -26,6 +26,8 @@ struct CaseDerivation {
   std::string family = "position_step1";  // also "velocity_step1", "position_brake"
   std::string signs;   // "UDDU", "UDUD"; "UD" for the velocity interface; "" for brakes
   std::string limits;  // "ACC0_ACC1_VEL" ... "NONE"; for brakes what the brake reaches
+  // The target components a free-target case leaves open ("a", "v", "v, a"); "" otherwise.
+  std::string free;
   int step = 1;
   std::array<int, 7> jerk_signs{};  // jerk of each phase in units of jMax (UP direction)
   // Enumerated Step-2 shapes: per phase '.' (no duration), 'R' (ramp), or the level of a
@@ -53,6 +55,8 @@ struct CaseDerivation {
   struct KnownProfile {
     std::array<GiNaC::ex, 7> t;
     GiNaC::ex v0, a0, aMax, aMin, u;
+    GiNaC::ex vMax = 50;  // the cruise level of a case that reaches vMax
+    GiNaC::ex A5 = 0;     // the second acceleration level (what a definition of A5 gives)
   };
   std::optional<KnownProfile> known;
 
@@ -60,7 +64,10 @@ struct CaseDerivation {
   int degree() const { return has_polynomial() ? static_cast<int>(coefficients.size()) - 1 : 0; }
   int candidates() const { return has_polynomial() ? degree() : 1; }
   std::string solver_name() const;  // e.g. position_step1_uddu_acc0_vel
-  std::string title() const { return (signs.empty() ? "brake" : signs) + " " + limits; }
+  std::string title() const {
+    return (free.empty() ? "" : "free " + free + ": ") + (signs.empty() ? "brake" : signs) + " " +
+           limits;
+  }
 };
 
 // Jerk of each phase in units of jMax for the control-sign pattern (UP direction).
@@ -95,6 +102,10 @@ std::vector<CaseDerivation> derive_position_step2(const Symbols& s);
 // Step 2 of the velocity interface (target v and a only): every square shape of the same
 // template with the duration and the final velocity as equations.
 std::vector<CaseDerivation> derive_velocity_step2(const Symbols& s);
+
+// Step 1 with free target components (position_free_a, position_free_v, position_free_va,
+// velocity_free_a): the time-optimal profiles end early, see derive/src/free_step1.cpp.
+std::vector<CaseDerivation> derive_free_step1(const Symbols& s);
 
 // Every family, in the order generated/ lists them.
 std::vector<CaseDerivation> derive_all(const Symbols& s);

@@ -36,6 +36,10 @@ struct AxisProblem {
   State target;  // with Interface::Velocity, target.p is ignored
   Limits limits;
   Interface interface = Interface::Position;
+  // Target components left open (default: none, the full target state). Step 1 (solve_axis)
+  // gives the time-optimal profile that meets the others; see fix_free_components in
+  // synchronization.hpp for the fixed-duration cases (solve_fixed_duration takes none).
+  FreeComponents free{};
 };
 
 struct AxisSolution {

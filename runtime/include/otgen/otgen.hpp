@@ -79,6 +79,9 @@ struct InputParameter : AxisCount<DOFs> {
   // earlier than it.
   std::array<bool, kCapacity> synchronized = filled(true);
   std::array<Interface, kCapacity> interface = filled_with(Interface::Position);  // per axis
+  // Target components left open, per axis (default: none; see FreeComponents). Synchronized
+  // axes fix them first (fix_free_components in synchronization.hpp).
+  std::array<FreeComponents, kCapacity> free{};
   // The synchronized axes take at least this long (seconds; 0: no minimum). With
   // Synchronization::None, or no synchronized axis, each axis does on its own.
   double minimum_duration = 0.0;
@@ -180,8 +183,10 @@ bool same_request(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) 
     const Limits& y = b.limits[k];
     if (!same_state(a.target[k], b.target[k]) || a.enabled[k] != b.enabled[k] ||
         a.synchronized[k] != b.synchronized[k] || a.interface[k] != b.interface[k] ||
-        !same_limit(x.vmax, y.vmax) || !same_limit(x.vmin, y.vmin) || !same_limit(x.amax, y.amax) ||
-        !same_limit(x.amin, y.amin) || !same_limit(x.jmax, y.jmax)) {
+        a.free[k].velocity != b.free[k].velocity ||
+        a.free[k].acceleration != b.free[k].acceleration || !same_limit(x.vmax, y.vmax) ||
+        !same_limit(x.vmin, y.vmin) || !same_limit(x.amax, y.amax) || !same_limit(x.amin, y.amin) ||
+        !same_limit(x.jmax, y.jmax)) {
       return false;
     }
   }
@@ -305,11 +310,13 @@ class Generator {
     std::array<bool, kCapacity> synchronized{};
     std::size_t synchronized_count = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
+      problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k],
+                     input.free[k]};
       if (!input.enabled[k]) continue;
       const Result r = complete_limits(problems[k]);
       if (is_error(r)) return r;
-      const bool target_at_rest = input.target[k].v == 0.0 && input.target[k].a == 0.0;
+      const bool target_at_rest =
+          input.target[k].v == 0.0 && input.target[k].a == 0.0 && !input.free[k].any();
       synchronized[k] = sync != Synchronization::None && input.synchronized[k] &&
                         !(sync == Synchronization::TimeIfNecessary && target_at_rest);
       synchronized_count += synchronized[k] ? 1 : 0;
@@ -345,15 +352,44 @@ class Generator {
         trajectory.duration_ = solutions_[k].optimal.duration;
       }
     } else if (synchronized_count > 0) {
-      r = synchronize(problems, synchronized, n, phase, sync, request, trajectory);
+      // Free target components fixed first (attempt 0: where the axis' own optimum ends).
+      const std::array<AxisProblem, kCapacity> given = problems;
+      for (int attempt = 0; attempt < kFreeAttempts; ++attempt) {
+        bool any_free = false;
+        for (std::size_t k = 0; k < n && !is_error(r); ++k) {
+          if (!synchronized[k] || !given[k].free.any()) continue;
+          any_free = true;
+          r = solve_axis(given[k], solutions_[k], nullptr);
+          if (!is_error(r))
+            r = fix_free_components(given[k], solutions_[k].optimal, attempt, problems[k]);
+        }
+        if (!is_error(r))
+          r = synchronize(problems, synchronized, n, phase, sync, request, trajectory);
+        if (!is_error(r) || !any_free) break;
+        if (attempt + 1 < kFreeAttempts) r = Result::Working;
+      }
       if (is_error(r)) return r;
     } else if (input.minimum_duration > 0.0 || discrete) {
-      // Nothing synchronized: each axis takes the minimum duration and the cycle on its own.
+      // Nothing synchronized: each axis takes the minimum duration and the cycle on its own
+      // (free components fixed first, as above).
       const DurationRequest own{input.minimum_duration, step};
       for (std::size_t k = 0; k < n; ++k) {
         if (!input.enabled[k] || meets(trajectory.profiles_[k].duration, own)) continue;
         double unused = 0.0;
-        r = synchronize_time_solved(axes_of(problems, kAxisEnabled, k, 1, trajectory), own, unused);
+        if (!problems[k].free.any()) {
+          r = synchronize_time_solved(axes_of(problems, kAxisEnabled, k, 1, trajectory), own,
+                                      unused);
+        } else {
+          const AxisProblem given = problems[k];
+          for (int attempt = 0; attempt < kFreeAttempts; ++attempt) {
+            r = solve_axis(given, solutions_[k], nullptr);
+            if (!is_error(r))
+              r = fix_free_components(given, solutions_[k].optimal, attempt, problems[k]);
+            if (!is_error(r))
+              r = synchronize_time(axes_of(problems, kAxisEnabled, k, 1, trajectory), own, unused);
+            if (!is_error(r)) break;
+          }
+        }
         if (is_error(r)) return r;
       }
     }

@@ -93,4 +93,18 @@ Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& 
 Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRequest& request,
                                double& duration) noexcept;
 
+// Synchronization of an axis with free target components (AxisProblem::free): the
+// fixed-duration cases need a full target, so the free components are fixed first and the
+// axis is synchronized as a fixed-target axis (its profiles then end at the constrained
+// components exactly, within the limits, as every synchronized profile does). Attempt 0 fixes
+// them to the values the axis' own time-optimal profile `optimum` ends with (Step 1 of
+// `problem`): its minimum is then the free optimum. Attempt 1 fixes them to zero. Either is
+// projected onto the targets validate_axis_problem accepts (a free acceleration shrunk, or a
+// free velocity moved, until the velocity can be kept inside its limits from there). A problem
+// without free components is copied as it is. kFreeAttempts: what Generator tries, in order,
+// until the synchronization succeeds.
+inline constexpr int kFreeAttempts = 2;
+Result fix_free_components(const AxisProblem& problem, const Profile& optimum, int attempt,
+                           AxisProblem& fixed) noexcept;
+
 }  // namespace otgen

@@ -86,6 +86,17 @@ constexpr std::size_t kPhases = 7;
 // acceleration (velocity interface, position free).
 enum class Interface : std::uint8_t { Position = 0, Velocity = 1 };
 
+// Target components left open (not constrained): a waypoint passed at any velocity, a final
+// acceleration left open. A free component's target value is ignored (it may be NaN); the
+// profile ends wherever the time-optimal motion does, within the limits. (A free position is
+// the velocity interface.) With Interface::Velocity only the acceleration can be free (a
+// free velocity too leaves nothing to reach: the zero-duration profile).
+struct FreeComponents {
+  bool velocity = false;
+  bool acceleration = false;
+  constexpr bool any() const noexcept { return velocity || acceleration; }
+};
+
 constexpr std::size_t kBrakePhases = 2;
 
 // One axis' constant-jerk profile from its start state. A start outside the limits is first

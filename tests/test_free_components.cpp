@@ -1,0 +1,277 @@
+// Free target components (issue 11): a final velocity and/or acceleration left open.
+//
+// The free optimum is checked independently of the runtime's own validation:
+// - the independent verifier (tools/cli/verifier) integrates the profile's segments and
+//   checks the constrained target components and every limit (a free component is compared
+//   with the verifier's own integrated final value, i.e. not at all);
+// - no fixed-target solve is faster: the fixed-target optimum (solve_axis with nothing free)
+//   at the free components' optimal end values and at a scan of other end values over the
+//   limits is never shorter than the free optimum (beyond 1e-9 of T, the duration policy of
+//   the reference sets), and at the optimal end values it is the free optimum itself.
+// Random property tests over many problems, OTGEN_LONG_TESTS=1 a hundred times as many.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "otgen/axis.hpp"
+#include "otgen/otgen.hpp"
+#include "support/sync_property.hpp"
+#include "verifier/verifier.hpp"
+
+namespace otgen {
+namespace {
+
+using testing::sync_property::Rng;
+
+bool long_tests() {
+  const char* v = std::getenv("OTGEN_LONG_TESTS");
+  return v && std::string(v) == "1";
+}
+
+std::string describe(const AxisProblem& p) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "start (%.17g, %.17g, %.17g) target (%.17g, %.17g, %.17g) limits (%.17g, %.17g, "
+                "%.17g, %.17g, %.17g) interface %d free v %d a %d",
+                p.start.p, p.start.v, p.start.a, p.target.p, p.target.v, p.target.a, p.limits.vmax,
+                p.limits.vmin, p.limits.amax, p.limits.amin, p.limits.jmax,
+                static_cast<int>(p.interface), p.free.velocity, p.free.acceleration);
+  return buf;
+}
+
+// The verifier's verdict on a profile of a problem with free components: the free target
+// values replaced by the verifier's own integrated final values (so they are not compared),
+// everything else as for a fixed target.
+std::string verify_free(const AxisProblem& problem, const Profile& profile) {
+  AxisProblem fixed = problem;
+  fixed.free = {};
+  const verify::VerifyReport first = verify::verify_profile(fixed, profile);
+  if (problem.free.velocity) fixed.target.v = static_cast<double>(first.final_v);
+  if (problem.free.acceleration) fixed.target.a = static_cast<double>(first.final_a);
+  const verify::VerifyReport report = verify::verify_profile(fixed, profile);
+  const verify::Tolerances tol = verify::tolerances_for(fixed);
+  return verify::ok(report, tol) ? "" : verify::failures(report, tol);
+}
+
+// A fixed-target solve with the free components set to (v, a); nullopt where that target is
+// not a valid input or has no profile.
+std::optional<double> fixed_duration(const AxisProblem& problem, double v, double a) {
+  AxisProblem fixed = problem;
+  fixed.free = {};
+  if (problem.free.velocity) fixed.target.v = v;
+  if (problem.free.acceleration) fixed.target.a = a;
+  if (is_error(validate_axis_problem(fixed, nullptr))) return std::nullopt;
+  AxisSolution s;
+  if (is_error(solve_axis(fixed, s))) return std::nullopt;
+  return s.optimal.duration;
+}
+
+struct Census {
+  std::size_t problems = 0, solved = 0, verified = 0, fixed_solves = 0, own_end_solves = 0;
+  std::size_t faster_fixed = 0, own_end_mismatch = 0, errors = 0, unreachable = 0;
+  std::vector<std::string> failures;
+  void fail(const std::string& what) {
+    if (failures.size() < 10) failures.push_back(what);
+  }
+};
+
+constexpr double kAgreement = verify::kDurationAgreement;
+
+// One problem: solve with its free components, verify, and compare with the fixed-target
+// solves at the optimum's own end values and at `scan` values of each free component.
+void check_problem(const AxisProblem& problem, int scan, Census& census) {
+  ++census.problems;
+  AxisSolution solution;
+  const Result r = solve_axis(problem, solution);
+  // A fixed af with a free velocity is reachable iff some end velocity inside the limits can
+  // arrive with it: af^2 / (2 jmax) <= vmax - vmin (checked here on its own, by that formula).
+  const Limits& lim = problem.limits;
+  const bool reachable =
+      problem.interface != Interface::Position || !problem.free.velocity ||
+      problem.free.acceleration ||
+      problem.target.a * problem.target.a / (2 * lim.jmax) <= (lim.vmax - lim.vmin) * (1 - 1e-9);
+  if (!reachable) {
+    ++census.unreachable;
+    if (r != Result::ErrorUnreachableTarget) {
+      ++census.errors;
+      census.fail(std::string("expected ErrorUnreachableTarget, got ") + result_name(r) + ": " +
+                  describe(problem));
+    }
+    return;
+  }
+  if (is_error(r)) {
+    ++census.errors;
+    census.fail(std::string(result_name(r)) + ": " + describe(problem));
+    return;
+  }
+  ++census.solved;
+  const Profile& p = solution.optimal;
+  const std::string bad = verify_free(problem, p);
+  if (!bad.empty()) {
+    census.fail("verifier: " + bad + ": " + describe(problem));
+    return;
+  }
+  ++census.verified;
+  const double T = p.duration;
+  const double slack = kAgreement * std::max(1.0, T);
+  const Limits& l = problem.limits;
+  const State end = p.final_state();
+  // At the optimum's own end values the fixed-target optimum is the free one.
+  if (const auto t = fixed_duration(problem, end.v, end.a)) {
+    ++census.own_end_solves;
+    if (std::abs(*t - T) > 1e-7 * std::max(1.0, T)) {
+      ++census.own_end_mismatch;
+      char buf[128];
+      std::snprintf(buf, sizeof buf,
+                    "fixed at own end (%.17g, %.17g): %.17g vs free %.17g: ", end.v, end.a, *t, T);
+      census.fail(buf + describe(problem));
+    }
+  }
+  // No other end value is faster.
+  const bool position = problem.interface == Interface::Position;
+  const int nv = problem.free.velocity && position ? scan : 1;
+  const int na = problem.free.acceleration ? scan : 1;
+  for (int i = 0; i < nv; ++i) {
+    const double v = nv == 1 ? problem.target.v : l.vmin + (l.vmax - l.vmin) * i / (nv - 1);
+    for (int k = 0; k < na; ++k) {
+      const double a = na == 1 ? problem.target.a : l.amin + (l.amax - l.amin) * k / (na - 1);
+      const auto t = fixed_duration(problem, v, a);
+      if (!t) continue;
+      ++census.fixed_solves;
+      if (*t < T - slack) {
+        ++census.faster_fixed;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "fixed (%.17g, %.17g) faster: %.17g < free %.17g: ", v, a,
+                      *t, T);
+        census.fail(buf + describe(problem));
+      }
+    }
+  }
+}
+
+// A random problem: limits over a few decades, a start inside them, a target within them,
+// one of the free sets of the interface.
+AxisProblem random_problem(Rng& rng) {
+  AxisProblem p;
+  Limits& l = p.limits;
+  l.vmax = rng.log_uniform(0.1, 10);
+  l.vmin = rng.chance(0.5) ? -l.vmax : -rng.log_uniform(0.1, 10);
+  l.amax = rng.log_uniform(0.1, 10);
+  l.amin = rng.chance(0.5) ? -l.amax : -rng.log_uniform(0.1, 10);
+  l.jmax = rng.log_uniform(0.1, 10);
+  p.interface = rng.chance(0.2) ? Interface::Velocity : Interface::Position;
+  // A start inside the limits (its envelope too), sometimes at rest.
+  for (;;) {
+    p.start.a = rng.chance(0.3) ? 0.0 : rng.uniform(l.amin, l.amax);
+    p.start.v = rng.chance(0.3) ? 0.0 : rng.uniform(l.vmin, l.vmax);
+    const double envelope = p.start.v + p.start.a * std::abs(p.start.a) / (2 * l.jmax);
+    if (p.interface == Interface::Velocity || (envelope < l.vmax && envelope > l.vmin)) break;
+  }
+  p.start.p = rng.uniform(-5, 5);
+  p.target.p = rng.chance(0.1) ? p.start.p : rng.uniform(-5, 5);
+  p.target.v = rng.chance(0.4) ? 0.0 : rng.uniform(l.vmin, l.vmax);
+  p.target.a = rng.chance(0.4) ? 0.0 : rng.uniform(l.amin, l.amax);
+  if (p.interface == Interface::Velocity) {
+    p.free = {false, true};
+  } else {
+    const int which = rng.integer(0, 2);
+    p.free = {which != 1, which != 0};
+  }
+  // A fixed component's target must be one the input check accepts.
+  if (p.interface == Interface::Position && !p.free.velocity) {
+    p.target.a = 0.0;  // (free a: ignored anyway)
+  } else if (p.interface == Interface::Position && !p.free.acceleration) {
+    p.target.v = 0.0;  // (free v: ignored)
+  }
+  return p;
+}
+
+void report(const char* name, const Census& c) {
+  std::printf(
+      "[%s] problems %zu, solved %zu, verified %zu, fixed-target solves %zu (faster: %zu), "
+      "own-end solves %zu (mismatch: %zu), unreachable targets %zu, errors %zu\n",
+      name, c.problems, c.solved, c.verified, c.fixed_solves, c.faster_fixed, c.own_end_solves,
+      c.own_end_mismatch, c.unreachable, c.errors);
+  for (const std::string& f : c.failures) std::printf("  %s\n", f.c_str());
+}
+
+TEST(FreeComponents, BeulFigureTwoWithFreeAcceleration) {
+  // Beul & Behnke's Fig. 2 (0 to 5, vmax 1, amax 0.5, jmax 1: 7.5 s with the full target):
+  // with the final acceleration free the last ramp goes and the profile ends on amin: from
+  // the cruise a ramp of 0.5 s (v 1 -> 7/8) and a hold at -0.5 of 1.75 s (-> 0), covering
+  // d = 1/2 - 1/48 + 7/8 * 7/4 - 1/4 * (7/4)^2; the cruise covers the rest of 5 - 1.25 - d.
+  AxisProblem p{{0, 0, 0}, {5, 0, 0}, {1, -1, 0.5, -0.5, 1}};
+  p.free.acceleration = true;
+  AxisSolution s;
+  ASSERT_EQ(solve_axis(p, s), Result::Working);
+  const double d = 0.5 - 1.0 / 48 + 7.0 / 8 * 1.75 - 0.25 * 1.75 * 1.75;
+  EXPECT_NEAR(s.optimal.duration, 2.5 + (5 - 1.25 - d) + 2.25, 1e-12);
+  EXPECT_NEAR(s.optimal.final_state().a, -0.5, 1e-12);
+  EXPECT_EQ(s.optimal.final_state().v, 0.0);
+  EXPECT_EQ(s.optimal.final_state().p, 5.0);
+  EXPECT_EQ(verify_free(p, s.optimal), "");
+}
+
+TEST(FreeComponents, FreeVelocityAndAccelerationFromRest) {
+  // Only the position: ramp up to amax (1 s), hold, ramp down onto the cruise at vmax.
+  AxisProblem p{{0, 0, 0}, {5, 0, 0}, {1, -1, 0.5, -0.5, 1}};
+  p.free = {true, true};
+  AxisSolution s;
+  ASSERT_EQ(solve_axis(p, s), Result::Working);
+  // First half of Fig. 2 (2.5 s to reach vmax, covering 1.25), then 3.75 at vmax.
+  EXPECT_NEAR(s.optimal.duration, 2.5 + 3.75, 1e-12);
+  EXPECT_NEAR(s.optimal.final_state().v, 1.0, 1e-12);
+  EXPECT_EQ(verify_free(p, s.optimal), "");
+  // A short move: one ramp onto amax, p = t^3 / 6 at t = 1/2.
+  p.target.p = 1.0 / 48;
+  ASSERT_EQ(solve_axis(p, s), Result::Working);
+  EXPECT_NEAR(s.optimal.duration, 0.5, 1e-12);
+}
+
+TEST(FreeComponents, VelocityInterfaceFreeAcceleration) {
+  AxisProblem p{{0, 0, 0}, {0, 2, 0}, {1, -1, 0.5, -0.5, 1}, Interface::Velocity};
+  p.free.acceleration = true;
+  AxisSolution s;
+  ASSERT_EQ(solve_axis(p, s), Result::Working);
+  // 0.5 s to amax (v 0.125), then a hold at 0.5 for 3.75 s.
+  EXPECT_NEAR(s.optimal.duration, 4.25, 1e-12);
+  EXPECT_EQ(verify_free(p, s.optimal), "");
+  Census c;
+  check_problem(p, 41, c);
+  EXPECT_EQ(c.verified, 1u);
+  EXPECT_EQ(c.faster_fixed, 0u);
+}
+
+TEST(FreeComponents, FreeValuesAreIgnored) {
+  // A free component's target value is not read, NaN included, and nothing free is an error.
+  AxisProblem p{{0, 0.3, 0.1}, {2, 0, 0}, {1, -1, 0.5, -0.5, 1}};
+  p.free = {true, true};
+  AxisSolution a, b;
+  ASSERT_EQ(solve_axis(p, a), Result::Working);
+  p.target.v = std::nan("");
+  p.target.a = 1e9;
+  ASSERT_EQ(solve_axis(p, b), Result::Working);
+  EXPECT_EQ(a.optimal.duration, b.optimal.duration);
+  p.free = {};
+  EXPECT_TRUE(is_error(solve_axis(p, b)));
+}
+
+TEST(FreeComponents, RandomProblemsNoFixedTargetFaster) {
+  Rng rng(20261220);
+  const std::size_t n = long_tests() ? 200000 : 2000;
+  Census c;
+  for (std::size_t i = 0; i < n; ++i) check_problem(random_problem(rng), 21, c);
+  report("free components", c);
+  EXPECT_EQ(c.errors, 0u);
+  EXPECT_EQ(c.verified + c.unreachable, c.problems);
+  EXPECT_EQ(c.faster_fixed, 0u);
+  EXPECT_EQ(c.own_end_mismatch, 0u);
+}
+
+}  // namespace
+}  // namespace otgen
