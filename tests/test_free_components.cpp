@@ -263,7 +263,7 @@ TEST(FreeComponents, FreeValuesAreIgnored) {
 
 TEST(FreeComponents, RandomProblemsNoFixedTargetFaster) {
   Rng rng(20261220);
-  const std::size_t n = long_tests() ? 200000 : 2000;
+  const std::size_t n = long_tests() ? 500000 : 5000;
   Census c;
   for (std::size_t i = 0; i < n; ++i) check_problem(random_problem(rng), 21, c);
   report("free components", c);
@@ -271,6 +271,116 @@ TEST(FreeComponents, RandomProblemsNoFixedTargetFaster) {
   EXPECT_EQ(c.verified + c.unreachable, c.problems);
   EXPECT_EQ(c.faster_fixed, 0u);
   EXPECT_EQ(c.own_end_mismatch, 0u);
+}
+
+// Several axes through Generator, some with free components, time-synchronized (also with
+// TimeIfNecessary, phase synchronization and a minimum duration): every ok trajectory ends
+// at every axis' constrained components within its limits (the verifier), and the
+// synchronized axes end together.
+struct SyncCensus {
+  std::size_t problems = 0, ok = 0, wrong = 0, not_together = 0, errors = 0, free_axes = 0;
+  std::vector<std::string> failures;
+};
+
+void check_synchronized(Rng& rng, Synchronization sync, double minimum, SyncCensus& c) {
+  const std::size_t n = static_cast<std::size_t>(rng.integer(1, 7));
+  Generator<kDynamicDOFs> generator(0.001);
+  InputParameter<kDynamicDOFs> input(n);
+  input.synchronization = sync;
+  input.minimum_duration = minimum;
+  std::vector<AxisProblem> problems(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    AxisProblem& p = problems[k];
+    p = random_problem(rng);
+    if (rng.chance(0.3)) p.free = {};  // fixed targets beside the free ones
+    if (p.free.any()) ++c.free_axes;
+    if (!p.free.any() && p.interface == Interface::Position) {
+      p.target.v = 0.0;  // (a fixed target that the input check accepts)
+      p.target.a = 0.0;
+    }
+    if (p.free.velocity && !p.free.acceleration && p.interface == Interface::Position) {
+      // A reachable acceleration (see check_problem).
+      const Limits& l = p.limits;
+      p.target.a = std::clamp(p.target.a, -std::sqrt(2 * l.jmax * (l.vmax - l.vmin)) / 2,
+                              std::sqrt(2 * l.jmax * (l.vmax - l.vmin)) / 2);
+    }
+    input.current[k] = p.start;
+    input.target[k] = p.target;
+    input.limits[k] = p.limits;
+    input.interface[k] = p.interface;
+    input.free[k] = p.free;
+  }
+  ++c.problems;
+  Trajectory<kDynamicDOFs> trajectory;
+  const Result r = generator.calculate(input, trajectory);
+  std::string what;
+  for (const AxisProblem& p : problems) {
+    AxisSolution alone;  // (which axis' own Step 1 fails, for the diagnosis)
+    const Result own = solve_axis(p, alone);
+    what += "\n    " + describe(p) + (is_error(own) ? std::string(" ") + result_name(own) : "");
+  }
+  if (is_error(r)) {
+    ++c.errors;
+    if (c.failures.size() < 10) {
+      c.failures.push_back(std::string(result_name(r)) + " (" + synchronization_name(sync) + ")" +
+                           what);
+    }
+    return;
+  }
+  ++c.ok;
+  bool wrong = false, apart = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Profile& p = trajectory.profile(k);
+    const std::string bad = verify_free(problems[k], p);
+    if (!bad.empty()) {
+      wrong = true;
+      if (c.failures.size() < 10) c.failures.push_back("axis " + std::to_string(k) + ": " + bad);
+    }
+    // Time and phase: every axis; TimeIfNecessary: the axes whose target is not at rest (a
+    // free component counts as not at rest); None: none (each takes the minimum on its own).
+    const bool at_rest =
+        !problems[k].free.any() && problems[k].target.v == 0.0 && problems[k].target.a == 0.0;
+    const bool together = sync == Synchronization::Time || sync == Synchronization::Phase ||
+                          (sync == Synchronization::TimeIfNecessary && !at_rest);
+    if (together &&
+        std::abs(p.duration - trajectory.duration()) > 1e-9 * std::max(1.0, p.duration)) {
+      apart = true;
+    }
+    if ((together || sync == Synchronization::None) && p.duration < minimum * (1 - 1e-12)) {
+      apart = true;
+    }
+  }
+  if (wrong) {
+    ++c.wrong;
+    if (c.failures.size() < 10) c.failures.push_back("wrong ok:" + what);
+  }
+  if (apart) {
+    ++c.not_together;
+    if (c.failures.size() < 10) c.failures.push_back("not synchronized:" + what);
+  }
+}
+
+TEST(FreeComponents, SynchronizedAxesWithFreeComponents) {
+  Rng rng(7112026);
+  const std::size_t n = long_tests() ? 100000 : 1000;
+  SyncCensus c;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int mode = rng.integer(0, 3);
+    const Synchronization sync = mode == 0   ? Synchronization::Time
+                                 : mode == 1 ? Synchronization::TimeIfNecessary
+                                 : mode == 2 ? Synchronization::Phase
+                                             : Synchronization::None;
+    const double minimum = rng.chance(0.3) ? rng.uniform(0.0, 20.0) : 0.0;
+    check_synchronized(rng, sync, minimum, c);
+  }
+  std::printf(
+      "[free components, synchronized] problems %zu (free axes %zu), ok %zu, wrong %zu, not "
+      "together %zu, errors %zu\n",
+      c.problems, c.free_axes, c.ok, c.wrong, c.not_together, c.errors);
+  for (const std::string& f : c.failures) std::printf("  %s\n", f.c_str());
+  EXPECT_EQ(c.wrong, 0u);
+  EXPECT_EQ(c.not_together, 0u);
+  EXPECT_EQ(c.errors, 0u);
 }
 
 }  // namespace

@@ -189,7 +189,8 @@ struct Search {
     for (int i = 0; i < n; ++i) {
       double u = roots[i];
       if (!family.durations(case_index, in, u, t)) continue;
-      if (detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, 0.0, free)) {
+      if (detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, 0.0, free) ||
+          refine_free(in, info.jerk_signs, t, free)) {
         add_free(candidate, info, direction, slot);
         continue;
       }
@@ -210,6 +211,77 @@ struct Search {
         }
       }
     }
+  }
+
+  // A candidate of a free case whose active phases are as many as its end conditions (the
+  // two ramps of free a NONE: position and velocity; free v NONE: position and acceleration;
+  // the one ramp of free v, a NONE: position) that missed them: its root comes from a
+  // resultant of degree 6 whose back-substitution is ill-conditioned near a double root (a
+  // velocity 3e-9 off, or 1e-9 beyond vmax where it should end on it). Newton on those
+  // durations over the integrated end conditions (forward differences, at most
+  // kPolishSteps + 1 steps), then the validation judges. Bounded; writes `candidate`.
+  bool refine_free(const generated::CaseInput& in, const detail::JerkSigns& jerk,
+                   generated::Durations t, FreeComponents free) noexcept {
+    std::size_t active[3];
+    std::size_t n = 0;
+    double magnitude = 1.0;
+    for (double tk : t) magnitude = std::max(magnitude, std::abs(tk));
+    for (std::size_t k = 0; k < kPhases; ++k) {
+      if (!std::isfinite(t[k])) return false;
+      if (t[k] == 0.0) continue;
+      if (t[k] < -tolerance::kNegativeDuration * magnitude || n == 3) return false;
+      active[n++] = k;
+    }
+    const bool position = problem.interface == Interface::Position;
+    const std::size_t equations =
+        (position ? 1 : 0) + (free.velocity ? 0 : 1) + (free.acceleration ? 0 : 1);
+    if (n == 0 || n != equations) return false;
+    const auto residual = [&](const generated::Durations& d, double(&r)[3]) {
+      double p = 0.0, v = in.v0, a = in.a0;
+      for (std::size_t k = 0; k < kPhases; ++k) {
+        const double h = d[k], j = jerk[k];
+        p += h * (v + h * (a / 2 + h * j / 6));
+        v += h * (a + h * j / 2);
+        a += j * h;
+      }
+      std::size_t e = 0;
+      if (position) r[e++] = p - in.dp;
+      if (!free.velocity) r[e++] = v - in.vf;
+      if (!free.acceleration) r[e++] = a - in.af;
+    };
+    const auto det = [](const double(&a)[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    for (int step = 0; step <= tolerance::kPolishSteps; ++step) {
+      double r[3] = {}, m[3][3] = {};
+      residual(t, r);
+      for (std::size_t c = 0; c < n; ++c) {
+        generated::Durations shifted = t;
+        const double h = tolerance::kPolishDifference * std::max(1.0, std::abs(t[active[c]]));
+        shifted[active[c]] += h;
+        double rs[3] = {};
+        residual(shifted, rs);
+        for (std::size_t e = 0; e < n; ++e) m[e][c] = (rs[e] - r[e]) / h;
+      }
+      for (std::size_t e = n; e < 3; ++e) m[e][e] = 1.0;  // (padded to 3 x 3)
+      const double d = det(m);
+      if (!(std::abs(d) > 0.0) || !std::isfinite(d)) return false;
+      double next[3];
+      for (std::size_t c = 0; c < n; ++c) {  // Cramer's rule
+        double mc[3][3];
+        for (std::size_t e = 0; e < 3; ++e) {
+          for (std::size_t f = 0; f < 3; ++f) mc[e][f] = f == c ? r[e] : m[e][f];
+        }
+        next[c] = std::max(0.0, t[active[c]] - det(mc) / d);
+      }
+      for (std::size_t c = 0; c < n; ++c) t[active[c]] = next[c];
+      if (detail::validate_candidate(in, jerk, t, candidate, problem.interface, 0.0, free)) {
+        return true;
+      }
+    }
+    return false;
   }
 
   // Step 1 with free components (derive/src/free_step1.cpp): the family of the free set in
