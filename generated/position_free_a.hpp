@@ -14,10 +14,11 @@
 #include "generated/position_free_a_uddu_acc0.hpp"
 #include "generated/position_free_a_uddu_acc1.hpp"
 #include "generated/position_free_a_uddu_none.hpp"
+#include "generated/position_free_a_uddu_none_alt.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionFreeACaseCount = 8;
+inline constexpr int kPositionFreeACaseCount = 9;
 
 // The cases by name; the value is the case index.
 enum class PositionFreeACase : std::uint8_t {
@@ -29,9 +30,10 @@ enum class PositionFreeACase : std::uint8_t {
   UdduAcc0 = 5,
   UdduAcc1 = 6,
   UdduNone = 7,
+  UdduNoneAlt = 8,
 };
 
-inline constexpr std::array<CaseInfo, 8> kPositionFreeACases = {{
+inline constexpr std::array<CaseInfo, 9> kPositionFreeACases = {{
     {"position_free_a_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_free_a_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_free_a_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
@@ -40,6 +42,7 @@ inline constexpr std::array<CaseInfo, 8> kPositionFreeACases = {{
     {"position_free_a_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_free_a_uddu_acc1", "UDDU", "ACC1", CaseSigns::UDDU, {false, true, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_free_a_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 6, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_free_a_uddu_none_alt", "UDDU", "NONE_ALT", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 6, {1, 0, -1, 0, -1, 0, 1}, false, {}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -57,6 +60,9 @@ inline int position_free_a_polynomial([[maybe_unused]] int index, [[maybe_unused
     case 7:
       position_free_a_uddu_none_polynomial(in, poly);
       return poly.degree;
+    case 8:
+      position_free_a_uddu_none_alt_polynomial(in, poly);
+      return poly.degree;
     default:
       return 0;
   }
@@ -64,7 +70,7 @@ inline int position_free_a_polynomial([[maybe_unused]] int index, [[maybe_unused
 
 // The cases' durations by case index: a table, not a switch, which would inline every
 // case into one function whose register saves each call would pay.
-inline constexpr std::array<DurationsFunction, 8> kPositionFreeADurations = {{
+inline constexpr std::array<DurationsFunction, 9> kPositionFreeADurations = {{
     &position_free_a_uddu_acc0_acc1_vel_durations,
     &position_free_a_uddu_acc0_vel_durations,
     &position_free_a_uddu_acc1_vel_durations,
@@ -73,6 +79,7 @@ inline constexpr std::array<DurationsFunction, 8> kPositionFreeADurations = {{
     &position_free_a_uddu_acc0_durations,
     &position_free_a_uddu_acc1_durations,
     &position_free_a_uddu_none_durations,
+    &position_free_a_uddu_none_alt_durations,
 }};
 
 // Durations for the root u (ignored by explicit cases); false where singular.

@@ -15,11 +15,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "otgen/axis.hpp"
 #include "otgen/otgen.hpp"
+#include "support/fingerprint.hpp"
 #include "support/sync_property.hpp"
 #include "verifier/verifier.hpp"
 
@@ -381,6 +384,30 @@ TEST(FreeComponents, SynchronizedAxesWithFreeComponents) {
   EXPECT_EQ(c.wrong, 0u);
   EXPECT_EQ(c.not_together, 0u);
   EXPECT_EQ(c.errors, 0u);
+}
+
+// Nothing free gives exactly today's results: the fingerprint of every bit of solve_axis'
+// and Generator's results on seeded random problems equals the one commit a04f74c's runtime
+// gave (tests/data/free_none_fingerprint.txt).
+TEST(FreeComponents, NothingFreeGivesTodaysResultsBitForBit) {
+  std::ifstream file(std::string(OTGEN_TEST_DATA_DIR) + "/free_none_fingerprint.txt");
+  ASSERT_TRUE(file) << "tests/data/free_none_fingerprint.txt";
+  std::string line;
+  std::vector<std::pair<std::size_t, std::string>> expected;
+  while (std::getline(file, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    std::size_t problems = 0;
+    std::string hash;
+    in >> problems >> hash;
+    expected.emplace_back(problems, hash);
+  }
+  ASSERT_EQ(expected.size(), 2u);
+  const auto& [problems, hash] = expected[long_tests() ? 1 : 0];
+  char got[32];
+  std::snprintf(got, sizeof got, "%016llx",
+                static_cast<unsigned long long>(testing::results_fingerprint(problems)));
+  EXPECT_EQ(std::string(got), hash) << problems << " problems";
 }
 
 }  // namespace

@@ -142,11 +142,14 @@ CaseDerivation plateau_case(const Symbols& s, Free f, bool acc0, bool acc1) {
 }
 
 // Without a velocity plateau: a ramp up to A1 (or the plateau at aMax), a ramp down (to A5,
-// or to af), and with free a possibly a final hold at aMin.
-CaseDerivation ramp_case(const Symbols& s, Free f, bool acc0, bool acc1) {
+// or to af), and with free a possibly a final hold at aMin. `alt` (free a, NONE only): the
+// other level as the unknown (which of the two is well conditioned depends on the problem:
+// near A5 = a0 the back-substitution of A1 from the remainder loses its digits, that of A5
+// near A1 = a0, and so on; 1 of 500 k random problems had no profile with A5 alone).
+CaseDerivation ramp_case(const Symbols& s, Free f, bool acc0, bool acc1, bool alt = false) {
   std::string limits =
       std::string(acc0 ? "ACC0" : "") + (acc0 && acc1 ? "_" : "") + std::string(acc1 ? "ACC1" : "");
-  if (limits.empty()) limits = "NONE";
+  if (limits.empty()) limits = alt ? "NONE_ALT" : "NONE";
   CaseDerivation c =
       base_case(family_of(f), free_name(f), "UDDU", limits, control_jerk_signs(false));
   const bool down_ramp = f != Free::VA;
@@ -189,6 +192,15 @@ CaseDerivation ramp_case(const Symbols& s, Free f, bool acc0, bool acc1) {
     c.root_phase = 0;
     back = lst{s.A1 == s.u};
     back.append(s.t6 == solve_linear(velocity, s.t6).subs(s.A1 == s.u));
+    c.lower_bounds.push_back(s.aMin);
+    c.upper_bounds.push_back(s.aMax);
+    u_of_levels = s.A1;
+  } else if (f == Free::A && alt) {
+    c.unknown = "A1 (peak acceleration of phase 1)";
+    c.root_phase = 0;
+    const Elimination e = eliminate(position, velocity, s.A5);
+    back = lst{s.A5 == e.value.subs(s.A1 == s.u), s.A1 == s.u};
+    residual = e.polynomial.subs(s.A1 == s.u);
     c.lower_bounds.push_back(s.aMin);
     c.upper_bounds.push_back(s.aMax);
     u_of_levels = s.A1;
@@ -272,6 +284,7 @@ std::vector<CaseDerivation> derive_free_step1(const Symbols& s) {
   for (bool acc0 : {true, false}) {
     for (bool acc1 : {true, false}) cases.push_back(ramp_case(s, Free::A, acc0, acc1));
   }
+  cases.push_back(ramp_case(s, Free::A, false, false, true));
   // Free v, and free v and a: the second acceleration level is af (or none): no ACC1.
   for (Free f : {Free::V, Free::VA}) {
     for (bool acc0 : {true, false}) cases.push_back(plateau_case(s, f, acc0, false));

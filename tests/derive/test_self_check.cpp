@@ -25,13 +25,14 @@ TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 
-// Free target components (derive/src/free_step1.cpp): free a, the eight reached-limit cases;
+// Free target components (derive/src/free_step1.cpp): free a, the eight reached-limit cases
+// (NONE with either level as the unknown);
 // free v and free v, a, four each (no ACC1); the velocity interface's free a, two. Their
 // profiles end early: the phases the optimality conditions remove are identically zero.
 TEST(SelfCheck, FreeComponentCasesEndEarly) {
   const Symbols s;
   const auto cases = derive_free_step1(s);
-  ASSERT_EQ(cases.size(), 8u + 4u + 4u + 2u);
+  ASSERT_EQ(cases.size(), 8u + 1u + 4u + 4u + 2u);  // (free a NONE twice: both unknowns)
   std::set<std::string> names;
   for (const auto& c : cases) {
     names.insert(c.solver_name());
