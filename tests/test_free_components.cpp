@@ -262,6 +262,10 @@ TEST(FreeComponents, FreeValuesAreIgnored) {
   EXPECT_EQ(a.optimal.duration, b.optimal.duration);
   p.free = {};
   EXPECT_TRUE(is_error(solve_axis(p, b)));
+  // The velocity interface leaves only its acceleration free.
+  AxisProblem q{{0, 0, 0}, {0, 1, 0}, {1, -1, 0.5, -0.5, 1}, Interface::Velocity};
+  q.free.velocity = true;
+  EXPECT_EQ(solve_axis(q, b), Result::ErrorInvalidInput);
 }
 
 TEST(FreeComponents, RandomProblemsNoFixedTargetFaster) {

@@ -105,6 +105,10 @@ Result validate_axis_problem(const AxisProblem& given, const char** message) noe
     msg = "the jerk limit needs jmax > 0";
     return Result::ErrorJerkLimit;
   }
+  if (p.interface == Interface::Velocity && p.free.velocity) {
+    msg = "the velocity interface cannot leave its target velocity free";
+    return Result::ErrorInvalidInput;
+  }
   if (outside(p.target.a, l.amin, l.amax)) {
     msg = "the target acceleration is outside the acceleration limits";
     return Result::ErrorUnreachableTarget;

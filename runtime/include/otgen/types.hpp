@@ -89,8 +89,8 @@ enum class Interface : std::uint8_t { Position = 0, Velocity = 1 };
 // Target components left open (not constrained): a waypoint passed at any velocity, a final
 // acceleration left open. A free component's target value is ignored (it may be NaN); the
 // profile ends wherever the time-optimal motion does, within the limits. (A free position is
-// the velocity interface.) With Interface::Velocity only the acceleration can be free (a
-// free velocity too leaves nothing to reach: the zero-duration profile).
+// the velocity interface.) With Interface::Velocity only the acceleration can be free (a free
+// velocity there is ErrorInvalidInput).
 struct FreeComponents {
   bool velocity = false;
   bool acceleration = false;
