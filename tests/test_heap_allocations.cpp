@@ -306,3 +306,39 @@ INSTANTIATE_TEST_SUITE_P(HeapAllocations, ClosedLoopTest, ::testing::ValuesIn(lo
                          [](const auto& info) { return case_name(info.param); });
 
 }  // namespace
+
+// Free target components (the free Step-1 families, their fixing for synchronization): no
+// heap either, for every synchronization, over a closed loop planned anew every cycle.
+TEST(HeapAllocations, FreeComponentsNeverAllocate) {
+  for (const otgen::Synchronization sync :
+       {otgen::Synchronization::None, otgen::Synchronization::Time,
+        otgen::Synchronization::TimeIfNecessary, otgen::Synchronization::Phase}) {
+    auto generator = std::make_unique<otgen::Generator<3>>(0.01);
+    auto input = std::make_unique<otgen::InputParameter<3>>();
+    auto output = std::make_unique<otgen::OutputParameter<3>>();
+    input->synchronization = sync;
+    input->limits.fill({1.0, -1.0, 0.5, -0.5, 1.0});
+    input->current = {otgen::State{0, 0.2, 0}, {0, 0, 0.1}, {1, -0.1, 0}};
+    input->target = {otgen::State{2, 0, 0}, {-1, 0.3, 0}, {0.5, 0.2, 0}};
+    input->free[0] = {true, true};
+    input->free[1] = {false, true};
+    input->interface[2] = otgen::Interface::Velocity;
+    input->free[2] = {false, true};
+    input->minimum_duration = 1.0;
+    std::size_t cycles = 0, errors = 0;
+    CountedRegion region;
+    for (; cycles < 2000; ++cycles) {
+      const otgen::Result r = generator->update(*input, *output);
+      if (otgen::is_error(r)) ++errors;
+      if (r != otgen::Result::Working) break;
+      for (std::size_t k = 0; k < 3; ++k) {
+        input->current[k] = output->new_state[k];
+        input->current[k].p = std::nextafter(input->current[k].p, -1e9);  // plans anew
+      }
+    }
+    region.stop();
+    EXPECT_EQ(region.allocations_seen(), 0u) << otgen::synchronization_name(sync);
+    EXPECT_EQ(errors, 0u) << otgen::synchronization_name(sync);
+    EXPECT_GT(cycles, 10u) << otgen::synchronization_name(sync);
+  }
+}

@@ -303,14 +303,25 @@ struct Search {
       }
       if (!position) continue;
       if (free.velocity) {
+        // On the limit exactly, and where that has no profile just inside it: a profile
+        // that ends on vmax after a velocity swing far larger (vmax = 2e-3 beside vmin =
+        // -215, a dip to -23 and back) misses it by the swing's rounding, which the
+        // validation allows inside a phase but not at its end.
         generated::CaseInput on_limit = inputs[d];
-        on_limit.vf = on_limit.vMax;
         const FreeComponents rest{false, free.acceleration};
         const Family& fixed = free.acceleration ? kPositionFreeAFamily : kPositionStep1Family;
         const int count = free.acceleration ? fixed.count : static_cast<int>(kStep1Cases);
-        for (int k = 0; k < count; ++k) {
-          evaluate_free_case(fixed, k, on_limit, direction,
-                             static_cast<std::uint8_t>(kFreeOnLimitSlot + 2 * k + d), rest);
+        const double inside = tolerance::kOnLimitInside * std::numeric_limits<double>::epsilon() *
+                              std::max({std::abs(on_limit.vMax), std::abs(on_limit.vMin),
+                                        std::abs(on_limit.v0), on_limit.af * on_limit.af / 2});
+        for (int pass = 0; pass < 2; ++pass) {
+          const std::size_t before = solution.valid_count;
+          on_limit.vf = on_limit.vMax - (pass == 0 ? 0.0 : inside);
+          for (int k = 0; k < count; ++k) {
+            evaluate_free_case(fixed, k, on_limit, direction,
+                               static_cast<std::uint8_t>(kFreeOnLimitSlot + 2 * k + d), rest);
+          }
+          if (solution.valid_count > before) break;
         }
       }
       for (int k = 0; k < kFinalCases - 1; ++k) {  // (ramp, hold, cruise: explicit)

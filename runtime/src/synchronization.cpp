@@ -209,6 +209,8 @@ Result fix_free_components(const AxisProblem& problem, const Profile& optimum, i
   const Limits& l = problem.limits;
   if (problem.free.velocity) fixed.target.v = attempt == 0 ? end.v : 0.0;
   if (problem.free.acceleration) fixed.target.a = attempt == 0 ? end.a : 0.0;
+  // Projected only where the input check refuses the values themselves.
+  if (!is_error(validate_axis_problem(fixed, nullptr))) return Result::Working;
   double& v = fixed.target.v;
   double& a = fixed.target.a;
   if (problem.free.acceleration) a = std::clamp(a, l.amin, l.amax);

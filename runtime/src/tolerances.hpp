@@ -84,6 +84,10 @@ inline constexpr double kRootAtEnd = 1e-8;
 inline constexpr double kPolishPosition = 1e-13;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
+// A free final velocity that ends on a velocity limit is also tried this many ulps of the
+// problem's velocity scale inside it, where the limit itself has no profile (its swing's
+// rounding; axis.cpp, evaluate_free).
+inline constexpr double kOnLimitInside = 64.0;
 // The minimum durations of axes replanned from the states of one synchronized trajectory
 // agree to this, relative (each is rounded at the magnitudes of its own long trajectory; 4e-12
 // seen): an inoperative interval begins only this far after its first duration, and a
