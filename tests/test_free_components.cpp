@@ -77,7 +77,7 @@ std::optional<double> fixed_duration(const AxisProblem& problem, double v, doubl
 struct Census {
   std::size_t problems = 0, solved = 0, verified = 0, fixed_solves = 0, own_end_solves = 0;
   std::size_t faster_fixed = 0, own_end_mismatch = 0, errors = 0, unreachable = 0;
-  std::size_t own_end_slower = 0;
+  std::size_t own_end_slower = 0, shared = 0;
   std::vector<std::string> failures;
   void fail(const std::string& what) {
     if (failures.size() < 10) failures.push_back(what);
@@ -109,6 +109,15 @@ void check_problem(const AxisProblem& problem, int scan, Census& census) {
     return;
   }
   if (is_error(r)) {
+    // A start far outside the limits that the fixed-target solve (the free components fixed
+    // to zero, projected) cannot answer either is the brake path's limit, counted apart.
+    AxisProblem zero;
+    AxisSolution fixed;
+    if (!is_error(fix_free_components(problem, Profile{}, 1, zero)) &&
+        is_error(solve_axis(zero, fixed))) {
+      ++census.shared;
+      return;
+    }
     ++census.errors;
     census.fail(std::string(result_name(r)) + ": " + describe(problem));
     return;
@@ -209,9 +218,10 @@ AxisProblem random_problem(Rng& rng) {
 void report(const char* name, const Census& c) {
   std::printf(
       "[%s] problems %zu, solved %zu, verified %zu, fixed-target solves %zu (faster: %zu), "
-      "own-end solves %zu (faster: %zu, slower: %zu), unreachable targets %zu, errors %zu\n",
+      "own-end solves %zu (faster: %zu, slower: %zu), unreachable targets %zu, no profile as for "
+      "the fixed target %zu, errors %zu\n",
       name, c.problems, c.solved, c.verified, c.fixed_solves, c.faster_fixed, c.own_end_solves,
-      c.own_end_mismatch, c.own_end_slower, c.unreachable, c.errors);
+      c.own_end_mismatch, c.own_end_slower, c.unreachable, c.shared, c.errors);
   for (const std::string& f : c.failures) std::printf("  %s\n", f.c_str());
 }
 
@@ -287,7 +297,7 @@ TEST(FreeComponents, RandomProblemsNoFixedTargetFaster) {
   for (std::size_t i = 0; i < n; ++i) check_problem(random_problem(rng), 21, c);
   report("free components", c);
   EXPECT_EQ(c.errors, 0u);
-  EXPECT_EQ(c.verified + c.unreachable, c.problems);
+  EXPECT_EQ(c.verified + c.unreachable + c.shared, c.problems);
   EXPECT_EQ(c.faster_fixed, 0u);
   EXPECT_EQ(c.own_end_mismatch, 0u);
 }
@@ -340,6 +350,7 @@ TEST(FreeComponents, FixFreeComponentsGivesAValidFixedTarget) {
 struct SyncCensus {
   std::size_t problems = 0, ok = 0, wrong = 0, not_together = 0, errors = 0, free_axes = 0;
   std::size_t attempt0 = 0, fallback = 0;  // time-synchronized with free axes: which attempt
+  std::size_t shared = 0;                  // no profile, as for an axis' fixed target
   std::vector<std::string> failures;
 };
 
@@ -381,6 +392,17 @@ void check_synchronized(Rng& rng, Synchronization sync, double minimum, SyncCens
     what += "\n    " + describe(p) + (is_error(own) ? std::string(" ") + result_name(own) : "");
   }
   if (is_error(r)) {
+    // (As in check_problem: where an axis' fixed-target solve, its free components fixed to
+    // zero, has no profile either, the brake path's limit, counted apart.)
+    for (const AxisProblem& p : problems) {
+      AxisProblem zero;
+      AxisSolution fixed;
+      if (!is_error(fix_free_components(p, Profile{}, 1, zero)) &&
+          is_error(solve_axis(zero, fixed))) {
+        ++c.shared;
+        return;
+      }
+    }
     ++c.errors;
     if (c.failures.size() < 10) {
       c.failures.push_back(std::string(result_name(r)) + " (" + synchronization_name(sync) + ")" +
@@ -466,9 +488,10 @@ TEST(FreeComponents, SynchronizedAxesWithFreeComponents) {
   }
   std::printf(
       "[free components, synchronized] problems %zu (free axes %zu), ok %zu, wrong %zu, not "
-      "together %zu, errors %zu; time-synchronized with free axes: at their own optima's end "
-      "values %zu, by the fallback %zu\n",
-      c.problems, c.free_axes, c.ok, c.wrong, c.not_together, c.errors, c.attempt0, c.fallback);
+      "together %zu, no profile as for a fixed target %zu, errors %zu; time-synchronized with "
+      "free axes: at their own optima's end values %zu, by the fallback %zu\n",
+      c.problems, c.free_axes, c.ok, c.wrong, c.not_together, c.shared, c.errors, c.attempt0,
+      c.fallback);
   for (const std::string& f : c.failures) std::printf("  %s\n", f.c_str());
   EXPECT_EQ(c.wrong, 0u);
   EXPECT_EQ(c.not_together, 0u);

@@ -144,7 +144,8 @@ struct Search {
 
   // The same for a search with free components: the case's info and direction given.
   void add_free(const detail::Candidate& c, const generated::CaseInfo& info, Direction direction,
-                std::uint8_t slot) noexcept {
+                std::uint8_t slot, const generated::CaseInput& in) noexcept {
+    if (!excess_shrinks(in, info.jerk_signs, c)) return;
     const double duration = c.duration * scale.time;
     Profile* target = nullptr;
     for (std::size_t i = 0; i < solution.valid_count && !target; ++i) {
@@ -161,6 +162,35 @@ struct Search {
     store(c, info, direction, slot, duration, *target);
   }
 
+  // With a free velocity the end need not be inside the velocity limits: a start outside
+  // them (after the brake) may meet its target before it is back. The validation lets the
+  // excess shrink from phase end to phase end; here also within a phase, and once inside, the
+  // velocity stays inside (the rule of the verifier for degenerated starts). A phase whose
+  // velocity dips inside and comes back out (a ramp through zero acceleration, at the end of
+  // a profile that needs no final velocity) is no valid profile.
+  bool excess_shrinks(const generated::CaseInput& in, const detail::JerkSigns& jerk,
+                      const detail::Candidate& c) const noexcept {
+    if (problem.interface != Interface::Position || !problem.free.velocity) return true;
+    const double hi = in.vMax * (1 + tolerance::kLimit), lo = in.vMin * (1 + tolerance::kLimit);
+    const double rounding = tolerance::kSnapVelocity *
+                            std::max({std::abs(in.v0), std::abs(in.vMax), std::abs(in.vMin)});
+    double up = std::max(hi, in.v0), down = std::min(lo, in.v0);
+    const auto visit = [&](double v) {
+      if (v > up + rounding || v < down - rounding) return false;
+      up = std::max(hi, std::min(up, v));
+      down = std::min(lo, std::max(down, v));
+      return true;
+    };
+    for (std::size_t k = 0; k < kPhases; ++k) {
+      if (c.t[k] == 0.0) continue;
+      const State& s = c.boundary[k];
+      const double j = jerk[k], a_end = c.boundary[k + 1].a;
+      if (j != 0.0 && s.a * a_end < 0.0 && !visit(s.v - s.a * s.a / (2 * j))) return false;
+      if (!visit(c.boundary[k + 1].v)) return false;
+    }
+    return true;
+  }
+
   // One case of a family with free components `free` (what the validation leaves out) from
   // the normalized input `in`: its roots (or its explicit durations), each validated, a
   // missed position polished (Newton on the integrated end position, kPolishSteps).
@@ -175,7 +205,7 @@ struct Search {
       if (family.durations(case_index, in, 0.0, t) &&
           detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, resolution,
                                      free)) {
-        add_free(candidate, info, direction, slot);
+        add_free(candidate, info, direction, slot, in);
       }
       return;
     }
@@ -191,7 +221,7 @@ struct Search {
       if (!family.durations(case_index, in, u, t)) continue;
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, 0.0, free) ||
           refine_free(in, info.jerk_signs, t, free)) {
-        add_free(candidate, info, direction, slot);
+        add_free(candidate, info, direction, slot, in);
         continue;
       }
       if (interface != Interface::Position) continue;
@@ -206,7 +236,7 @@ struct Search {
         u -= candidate.position_error / slope;
         if (!family.durations(case_index, in, u, t)) break;
         if (detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, 0.0, free)) {
-          add_free(candidate, info, direction, slot);
+          add_free(candidate, info, direction, slot, in);
           break;
         }
       }
@@ -287,7 +317,9 @@ struct Search {
   // Step 1 with free components (derive/src/free_step1.cpp): the family of the free set in
   // both directions; a free velocity also ends on a velocity limit (the fixed-target cases,
   // or those of a free acceleration, with vf on the limit: the direction's vMax); the lone
-  // final ramp, hold and cruise (remainders replanned near the end), validated like the rest.
+  // final ramp, hold and cruise (remainders replanned near the end), validated like the rest
+  // (without the positions' resolution of the fixed search: with a free component their
+  // other end condition is not checked, so the position must be met as by any case).
   void evaluate_free(const generated::CaseInput (&inputs)[2]) noexcept {
     const FreeComponents free = problem.free;
     const bool position = problem.interface == Interface::Position;
@@ -326,8 +358,7 @@ struct Search {
       }
       for (int k = 0; k < kFinalCases - 1; ++k) {  // (ramp, hold, cruise: explicit)
         evaluate_free_case(kPositionStep1Family, kFinalRampCase + k, inputs[d], direction,
-                           static_cast<std::uint8_t>(kFreeFinalSlot + 2 * k + d), free,
-                           position_resolution);
+                           static_cast<std::uint8_t>(kFreeFinalSlot + 2 * k + d), free);
       }
     }
   }
