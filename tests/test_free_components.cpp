@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -496,6 +497,52 @@ TEST(FreeComponents, SynchronizedAxesWithFreeComponents) {
   EXPECT_EQ(c.wrong, 0u);
   EXPECT_EQ(c.not_together, 0u);
   EXPECT_EQ(c.errors, 0u);
+}
+
+// Online: Generator::update planned anew every cycle (the commanded state fed back one ulp
+// off) with free components: the loop finishes, without an error, at the constrained
+// components (to the cycle's own rounding), with the axes synchronized. (Unsynchronized, an
+// axis that passes its target at a free velocity moves on, as any axis whose target moves
+// does, and a loop planned anew every cycle brings it back: it finishes with the last axis
+// only when that one is the only one.)
+TEST(FreeComponents, ClosedLoopEndsAtTheConstrainedComponents) {
+  for (const Synchronization sync :
+       {Synchronization::Time, Synchronization::TimeIfNecessary, Synchronization::Phase}) {
+    Generator<3> generator(0.001);
+    InputParameter<3> input;
+    input.synchronization = sync;
+    input.limits.fill({1.0, -1.0, 0.5, -0.5, 1.0});
+    input.current = {State{0, 0.2, 0}, {0, 0, 0.1}, {1, -0.1, 0}};
+    input.target = {State{2, 0, 0}, {-1, 0.3, 0}, {0.5, 0.2, 0}};
+    input.free[0] = {true, true};
+    input.free[1] = {false, true};
+    input.free[2] = {true, false};
+    OutputParameter<3> output;
+    Result r = Result::Working;
+    std::size_t cycles = 0;
+    double first = -1.0;  // the first plan's duration: replanning must not prolong it
+    for (; cycles < 100000 && r == Result::Working; ++cycles) {
+      r = generator.update(input, output);
+      if (first < 0.0) first = output.trajectory.duration();
+      for (std::size_t k = 0; k < 3; ++k) {
+        input.current[k] = output.new_state[k];
+        input.current[k].p = std::nextafter(input.current[k].p, -1e9);
+      }
+    }
+    ASSERT_EQ(r, Result::Finished) << synchronization_name(sync) << " after " << cycles;
+    // (new_state is a cycle ahead, past the end: the trajectory's own end is compared.)
+    std::array<State, 3> end;
+    output.trajectory.at_time(output.trajectory.duration(), end);
+    EXPECT_NEAR(end[0].p, 2.0, 1e-9) << synchronization_name(sync);
+    EXPECT_NEAR(end[1].p, -1.0, 1e-9) << synchronization_name(sync);
+    EXPECT_NEAR(end[1].v, 0.3, 1e-9) << synchronization_name(sync);
+    EXPECT_NEAR(end[2].p, 0.5, 1e-9) << synchronization_name(sync);
+    EXPECT_NEAR(end[2].a, 0.0, 1e-9) << synchronization_name(sync);
+    EXPECT_LE(static_cast<double>(cycles), std::ceil(first / 0.001) + 2)
+        << synchronization_name(sync);
+    std::printf("[closed loop, %s] %zu cycles, first plan %.6f s\n", synchronization_name(sync),
+                cycles, first);
+  }
 }
 
 // Nothing free gives exactly today's results: the fingerprint of every bit of solve_axis'

@@ -195,16 +195,14 @@ struct Search {
   // the normalized input `in`: its roots (or its explicit durations), each validated, a
   // missed position polished (Newton on the integrated end position, kPolishSteps).
   void evaluate_free_case(const Family& family, int case_index, const generated::CaseInput& in,
-                          Direction direction, std::uint8_t slot, FreeComponents free,
-                          double resolution = 0.0) noexcept {
+                          Direction direction, std::uint8_t slot, FreeComponents free) noexcept {
     const generated::CaseInfo& info = family.cases[case_index];
     ++solution.cases_evaluated;
     const Interface interface = problem.interface;
     generated::Durations t;
     if (info.degree == 0) {
       if (family.durations(case_index, in, 0.0, t) &&
-          detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, resolution,
-                                     free)) {
+          detail::validate_candidate(in, info.jerk_signs, t, candidate, interface, 0.0, free)) {
         add_free(candidate, info, direction, slot, in);
       }
       return;
