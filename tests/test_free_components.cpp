@@ -413,6 +413,16 @@ void check_synchronized(Rng& rng, Synchronization sync, double minimum, SyncCens
   }
   ++c.ok;
   bool wrong = false, apart = false;
+  // Each axis' own minimum is its Step-1 optimum, the free one for a free axis.
+  for (std::size_t k = 0; k < n; ++k) {
+    AxisSolution own;
+    if (!is_error(solve_axis(problems[k], own)) &&
+        !verify::durations_agree(trajectory.independent_min_durations()[k], own.optimal.duration)) {
+      wrong = true;
+      if (c.failures.size() < 10)
+        c.failures.push_back("axis " + std::to_string(k) + ": own minimum");
+    }
+  }
   for (std::size_t k = 0; k < n; ++k) {
     const Profile& p = trajectory.profile(k);
     const std::string bad = verify_free(problems[k], p);

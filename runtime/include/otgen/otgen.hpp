@@ -340,6 +340,9 @@ class Generator {
     const DurationRequest request{std::max(input.minimum_duration, free_longest), step};
     const bool trivial_request = request.minimum == 0.0 && step == 0.0;
     Result r = Result::Working;
+    // The own minima of axes whose free components are fixed for Step 2: their free optima.
+    std::array<double, kCapacity> free_minimum;
+    free_minimum.fill(-1.0);  // (none)
     if (synchronized_count == 1 && !phase && trivial_request) {
       // One axis to time-synchronize with nothing: its own optimum.
       trajectory.sync_applied_ = Synchronization::Time;
@@ -360,8 +363,10 @@ class Generator {
           if (!synchronized[k] || !given[k].free.any()) continue;
           any_free = true;
           r = solve_axis(given[k], solutions_[k], nullptr);
-          if (!is_error(r))
+          if (!is_error(r)) {
+            free_minimum[k] = solutions_[k].optimal.duration;
             r = fix_free_components(given[k], solutions_[k].optimal, attempt, problems[k]);
+          }
         }
         if (!is_error(r))
           r = synchronize(problems, synchronized, n, phase, sync, request, trajectory);
@@ -383,8 +388,10 @@ class Generator {
           const AxisProblem given = problems[k];
           for (int attempt = 0; attempt < kFreeAttempts; ++attempt) {
             r = solve_axis(given, solutions_[k], nullptr);
-            if (!is_error(r))
+            if (!is_error(r)) {
+              free_minimum[k] = solutions_[k].optimal.duration;
               r = fix_free_components(given, solutions_[k].optimal, attempt, problems[k]);
+            }
             if (!is_error(r))
               r = synchronize_time(axes_of(problems, kAxisEnabled, k, 1, trajectory), own, unused);
             if (!is_error(r)) break;
@@ -399,6 +406,7 @@ class Generator {
         if (synchronized_count > 0) trajectory.profiles_[k] = solutions_[k].optimal;
         trajectory.min_durations_[k] = solutions_[k].optimal.duration;
       }
+      if (free_minimum[k] >= 0.0) trajectory.min_durations_[k] = free_minimum[k];
       trajectory.duration_ = std::max(trajectory.duration_, trajectory.profiles_[k].duration);
     }
     return r;
