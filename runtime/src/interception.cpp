@@ -27,7 +27,16 @@ class InterceptionProblems {
     for (std::size_t k = 0; k < size(); ++k) {
       if (!axes_.enabled[k]) continue;
       CaseOrder* order = axes_.orders.empty() ? nullptr : &axes_.orders[k];
-      if (is_error(solve_axis(at_[k], axes_.solutions[k], order))) {
+      AxisSolution& solution = axes_.solutions[k];
+      bool solved = !is_error(solve_axis(at_[k], solution, order));
+      if (solved && at_[k].free.any()) {
+        // Free components fixed where the axis' own optimum toward the target at T ends
+        // (fix_free_components' first attempt), as time synchronization does.
+        const AxisProblem free = at_[k];
+        solved = !is_error(fix_free_components(free, solution.optimal, 0, at_[k])) &&
+                 !is_error(solve_axis(at_[k], solution, order));
+      }
+      if (!solved) {
         gap_ = 0.0;  // no measure: bisect
         return false;
       }

@@ -85,6 +85,9 @@ struct InputParameter : AxisCount<DOFs> {
   // that moves on with constant acceleration target.a, and the axes meet it at the earliest
   // time they can (target_motion.hpp). Re-predict it every cycle by giving its new state.
   std::array<TargetMotion, kCapacity> target_motion = filled_with(TargetMotion::Fixed);
+  // Target components left open, per axis (default: none; see FreeComponents). Synchronized
+  // axes fix them first (fix_free_components in synchronization.hpp).
+  std::array<FreeComponents, kCapacity> free{};
   // The synchronized axes take at least this long (seconds; 0: no minimum). With
   // Synchronization::None, or no synchronized axis, each axis does on its own.
   double minimum_duration = 0.0;
@@ -186,7 +189,8 @@ bool same_request(const InputParameter<DOFs>& a, const InputParameter<DOFs>& b) 
     const Limits& y = b.limits[k];
     if (!same_state(a.target[k], b.target[k]) || a.enabled[k] != b.enabled[k] ||
         a.synchronized[k] != b.synchronized[k] || a.interface[k] != b.interface[k] ||
-        a.target_motion[k] != b.target_motion[k] || !same_limit(x.vmax, y.vmax) ||
+        a.target_motion[k] != b.target_motion[k] || a.free[k].velocity != b.free[k].velocity ||
+        a.free[k].acceleration != b.free[k].acceleration || !same_limit(x.vmax, y.vmax) ||
         !same_limit(x.vmin, y.vmin) || !same_limit(x.amax, y.amax) || !same_limit(x.amin, y.amin) ||
         !same_limit(x.jmax, y.jmax)) {
       return false;
@@ -297,8 +301,8 @@ class Generator {
   static bool is_synchronized(const InputParameter<DOFs>& input, std::size_t k,
                               const bool* moving) noexcept {
     const Synchronization sync = input.synchronization;
-    const bool target_at_rest =
-        !(moving && moving[k]) && input.target[k].v == 0.0 && input.target[k].a == 0.0;
+    const bool target_at_rest = !(moving && moving[k]) && input.target[k].v == 0.0 &&
+                                input.target[k].a == 0.0 && !input.free[k].any();
     return sync != Synchronization::None && input.synchronized[k] &&
            !(sync == Synchronization::TimeIfNecessary && target_at_rest);
   }
@@ -326,7 +330,8 @@ class Generator {
     std::array<AxisProblem, kCapacity> absolute{};
     bool any_relaxed = false;
     for (std::size_t k = 0; k < n; ++k) {
-      absolute[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
+      absolute[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k],
+                     input.free[k]};
       if (!input.enabled[k]) continue;
       Result r = complete_limits(absolute[k]);
       if (is_error(r)) return r;
@@ -345,7 +350,8 @@ class Generator {
     const Result r = plan_fixed(relative_, trajectory, moving.data());
     if (!is_error(r)) {
       for (std::size_t k = 0; k < n; ++k) {
-        if (moving[k]) add_target_motion(trajectory.profiles_[k], input.current[k], input.target[k]);
+        if (moving[k])
+          add_target_motion(trajectory.profiles_[k], input.current[k], input.target[k]);
       }
     }
     if (!any_relaxed) return r;
@@ -450,7 +456,8 @@ class Generator {
     std::array<bool, kCapacity> synchronized{};
     std::size_t synchronized_count = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k]};
+      problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k],
+                     input.free[k]};
       if (!input.enabled[k]) continue;
       const Result r = complete_limits(problems[k]);
       if (is_error(r)) return r;
@@ -476,6 +483,9 @@ class Generator {
     const DurationRequest request{std::max(input.minimum_duration, free_longest), step};
     const bool trivial_request = request.minimum == 0.0 && step == 0.0;
     Result r = Result::Working;
+    // The own minima of axes whose free components are fixed for Step 2: their free optima.
+    std::array<double, kCapacity> free_minimum;
+    free_minimum.fill(-1.0);  // (none)
     if (synchronized_count == 1 && !phase && trivial_request) {
       // One axis to time-synchronize with nothing: its own optimum.
       trajectory.sync_applied_ = Synchronization::Time;
@@ -488,15 +498,48 @@ class Generator {
         trajectory.duration_ = solutions_[k].optimal.duration;
       }
     } else if (synchronized_count > 0) {
-      r = synchronize(problems, synchronized, n, phase, sync, request, trajectory);
+      // Free target components fixed first (attempt 0: where the axis' own optimum ends).
+      const std::array<AxisProblem, kCapacity> given = problems;
+      for (int attempt = 0; attempt < kFreeAttempts; ++attempt) {
+        bool any_free = false;
+        for (std::size_t k = 0; k < n && !is_error(r); ++k) {
+          if (!synchronized[k] || !given[k].free.any()) continue;
+          any_free = true;
+          r = solve_axis(given[k], solutions_[k], nullptr);
+          if (!is_error(r)) {
+            free_minimum[k] = solutions_[k].optimal.duration;
+            r = fix_free_components(given[k], solutions_[k].optimal, attempt, problems[k]);
+          }
+        }
+        if (!is_error(r))
+          r = synchronize(problems, synchronized, n, phase, sync, request, trajectory);
+        if (!is_error(r) || !any_free) break;
+        if (attempt + 1 < kFreeAttempts) r = Result::Working;
+      }
       if (is_error(r)) return r;
     } else if (input.minimum_duration > 0.0 || discrete) {
-      // Nothing synchronized: each axis takes the minimum duration and the cycle on its own.
+      // Nothing synchronized: each axis takes the minimum duration and the cycle on its own
+      // (free components fixed first, as above).
       const DurationRequest own{input.minimum_duration, step};
       for (std::size_t k = 0; k < n; ++k) {
         if (!input.enabled[k] || meets(trajectory.profiles_[k].duration, own)) continue;
         double unused = 0.0;
-        r = synchronize_time_solved(axes_of(problems, kAxisEnabled, k, 1, trajectory), own, unused);
+        if (!problems[k].free.any()) {
+          r = synchronize_time_solved(axes_of(problems, kAxisEnabled, k, 1, trajectory), own,
+                                      unused);
+        } else {
+          const AxisProblem given = problems[k];
+          for (int attempt = 0; attempt < kFreeAttempts; ++attempt) {
+            r = solve_axis(given, solutions_[k], nullptr);
+            if (!is_error(r)) {
+              free_minimum[k] = solutions_[k].optimal.duration;
+              r = fix_free_components(given, solutions_[k].optimal, attempt, problems[k]);
+            }
+            if (!is_error(r))
+              r = synchronize_time(axes_of(problems, kAxisEnabled, k, 1, trajectory), own, unused);
+            if (!is_error(r)) break;
+          }
+        }
         if (is_error(r)) return r;
       }
     }
@@ -506,6 +549,7 @@ class Generator {
         if (synchronized_count > 0) trajectory.profiles_[k] = solutions_[k].optimal;
         trajectory.min_durations_[k] = solutions_[k].optimal.duration;
       }
+      if (free_minimum[k] >= 0.0) trajectory.min_durations_[k] = free_minimum[k];
       trajectory.duration_ = std::max(trajectory.duration_, trajectory.profiles_[k].duration);
     }
     return r;

@@ -14,19 +14,19 @@ namespace otgen {
 // that no value means something else there (Ruckig's -101 is ErrorTrajectoryDuration, say).
 // Compare by name (result_name gives it), not by number.
 enum class Result : int {
-  Working = 0,                    // trajectory calculated (online use: target not reached yet)
-  Finished = 1,                   // online use: the target has been reached
-  ErrorInvalidInput = -201,       // axis count, minimum_duration < 0, no cycle for Discrete
-  ErrorNonFiniteInput = -202,     // NaN or infinite value
-  ErrorMissingLimit = -203,       // an enabled axis' limit left unset (NaN, see Limits)
-  ErrorVelocityLimit = -204,      // vmax <= 0 or vmin >= 0
-  ErrorAccelerationLimit = -205,  // amax <= 0 or amin >= 0
-  ErrorJerkLimit = -206,          // jmax <= 0
-  ErrorUnreachableTarget = -207,  // target state needs a velocity-limit crossing
-  ErrorOutOfRange = -208,         // a value beyond the supported magnitudes (kMaxMagnitude)
-  ErrorNoProfile = -209,          // no valid profile found (internal failure)
-  ErrorSynchronization = -210,    // no profile of the synchronization duration found
-  ErrorUnsupported = -211,        // not returned any more (every synchronization exists)
+  Working = 0,                         // trajectory calculated (online use: target not reached yet)
+  Finished = 1,                        // online use: the target has been reached
+  ErrorInvalidInput = -201,            // axis count, minimum_duration < 0, no cycle for Discrete
+  ErrorNonFiniteInput = -202,          // NaN or infinite value
+  ErrorMissingLimit = -203,            // an enabled axis' limit left unset (NaN, see Limits)
+  ErrorVelocityLimit = -204,           // vmax <= 0 or vmin >= 0
+  ErrorAccelerationLimit = -205,       // amax <= 0 or amin >= 0
+  ErrorJerkLimit = -206,               // jmax <= 0
+  ErrorUnreachableTarget = -207,       // target state needs a velocity-limit crossing
+  ErrorOutOfRange = -208,              // a value beyond the supported magnitudes (kMaxMagnitude)
+  ErrorNoProfile = -209,               // no valid profile found (internal failure)
+  ErrorSynchronization = -210,         // no profile of the synchronization duration found
+  ErrorUnsupported = -211,             // not returned any more (every synchronization exists)
   ErrorTargetBeyondLimits = -212,      // a moving target's own motion is beyond the limits
                                        // whenever it could be met (target_motion.hpp)
   ErrorTargetNotInterceptable = -213,  // a moving target leaves the velocity limits before
@@ -95,6 +95,17 @@ enum class Interface : std::uint8_t { Position = 0, Velocity = 1 };
 // with constant acceleration target.a, given at the time of the calculation; the trajectory
 // meets it at the earliest time T it can, in its state at T (target_motion.hpp).
 enum class TargetMotion : std::uint8_t { Fixed = 0, Moving = 1 };
+
+// Target components left open (not constrained): a waypoint passed at any velocity, a final
+// acceleration left open. A free component's target value is ignored (it may be NaN); the
+// profile ends wherever the time-optimal motion does, within the limits. (A free position is
+// the velocity interface.) With Interface::Velocity only the acceleration can be free (a free
+// velocity there is ErrorInvalidInput).
+struct FreeComponents {
+  bool velocity = false;
+  bool acceleration = false;
+  constexpr bool any() const noexcept { return velocity || acceleration; }
+};
 
 constexpr std::size_t kBrakePhases = 2;
 
