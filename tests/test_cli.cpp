@@ -816,6 +816,26 @@ TEST_F(CliTest, BatchMeetsMovingTargets) {
   EXPECT_NEAR(std::stod(rows[0][2]), t, 1e-9 * t);
 }
 
+// NaN as vf or af: that target component is free. Passing 5 at any velocity is faster than
+// arriving at rest; two such axes time-synchronized go through Generator.
+TEST_F(CliTest, BatchLeavesNanTargetComponentsFree) {
+  write("problems.csv", std::string(kHeader) +
+                            "\n"
+                            "rest,none,position,0,0,0,0,5,0,0,1,-1,0.5,-0.5,1\n"
+                            "pass,none,position,0,0,0,0,5,nan,nan,1,-1,0.5,-0.5,1\n"
+                            "two,time,position,0,0,0,0,5,nan,nan,1,-1,0.5,-0.5,1\n"
+                            "two,time,position,1,0,0,0,2,nan,0,1,-1,0.5,-0.5,1\n");
+  const RunResult r =
+      run({"batch", "problems.csv", "-o", "results.csv", "--segments", "segments.csv"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = result_rows("results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& row : rows) EXPECT_EQ(row[1], "ok") << row[0];
+  EXPECT_NEAR(std::stod(rows[0][2]), 7.5, 1e-12);
+  EXPECT_LT(std::stod(rows[1][2]), 7.5);
+  EXPECT_NEAR(std::stod(rows[2][2]), std::stod(rows[1][2]), 1e-12);  // axis 0 is the slower
+}
+
 // A degenerated start (v0 = 2 beyond vmax = 1): the segments file starts with the brake
 // pre-trajectory's segments, numbers all of them 1, 2, ..., and they sum to the duration
 // and reach the target from the start. Needs the runtime's brake.

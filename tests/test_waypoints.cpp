@@ -36,7 +36,7 @@ State random_state(Rng& rng, const Limits& l, bool at_rest) {
 }
 
 TEST(Waypoints, LegsMeetTheirWaypoints) {
-  std::size_t chains = 0, legs = 0, moving_met = 0;
+  std::size_t chains = 0, legs = 0, moving_met = 0, free_met = 0;
   const char* long_tests = std::getenv("OTGEN_LONG_TESTS");
   const std::uint64_t count = long_tests && std::string(long_tests) == "1" ? 30000 : 300;
   for (std::uint64_t i = 0; i < count; ++i) {
@@ -54,6 +54,9 @@ TEST(Waypoints, LegsMeetTheirWaypoints) {
           w.motion[k] = TargetMotion::Moving;
           w.state[k].a = 0.0;  // constant velocity: always within reach
         }
+        // Passed at any velocity, or with any acceleration, sometimes (fixed waypoints).
+        const bool free_v = rng.chance(0.15), free_a = rng.chance(0.15);
+        if (w.motion[k] == TargetMotion::Fixed) w.free[k] = {free_v, free_a};
       }
     }
     Generator<kAxes> generator(0.001);
@@ -62,7 +65,19 @@ TEST(Waypoints, LegsMeetTheirWaypoints) {
     auto leg_scratch = std::make_unique<Trajectory<kAxes>>();
     const Result r =
         calculate_waypoints(generator, *input, waypoints, *trajectory, *scratch, *leg_scratch);
-    ASSERT_FALSE(is_error(r)) << i << ": " << result_name(r);
+    if (is_error(r)) {
+      std::string free_text;
+      for (const Waypoint<kAxes>& w : waypoints) {
+        for (std::size_t k = 0; k < kAxes; ++k) {
+          free_text += std::to_string(w.free[k].velocity) + std::to_string(w.free[k].acceleration) +
+                       (w.motion[k] == TargetMotion::Moving ? "m " : "f ");
+        }
+        free_text += "| ";
+      }
+      ADD_FAILURE() << i << ": " << result_name(r) << " after " << trajectory->leg_count()
+                    << " legs; waypoints (free v, free a, motion per axis): " << free_text;
+      continue;
+    }
     ASSERT_EQ(trajectory->leg_count(), waypoints.size() + 1);
     ++chains;
     // Each axis' chain: every leg from where the previous ended, to its waypoint.
@@ -81,10 +96,23 @@ TEST(Waypoints, LegsMeetTheirWaypoints) {
           goal = target_state_at(goal, begin + p.duration);
           ++moving_met;
         }
+        // A free component is met at whatever value the profile ends with.
+        const FreeComponents free = last ? FreeComponents{} : waypoints[leg].free[k];
+        if (free.velocity) goal.v = p.final_state().v;
+        if (free.acceleration) goal.a = p.final_state().a;
+        if (free.any()) ++free_met;
         const AxisProblem problem{start, goal, input->limits[k], Interface::Position};
         const verify::VerifyReport report = verify::verify_profile(problem, p);
         EXPECT_TRUE(verify::ok(report))
-            << i << " leg " << leg << " axis " << k << ": " << verify::failures(report);
+            << i << " leg " << leg << " axis " << k << ": " << verify::failures(report)
+            << " (previous waypoint: "
+            << (leg == 0
+                    ? "start"
+                    : std::string(waypoints[leg - 1].motion[k] == TargetMotion::Moving ? "moving"
+                                                                                       : "fixed") +
+                          (waypoints[leg - 1].free[k].velocity ? ", free v" : "") +
+                          (waypoints[leg - 1].free[k].acceleration ? ", free a" : ""))
+            << "; start " << start.p << ' ' << start.v << ' ' << start.a << ")";
         if (last) break;
         // The next leg begins when this one ends (synchronized: all axes together), where the
         // profile is then, and sampling the whole trajectory there agrees.
@@ -106,7 +134,8 @@ TEST(Waypoints, LegsMeetTheirWaypoints) {
       }
     }
   }
-  std::printf("%zu chains, %zu legs, %zu moving waypoints met\n", chains, legs, moving_met);
+  std::printf("%zu chains, %zu legs, %zu moving and %zu free waypoint axes met\n", chains, legs,
+              moving_met, free_met);
 }
 
 TEST(Waypoints, NoWaypointsIsThePlainCalculation) {
@@ -127,6 +156,15 @@ TEST(Waypoints, NoWaypointsIsThePlainCalculation) {
   ASSERT_EQ(chained.leg_count(), 1u);
   EXPECT_EQ(chained.duration(), plain.duration());
   for (std::size_t k = 0; k < kAxes; ++k) EXPECT_EQ(chained.profile(0, k).t, plain.profile(k).t);
+  // A moving waypoint with a free component: refused (its end could lie beyond the envelope
+  // the next leg starts in).
+  WaypointTrajectory<kAxes, 2> two;
+  std::array<Waypoint<kAxes>, 1> moving_free{};
+  moving_free[0].state = input.target;
+  moving_free[0].motion[1] = TargetMotion::Moving;
+  moving_free[0].free[1].velocity = true;
+  EXPECT_EQ(calculate_waypoints(generator, input, std::span(moving_free), two, scratch, leg),
+            Result::ErrorInvalidInput);
   // More waypoints than legs: refused.
   const std::array<Waypoint<kAxes>, 1> one{};
   EXPECT_EQ(calculate_waypoints(generator, input, std::span(one), chained, scratch, leg),

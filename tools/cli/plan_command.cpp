@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -53,6 +54,7 @@ std::string usage() {
       "  --target-motion M   fixed (default) or moving, once per axis or once for all: a\n"
       "                      moving target's P,V,A is its state now, and it moves on with\n"
       "                      constant acceleration A; the axes meet it at the earliest time\n"
+      "  --target P,V,A      nan as V or A: that component is free (not constrained)\n"
       "  --waypoint P,V,A    a waypoint to pass before the target, once per axis (axis k of\n"
       "                      waypoint i is occurrence i * axes + k); repeat for more\n"
       "  --waypoint-motion M fixed (default) or moving, once per --waypoint or once for all\n"
@@ -174,6 +176,8 @@ std::vector<AxisProblem> parse_axes(const ParsedArgs& parsed) {
                                     option("limits", k));
     problems[k].start = {s[0], s[1], s[2]};
     problems[k].target = {t[0], t[1], t[2]};
+    // nan as V or A: that component is free (not constrained).
+    problems[k].free = {std::isnan(t[1]), std::isnan(t[2])};
     problems[k].limits = {l[0], l[1], l[2], l[3], l[4]};
     problems[k].interface = parse_interface(interfaces[k]);
   }
@@ -255,7 +259,7 @@ std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems,
   std::vector<std::optional<std::size_t>> valid_counts(axes);
   auto solution = std::make_unique<AxisSolution>();
   for (std::size_t k = 0; k < axes; ++k) {
-    if (motions[k] == TargetMotion::Moving) continue;
+    if (motions[k] == TargetMotion::Moving || problems[k].free.any()) continue;
     const char* message = nullptr;
     if (const Result check = validate_axis_problem(problems[k], &message); is_error(check)) {
       fmt::print(err, "otgen plan: axis {}: {}: {}\n", k, result_name(check),
@@ -276,6 +280,7 @@ std::optional<Plan> plan_axes(const std::vector<AxisProblem>& problems,
     input.limits[k] = problems[k].limits;
     input.interface[k] = problems[k].interface;
     input.target_motion[k] = motions[k];
+    input.free[k] = problems[k].free;
   }
   input.synchronization = sync;
   // Large (a solution per possible axis): on the heap. The cycle time is not used here.
@@ -322,6 +327,7 @@ std::optional<Plan> plan_waypoints(const std::vector<AxisProblem>& problems,
     input->limits[k] = problems[k].limits;
     input->interface[k] = problems[k].interface;
     input->target_motion[k] = motions[k];
+    input->free[k] = problems[k].free;
   }
   input->synchronization = sync;
   auto generator = std::make_unique<Generator<kDynamicDOFs>>(0.001);
@@ -379,6 +385,7 @@ std::vector<Waypoint<kDynamicDOFs>> parse_waypoints(const ParsedArgs& parsed, st
       const std::string option = fmt::format("'--waypoint' ({} of waypoint {})", k, i);
       const auto w = parse_numbers<3>(given[i * axes + k], "waypoint", {"p", "v", "a"}, option);
       waypoints[i].state[k] = {w[0], w[1], w[2]};
+      waypoints[i].free[k] = {std::isnan(w[1]), std::isnan(w[2])};
       waypoints[i].motion[k] = parse_motion(motions[i], "waypoint-motion");
     }
   }
@@ -422,7 +429,9 @@ int run_plan(std::span<const std::string> args, std::ostream& out, std::ostream&
   const bool moving =
       std::find(motions.begin(), motions.end(), TargetMotion::Moving) != motions.end();
   // One axis to a fixed target: the solver on its own; anything else through Generator.
-  const bool several = problems.size() > 1 || moving || !waypoints.empty();
+  const bool free = std::any_of(problems.begin(), problems.end(),
+                                [](const AxisProblem& a) { return a.free.any(); });
+  const bool several = problems.size() > 1 || moving || free || !waypoints.empty();
   const std::optional<Plan> plan =
       !waypoints.empty() ? plan_waypoints(problems, motions, waypoints, sync, out, err)
       : several          ? plan_axes(problems, motions, sync, out, err)

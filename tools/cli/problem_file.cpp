@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <array>
+#include <cmath>
 #include <unordered_map>
 #include <utility>
 
@@ -54,6 +55,8 @@ AxisProblem parse_axis(const CsvReader& reader, const std::vector<std::string_vi
   axis.interface = interface;
   axis.start = {num(4), num(5), num(6)};
   axis.target = {num(7), num(8), num(9)};
+  // NaN in vf or af: that component is free (not constrained).
+  axis.free = {std::isnan(axis.target.v), std::isnan(axis.target.a)};
   axis.limits = {num(10), num(11), num(12), num(13), num(14)};
   return axis;
 }

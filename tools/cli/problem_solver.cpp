@@ -21,7 +21,7 @@ ProblemSolver::ProblemSolver()
     : planner_(std::make_unique<Planner>()), scratch_(std::make_unique<AxisSolution>()) {}
 ProblemSolver::~ProblemSolver() = default;
 
-void ProblemSolver::solve_moving(const Problem& problem, ProblemResult& result) {
+void ProblemSolver::solve_with_generator(const Problem& problem, ProblemResult& result) {
   const std::size_t axes = problem.axes.size();
   if (axes > kMaxSynchronizedAxes) {
     result.status = Result::ErrorInvalidInput;
@@ -35,6 +35,7 @@ void ProblemSolver::solve_moving(const Problem& problem, ProblemResult& result) 
     in.limits[k] = problem.axes[k].limits;
     in.interface[k] = problem.axes[k].interface;
     in.target_motion[k] = problem.motions[k];
+    in.free[k] = problem.axes[k].free;
   }
   switch (problem.sync) {
     case Sync::Time:
@@ -74,9 +75,12 @@ void ProblemSolver::forget_case_orders() noexcept {
 
 void ProblemSolver::solve(const Problem& problem, ProblemResult& result) {
   const std::size_t axes = problem.axes.size();
-  if (std::find(problem.motions.begin(), problem.motions.end(), TargetMotion::Moving) !=
-      problem.motions.end()) {
-    solve_moving(problem, result);
+  const bool moving = std::find(problem.motions.begin(), problem.motions.end(),
+                                TargetMotion::Moving) != problem.motions.end();
+  const bool free = std::any_of(problem.axes.begin(), problem.axes.end(),
+                                [](const AxisProblem& a) { return a.free.any(); });
+  if (moving || (free && axes > 1)) {
+    solve_with_generator(problem, result);
     return;
   }
   // Both interfaces go to the runtime: each AxisProblem carries the problem's interface.

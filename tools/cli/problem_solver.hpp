@@ -42,11 +42,12 @@ class ProblemSolver {
   // time synchronization). sync_applied says what the profiles are; a single axis is
   // trivially synchronized as asked.
   // A problem with a moving target (Problem::motions) goes through Generator, which meets
-  // it at the earliest time (otgen/target_motion.hpp).
+  // it at the earliest time (otgen/target_motion.hpp); so does one of several axes with free
+  // target components (NaN vf or af: Generator fixes them before synchronizing).
   void solve(const Problem& problem, ProblemResult& result);
 
  private:
-  void solve_moving(const Problem& problem, ProblemResult& result);
+  void solve_with_generator(const Problem& problem, ProblemResult& result);
   struct Planner;  // Generator, input and trajectory of kDynamicDOFs
   std::unique_ptr<Planner> planner_;
   std::vector<CaseOrder> orders_;          // per axis index, kept across problems

@@ -4,11 +4,16 @@
 // axis, fixed (passed with its velocity and acceleration) or moving (TargetMotion::Moving: its
 // state at the time of the calculation, moving on with constant acceleration; each leg meets
 // it at the earliest time it can). The result is one trajectory, sampled across all legs.
+// Any component of a waypoint may be free (Waypoint::free: passed at any velocity, say); a
+// fixed waypoint's free components are fixed where the axis' own optimum ends, kept where the
+// next leg can start inside the limits (detail::fix_waypoint_components); a moving waypoint
+// (but the last target) with a free component is ErrorInvalidInput.
 // Nothing here allocates; the number of legs is bounded by the template argument.
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <type_traits>
@@ -22,6 +27,7 @@ struct Waypoint {
   static constexpr std::size_t kCapacity = AxisCount<DOFs>::capacity;
   std::array<State, kCapacity> state{};
   std::array<TargetMotion, kCapacity> motion = filled(TargetMotion::Fixed);
+  std::array<FreeComponents, kCapacity> free{};  // e.g. passed at any velocity
 
  private:
   static constexpr std::array<TargetMotion, kCapacity> filled(TargetMotion m) {
@@ -30,6 +36,45 @@ struct Waypoint {
     return a;
   }
 };
+
+namespace detail {
+
+// A fixed waypoint's free components fixed so that the next leg can start inside the limits
+// (a free optimum may end beyond the velocity envelope, which the next leg could only brake
+// from, over the limit). Left free where no attempt is accepted.
+inline void fix_waypoint_components(const State& start, const Limits& limits, Interface interface,
+                                    State& target, FreeComponents& free) noexcept {
+  const AxisProblem problem{start, target, limits, interface, free};
+  AxisSolution solution;
+  if (is_error(solve_axis(problem, solution))) return;
+  // fix_free_components' attempts in order (the optimum's end values, then zero), each moved
+  // into the forward envelope, v + a |a| / (2 jmax) within the velocity limits, so that the
+  // next leg need not overshoot; the first the input check accepts from the start.
+  for (int attempt = 0; attempt < kFreeAttempts; ++attempt) {
+    AxisProblem fixed;
+    if (is_error(fix_free_components(problem, solution.optimal, attempt, fixed))) continue;
+    State& t = fixed.target;
+    if (interface == Interface::Position) {
+      const double overshoot = t.a * std::fabs(t.a) / (2 * limits.jmax);
+      if (free.velocity) {
+        t.v = std::clamp(t.v, limits.vmin - std::min(overshoot, 0.0),
+                         limits.vmax - std::max(overshoot, 0.0));
+      }
+      if (free.acceleration) {
+        const double up = std::sqrt(2 * limits.jmax * std::max(limits.vmax - t.v, 0.0));
+        const double down = std::sqrt(2 * limits.jmax * std::max(t.v - limits.vmin, 0.0));
+        t.a = std::clamp(t.a, -down, up);
+      }
+    }
+    const char* message = nullptr;
+    if (is_error(validate_axis_problem(fixed, &message))) continue;
+    target = t;
+    free = {};
+    return;
+  }
+}
+
+}  // namespace detail
 
 template <std::size_t DOFs, std::size_t MaxLegs = 8>
 class WaypointTrajectory {
@@ -109,9 +154,22 @@ Result calculate_waypoints(Generator<DOFs>& generator, const InputParameter<DOFs
       for (std::size_t k = 0; k < n; ++k) {
         const State& goal = last ? input.target[k] : waypoints[i].state[k];
         scratch.target_motion[k] = last ? input.target_motion[k] : waypoints[i].motion[k];
+        scratch.free[k] = last ? input.free[k] : waypoints[i].free[k];
         // A moving waypoint is given at the calculation: where it is when this leg begins.
         scratch.target[k] =
             scratch.target_motion[k] == TargetMotion::Moving ? target_state_at(goal, begin) : goal;
+        const bool planned = scratch.enabled[k] && (!independent || k == chain);
+        // A moving waypoint's free components could end beyond the envelope the next leg
+        // starts in, and cannot be fixed in its frame: refused.
+        if (!last && planned && scratch.free[k].any() &&
+            scratch.target_motion[k] == TargetMotion::Moving) {
+          return Result::ErrorInvalidInput;
+        }
+        if (!last && planned && scratch.free[k].any() &&
+            scratch.target_motion[k] == TargetMotion::Fixed) {
+          detail::fix_waypoint_components(scratch.current[k], scratch.limits[k],
+                                          scratch.interface[k], scratch.target[k], scratch.free[k]);
+        }
       }
       r = generator.calculate(scratch, leg);
       if (is_error(r)) return r;
