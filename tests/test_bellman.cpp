@@ -96,53 +96,23 @@ TEST(Bellman, TimeSynchronizedAxesReplannedFromTheirOwnStates) {
   std::size_t tried = 0, shown = 0;
   std::array<std::size_t, kReplanKinds> failures{}, errors{};
   Generator<kDynamicDOFs> generator(0.001);
-  Trajectory<kDynamicDOFs> first, again;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t axes = 2 + i % (sync_property::kMaxAxes - 1);
-    const auto problem = sync_property::random_problem(kSeed, axes, i);
-    InputParameter<kDynamicDOFs> input(axes);
-    for (std::size_t k = 0; k < axes; ++k) {
-      const AxisProblem& p = problem.axis[k].problem;
-      input.current[k] = p.start;
-      input.target[k] = p.target;
-      input.limits[k] = p.limits;
-      input.interface[k] = p.interface;
-    }
-    input.synchronization = Synchronization::Time;
-    if (is_error(generator.calculate(input, first))) continue;
-    const double T = first.duration();
-    if (!(T > 0.0)) continue;
-    const auto times = replan_times(i, T);
-    for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
-      const double t = times[kind];
-      InputParameter<kDynamicDOFs> replan = input;
-      first.at_time(t, replan.current);
+    replan_synchronized(i, generator, [&](const SynchronizedReplan& r) {
       ++tried;
-      const Result r = generator.calculate(replan, again);
-      if (is_error(r)) {
-        ++errors[kind];
-        if (kind < kCheckedKindsSynchronized && ++shown <= 5) {
-          ADD_FAILURE() << "problem " << i << " (" << axes << " axes), replanned at t = " << t
-                        << " of " << T << ": " << result_name(r);
-        }
-        continue;
+      if (!r.error() && !r.off_remainder()) return;
+      ++(r.error() ? errors : failures)[r.kind];
+      if (r.kind >= kCheckedKindsSynchronized || ++shown > 5) return;
+      if (r.error()) {
+        ADD_FAILURE() << "problem " << i << " (" << r.axes << " axes), replanned at t = " << r.t
+                      << " of " << r.T << ": " << result_name(r.result) << "\n"
+                      << input_csv(r.replan, "replan" + std::to_string(i));
+      } else {
+        ADD_FAILURE() << "problem " << i << " (" << r.axes << " axes), replanned at t = " << r.t
+                      << " of T = " << r.T << ": " << r.duration << " s instead of " << r.T - r.t
+                      << " (allowed " << r.allowed << ")\n"
+                      << input_csv(r.replan, "replan" + std::to_string(i));
       }
-      // The synchronization time is the largest of the axes' own minima (or a later one where
-      // some axis cannot take it): each axis' spread bounds how far its minimum may move.
-      double spread = 0.0;
-      for (std::size_t k = 0; k < axes; ++k) {
-        const AxisProblem p{replan.current[k], replan.target[k], replan.limits[k],
-                            replan.interface[k]};
-        spread = std::max(spread, duration_spread(p));
-      }
-      const double deviation = std::abs(again.duration() - (T - t));
-      if (deviation <= kBellman * T + spread) continue;
-      ++failures[kind];
-      if (kind < kCheckedKindsSynchronized && ++shown <= 5) {
-        ADD_FAILURE() << "problem " << i << " (" << axes << " axes), replanned at t = " << t
-                      << " of T = " << T << ": " << again.duration() << " s instead of " << T - t;
-      }
-    }
+    });
   }
   std::printf("time-synchronized: %zu replans; errors %s; off the remainder %s\n", tried,
               by_kind(errors).c_str(), by_kind(failures).c_str());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "support/sync_property.hpp"
@@ -61,6 +62,78 @@ void replan(const AxisProblem& problem, const AxisSolution& first, std::size_t k
   if (out.error()) return;
   out.duration = again.optimal.duration;
   out.allowed = kBellman * out.T + duration_spread(out.replan);
+}
+
+bool SynchronizedReplan::off_remainder() const {
+  return !error() && std::abs(duration - (T - t)) > allowed;
+}
+
+std::size_t synchronized_axes(std::size_t index) {
+  return 2 + index % (sync_property::kMaxAxes - 1);
+}
+
+bool replan_synchronized(std::size_t index, Generator<kDynamicDOFs>& generator,
+                         void (*visit)(const SynchronizedReplan&, void*), void* context) {
+  const std::size_t axes = synchronized_axes(index);
+  const auto problem = sync_property::random_problem(kSeed, axes, index);
+  SynchronizedReplan r;
+  r.index = index;
+  r.axes = axes;
+  r.input = InputParameter<kDynamicDOFs>(axes);
+  for (std::size_t k = 0; k < axes; ++k) {
+    const AxisProblem& p = problem.axis[k].problem;
+    r.input.current[k] = p.start;
+    r.input.target[k] = p.target;
+    r.input.limits[k] = p.limits;
+    r.input.interface[k] = p.interface;
+  }
+  r.input.synchronization = Synchronization::Time;
+  Trajectory<kDynamicDOFs> first, again;
+  if (is_error(generator.calculate(r.input, first))) return false;
+  r.T = first.duration();
+  if (!(r.T > 0.0)) return false;
+  const auto times = replan_times(index, r.T);
+  for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
+    r.kind = kind;
+    r.t = times[kind];
+    r.replan = r.input;
+    first.at_time(r.t, r.replan.current);
+    r.result = generator.calculate(r.replan, again);
+    r.duration = 0.0;
+    r.allowed = 0.0;
+    if (!r.error()) {
+      // The synchronization time is the largest of the axes' own minima (or a later one where
+      // some axis cannot take it): each axis' spread bounds how far its minimum may move.
+      double spread = 0.0;
+      for (std::size_t k = 0; k < axes; ++k) {
+        const AxisProblem p{r.replan.current[k], r.replan.target[k], r.replan.limits[k],
+                            r.replan.interface[k]};
+        spread = std::max(spread, duration_spread(p));
+      }
+      r.duration = again.duration();
+      r.allowed = kBellman * r.T + spread;
+    }
+    visit(r, context);
+  }
+  return true;
+}
+
+std::string input_csv(const InputParameter<kDynamicDOFs>& input, const std::string& id) {
+  std::string out = "id,sync,interface,dof,p0,v0,a0,pf,vf,af,vmax,vmin,amax,amin,jmax\n";
+  char line[512];
+  for (std::size_t k = 0; k < input.size(); ++k) {
+    const State& s = input.current[k];
+    const State& f = input.target[k];
+    const Limits& l = input.limits[k];
+    const bool velocity = input.interface[k] == Interface::Velocity;
+    std::snprintf(line, sizeof line,
+                  "%s,time,%s,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                  "%.17g\n",
+                  id.c_str(), velocity ? "velocity" : "position", k, s.p, s.v, s.a,
+                  velocity ? s.p : f.p, f.v, f.a, l.vmax, l.vmin, l.amax, l.amin, l.jmax);
+    out += line;
+  }
+  return out;
 }
 
 }  // namespace otgen::testing::bellman

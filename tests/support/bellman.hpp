@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "otgen/otgen.hpp"
 
@@ -50,6 +51,41 @@ bool first_solve(std::size_t index, AxisProblem& problem, AxisSolution& first);
 std::array<double, kReplanKinds> replan_times(std::size_t index, double T);
 void replan(const AxisProblem& problem, const AxisSolution& first, std::size_t kind, double t,
             OneAxisReplan& out);
+
+// One replan of time-synchronized axes (Generator::calculate) from the states at t of the
+// first synchronized trajectory.
+struct SynchronizedReplan {
+  std::size_t index = 0;  // the problem
+  std::size_t axes = 0;
+  std::size_t kind = 0;                 // index into kReplanKindNames
+  double t = 0.0;                       // the replan time on the first trajectory
+  double T = 0.0;                       // the first trajectory's duration
+  InputParameter<kDynamicDOFs> input;   // the first plan's input
+  InputParameter<kDynamicDOFs> replan;  // from the states at t
+  Result result = Result::Working;
+  double duration = 0.0;  // the replan's duration (when not an error)
+  double allowed = 0.0;   // the deviation from T - t allowed
+  bool error() const { return is_error(result); }
+  bool off_remainder() const;
+};
+
+// The axis count of synchronized problem `index`: 2 to kMaxAxes in turn.
+std::size_t synchronized_axes(std::size_t index);
+
+// Solves random synchronized problem `index` (time synchronization) and replans it at each
+// kind of time; `visit` is called with every replan. Returns false where the first plan fails
+// or has zero duration.
+bool replan_synchronized(std::size_t index, Generator<kDynamicDOFs>& generator,
+                         void (*visit)(const SynchronizedReplan&, void*), void* context);
+template <class Visit>
+bool replan_synchronized(std::size_t index, Generator<kDynamicDOFs>& generator, Visit&& visit) {
+  return replan_synchronized(
+      index, generator, [](const SynchronizedReplan& r, void* c) { (*static_cast<Visit*>(c))(r); },
+      &visit);
+}
+
+// The replan's input as lines of the problem-file format (tests/data/README.md), with `id`.
+std::string input_csv(const InputParameter<kDynamicDOFs>& input, const std::string& id);
 
 template <class Visit>
 bool replan_one_axis(std::size_t index, Visit&& visit) {
