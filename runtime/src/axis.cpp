@@ -327,6 +327,27 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
   p.duration += brake.t[0] + brake.t[1];
 }
 
+// A start beyond the velocity envelope only, with `direct` holding its valid profiles that meet
+// the target before the velocity crosses its limit: their durations are bounded sets, [T1, T2]
+// (an even count of bounds), which the braked ones follow ([T3, T4], ..., [Tn, inf): an odd
+// count). Appended when they lie beyond the direct ones and fit, so that the combined count is
+// odd again; otherwise (never seen) the direct profiles are left as they are. The direct
+// optimum stays the optimum. Bounded: one more Step-1 search.
+void append_braked(const AxisProblem& rest, const detail::Brake& brake, const State& start,
+                   AxisSolution& direct) noexcept {
+  const std::size_t n = direct.valid_count;
+  if (n % 2 != 0 || (rest.target.v == 0.0 && rest.target.a == 0.0)) return;
+  AxisSolution braked;
+  if (is_error(solve_inside(rest, braked, nullptr))) return;
+  direct.cases_evaluated += braked.cases_evaluated;
+  const std::size_t m = braked.valid_count;
+  if (m % 2 == 0 || n + m > kMaxValidProfiles) return;
+  for (std::size_t i = 0; i < m; ++i) prepend_brake(brake, start, braked.valid[i]);
+  if (!(braked.valid[0].duration > direct.valid[n - 1].duration)) return;
+  for (std::size_t i = 0; i < m; ++i) direct.valid[n + i] = braked.valid[i];
+  direct.valid_count = n + m;
+}
+
 // The start already is the target: exactly, or but for an acceleration residual that
 // maximum jerk removes in less than the smallest normal time. The trajectory has zero
 // duration. (A start a few ulps off its target is a motion: the exact reference needs it.)
@@ -370,14 +391,22 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
     return Result::Working;
   }
   if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order);
+  detail::Brake brake;
+  AxisProblem rest = problem;
   if (!detail::start_beyond_limits(problem) && !is_error(solve_inside(problem, solution, order))) {
-    return Result::Working;  // the target is met before the velocity crosses its limit
+    // The target is met before the velocity crosses its limit, but only within a bounded set
+    // of durations: a later arrival crosses the limit, so it brakes first. The braked
+    // profiles follow the direct ones, so that time synchronization sees the durations in
+    // between as inoperative (without them a synchronization time past the direct ones had
+    // no profile of the templates: ErrorSynchronization).
+    detail::compute_brake(problem, brake);
+    rest.start = brake.end;
+    append_braked(rest, brake, problem.start, solution);
+    return Result::Working;
   }
 
   // A start outside the limits: brake back inside, then the time-optimal profile.
-  detail::Brake brake;
   detail::compute_brake(problem, brake);
-  AxisProblem rest = problem;
   rest.start = brake.end;
   const Result r = solve_inside(rest, solution, order);
   if (is_error(r)) return r;
