@@ -60,7 +60,8 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
   double path = std::abs(in.dp), v_swing = std::max(std::abs(in.v0), std::abs(in.vf));
   double a_swing = std::max(std::abs(in.a0), std::abs(in.af));
   double v_peak = v_swing, a_peak = a_swing;
-  double hold_timing = 0.0;  // see below
+  double v_changes = std::abs(in.v0);  // the start velocity and the changes summed since
+  double hold_timing = 0.0;            // see below
   out.duration = 0.0;
 #pragma GCC unroll 7  // (a phase of zero duration costs little more than the loop's control)
   for (std::size_t k = 0; k < kPhases; ++k) {
@@ -71,12 +72,26 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     const double v_start = s.v, a_start = s.a;
     // The velocity is known to the rounding of its swing, which can be far larger than a
     // small limit's own tolerance (vmax / |vmin| = 1e5: a ramp from 0.45 onto vmin = -8e-6).
-    const double v_rounding =
-        tolerance::kSnapVelocity * (v_swing + h * std::max(std::abs(s.a), std::abs(s.a + j * h)));
+    const double a_end = std::max(std::abs(s.a), std::abs(s.a + j * h));
+    const double v_rounding = tolerance::kSnapVelocity * (v_swing + h * a_end);
+    // Beyond a limit, though, only what is rounding by both measures: of the velocity's
+    // magnitudes above, and of the velocity reached so far, not of the target's. The latter is
+    // the segments' own rounding (their velocity is a sum of products a t, known to a few ulps
+    // of the largest acceleration times the time elapsed, which the independent verifier allows
+    // as well) and that of this integration (a few ulps of the velocity changes summed). A
+    // candidate beyond by more (a ramp onto vmin = -2.8e-5 that misses it by 30 ulps of a target
+    // velocity of 0.2) does not keep the limit; its neighbour shape ends on it.
+    const auto beyond = [&](double a_max, double elapsed, double changes) {
+      return std::min(v_rounding, tolerance::kSegmentRoundingUlps * tolerance::kEpsilon *
+                                      (a_max * elapsed + changes));
+    };
     // Interior extremum of v where the acceleration crosses zero inside the phase.
     if (j != 0.0 && s.a * (s.a + j * h) < 0.0) {
+      const double tau = -s.a / j;
       const double v_ext = s.v - s.a * s.a / (2 * j);
-      if (v_ext > v_up + v_rounding || v_ext < v_down - v_rounding) return false;
+      const double excess = beyond(std::max(a_peak, std::abs(s.a)), out.duration + tau,
+                                   v_changes + tau * std::abs(s.a));
+      if (v_ext > v_up + excess || v_ext < v_down - excess) return false;
     }
     s.p += h * (s.v + h * (s.a / 2 + h * j / 6));
     s.v += h * (s.a + h * j / 2);
@@ -85,8 +100,9 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     // A ramp onto a cruise at a velocity limit ends on it exactly (the cruise then does not
     // integrate the rounding over its length).
     if (position && s.a == 0.0 && j != 0.0) {
-      if (std::abs(s.v - in.vMax) <= v_rounding) s.v = in.vMax;
-      if (std::abs(s.v - in.vMin) <= v_rounding) s.v = in.vMin;
+      const double excess = beyond(std::max(a_peak, a_end), out.duration, v_changes + h * a_end);
+      if (s.v <= v_hi + excess && in.vMax - s.v <= v_rounding) s.v = in.vMax;
+      if (s.v >= v_lo - excess && s.v - in.vMin <= v_rounding) s.v = in.vMin;
     }
     if (s.v > v_up || s.v < v_down || s.a > a_hi || s.a < a_lo) return false;
     v_up = std::max(v_hi, s.v);  // a remaining excess may only shrink from here on
@@ -97,6 +113,7 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     path += h * (std::max(std::abs(v_start), std::abs(s.v)) +
                  (exact_cruise ? 0.0 : tolerance::kVelocityRoundingInPath * v_swing));
     v_swing += h * std::max(std::abs(a_start), std::abs(s.a));
+    v_changes += h * std::max(std::abs(a_start), std::abs(s.a));
     v_peak = std::max(v_peak, std::abs(s.v));
     a_peak = std::max(a_peak, std::abs(s.a));
     // A hold at an acceleration ends where its velocity is reached: its duration is a

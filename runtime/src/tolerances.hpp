@@ -17,6 +17,11 @@ inline constexpr double kSnapAcceleration = 1e-14;
 // A ramp that ends this close to a velocity limit, relative to the velocity swing (its
 // rounding: some tens of ulps), ends on it; limits are kept to this rounding too.
 inline constexpr double kSnapVelocity = 1e-14;
+// ... but beyond a limit only by the rounding of the velocity reached so far: a sum of
+// products a t, each rounded, so known to this many ulps of the largest acceleration times
+// the time elapsed (the verifier's segment rounding, tools/cli/verifier) plus as many of the
+// velocity changes summed by the validation's own integration.
+inline constexpr double kSegmentRoundingUlps = 4.0;
 // Final state accepted by the solver's validation, relative to the natural scale of its
 // rounding error (distance travelled, velocity and acceleration swings).
 inline constexpr double kFinalPosition = 1e-10;
