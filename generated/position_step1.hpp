@@ -26,10 +26,11 @@
 #include "generated/position_step1_uddu_hold.hpp"
 #include "generated/position_step1_uddu_cruise.hpp"
 #include "generated/position_step1_uddu_pair_from_p.hpp"
+#include "generated/position_step1_uddu_hold_ramp.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep1CaseCount = 20;
+inline constexpr int kPositionStep1CaseCount = 21;
 
 // The cases by name; the value is the case index.
 enum class PositionStep1Case : std::uint8_t {
@@ -53,9 +54,10 @@ enum class PositionStep1Case : std::uint8_t {
   UdduHold = 17,
   UdduCruise = 18,
   UdduPairFromP = 19,
+  UdduHoldRamp = 20,
 };
 
-inline constexpr std::array<CaseInfo, 20> kPositionStep1Cases = {{
+inline constexpr std::array<CaseInfo, 21> kPositionStep1Cases = {{
     {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", CaseSigns::UDDU, {true, true, false}, FinalPiece::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
@@ -76,6 +78,7 @@ inline constexpr std::array<CaseInfo, 20> kPositionStep1Cases = {{
     {"position_step1_uddu_hold", "UDDU", "HOLD", CaseSigns::UDDU, {false, false, false}, FinalPiece::Hold, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_cruise", "UDDU", "CRUISE", CaseSigns::UDDU, {false, false, false}, FinalPiece::Cruise, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_pair_from_p", "UDDU", "PAIR_FROM_P", CaseSigns::UDDU, {false, false, false}, FinalPiece::RampPairFromPosition, 3, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_hold_ramp", "UDDU", "HOLD_RAMP", CaseSigns::UDDU, {false, false, false}, FinalPiece::HoldRamp, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -109,7 +112,7 @@ inline int position_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
 
 // The cases' durations by case index: a table, not a switch, which would inline every
 // case into one function whose register saves each call would pay.
-inline constexpr std::array<DurationsFunction, 20> kPositionStep1Durations = {{
+inline constexpr std::array<DurationsFunction, 21> kPositionStep1Durations = {{
     &position_step1_uddu_acc0_acc1_vel_durations,
     &position_step1_uddu_acc0_acc1_durations,
     &position_step1_uddu_acc1_vel_durations,
@@ -130,6 +133,7 @@ inline constexpr std::array<DurationsFunction, 20> kPositionStep1Durations = {{
     &position_step1_uddu_hold_durations,
     &position_step1_uddu_cruise_durations,
     &position_step1_uddu_pair_from_p_durations,
+    &position_step1_uddu_hold_ramp_durations,
 }};
 
 // Durations for the root u (ignored by explicit cases); false where singular.

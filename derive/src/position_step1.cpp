@@ -230,6 +230,36 @@ CaseDerivation ramp_pair_case(const Symbols& s) {
   return c;
 }
 
+// A hold at the start's acceleration, then a ramp onto the target acceleration: phases 6 and 7
+// of the UDDU template (the ramp up; the DOWN direction gives the ramp down), every other phase
+// of zero duration: the remainder of a profile replanned inside the hold before its last ramp
+// (a synchronized profile holds a free level there; a time-optimal one a limit). The
+// acceleration gives t7 and the velocity, linear in t6, gives t6; the validation checks the
+// position. The templates reach it only with a limit held (and there at a multiple root, where
+// several durations vanish at once), never at a free level.
+CaseDerivation hold_ramp_case(const Symbols& s) {
+  CaseDerivation c;
+  c.signs = "UDDU";
+  c.limits = "HOLD_RAMP";
+  c.jerk_signs = control_jerk_signs(false);
+  std::array<ex, 7> t{};
+  t.fill(0);
+  t[5] = s.t6;
+  t[6] = s.t7;
+  t[6] = solve_linear(integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs)[6].a - s.af, s.t7);
+  t[5] = solve_linear(integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs)[6].v - s.vf, s.t6);
+  for (ex& d : t) d = GiNaC::normal(d);
+  c.durations = t;
+  // Exact: a hold of 1/2 at a0 = 1/4, then a ramp of 1/2 up to af = 3/4.
+  std::array<ex, 7> known_t{};
+  known_t.fill(0);
+  known_t[5] = GiNaC::numeric(1, 2);
+  known_t[6] = GiNaC::numeric(1, 2);
+  c.known =
+      CaseDerivation::KnownProfile{known_t, GiNaC::numeric(1, 3), GiNaC::numeric(1, 4), 1, -1, 0};
+  return c;
+}
+
 // The lone final phases. The templates above reach them only where they are ill-conditioned
 // or as the limit of vanishing ramps: UDDU NONE at its singular point (zero swing), UDUD NONE
 // through a peak acceleration that is the square root of a difference of nearly equal
@@ -239,7 +269,8 @@ CaseDerivation ramp_pair_case(const Symbols& s) {
 //   synchronized profiles end at a free level);
 // - CRUISE: a cruise at the start's velocity, from the position (inside a final cruise: a
 //   target met at its velocity, on a limit or not);
-// - PAIR_FROM_P: two ramps, t1 from the position (ramp_pair_case).
+// - PAIR_FROM_P: two ramps, t1 from the position (ramp_pair_case);
+// - HOLD_RAMP: a hold, then a ramp (hold_ramp_case).
 std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
   using GiNaC::numeric;
   return {
@@ -252,6 +283,7 @@ std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
       lone_phase_case(
           s, "CRUISE", 3, s.t4, 0, [&](const SymbolicState& e) { return e.p - s.dp; }, 0),
       ramp_pair_case(s),
+      hold_ramp_case(s),
   };
 }
 

@@ -204,10 +204,10 @@ struct LimitFlags {
 };
 
 // A final piece of Step 1 (the remainder of a profile replanned inside its last phases): a
-// lone ramp, hold or cruise, or a pair of ramps solved from the position;
-// None for the templates.
+// lone ramp, hold or cruise, a pair of ramps solved from the position, or a hold then a
+// ramp; None for the templates.
 enum class FinalPiece : std::uint8_t {
-  None, Ramp, Hold, Cruise, RampPairFromPosition
+  None, Ramp, Hold, Cruise, RampPairFromPosition, HoldRamp
 };
 
 // A phase of an enumerated fixed-duration shape: absent, a ramp, or a hold whose level is
@@ -300,6 +300,7 @@ std::string final_piece_enumerator(const derive::CaseDerivation& c) {
   if (c.limits == "HOLD") return "FinalPiece::Hold";
   if (c.limits == "CRUISE") return "FinalPiece::Cruise";
   if (c.limits == "PAIR_FROM_P") return "FinalPiece::RampPairFromPosition";
+  if (c.limits == "HOLD_RAMP") return "FinalPiece::HoldRamp";
   return "FinalPiece::None";
 }
 

@@ -24,10 +24,11 @@ namespace {
 constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
-// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise and the final
-// ramp pair, each up and down (the remainders near an end, see derive/src/position_step1.cpp).
+// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise, the final
+// ramp pair and the final hold and ramp, each up and down (the remainders near an end, see
+// derive/src/position_step1.cpp).
 constexpr int kFinalRampCase = static_cast<int>(generated::PositionStep1Case::UdduRamp);
-constexpr int kFinalCases = 4;
+constexpr int kFinalCases = 5;
 static_assert(kFinalRampCase == 2 * kStep1Cases);
 static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase].final_piece ==
@@ -38,6 +39,8 @@ static_assert(generated::kPositionStep1Cases[kFinalRampCase + 2].final_piece ==
               generated::FinalPiece::Cruise);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase + 3].final_piece ==
               generated::FinalPiece::RampPairFromPosition);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 4].final_piece ==
+              generated::FinalPiece::HoldRamp);
 // The pinned UDUD NONE template: the final ramp pair from the velocity (its peak a0 + t1).
 constexpr int kRampPairFromVelocityCase = static_cast<int>(generated::PositionStep1Case::UdudNone);
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
@@ -48,9 +51,9 @@ struct Search {
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
   // The positions' own resolution (see validate_candidate), allowed to the final pieces whose
-  // position is checked, not solved for (the lone ramp, hold and cruise, and UDUD NONE, the
-  // ramp pair from the velocity): a remainder near its end lies on their manifold to the
-  // rounding of its state. There a profile within it can be faster than the exact minimum of
+  // position is checked, not solved for (the lone ramp, hold and cruise, the hold and ramp, and
+  // UDUD NONE, the ramp pair from the velocity): a remainder near its end lies on their manifold to
+  // the rounding of its state. There a profile within it can be faster than the exact minimum of
   // the rounded inputs (the exact reference counts those). The other pinned UDUD templates
   // get none.
   double position_resolution = 0.0;
@@ -144,7 +147,7 @@ struct Search {
   }
 
   // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above, then
-  // the lone final ramp, hold, cruise and ramp pair (each up, then down).
+  // the lone final ramp, hold, cruise, ramp pair and hold-and-ramp (each up, then down).
   static int generated_case(std::uint8_t slot) noexcept {
     if (slot >= kFinalRampSlot) return kFinalRampCase + (slot - kFinalRampSlot) / 2;
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
@@ -285,7 +288,8 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
     }
-    // The lone final ramp, hold and cruise and the ramp pair: the remainders of profiles
+    // The lone final ramp, hold and cruise, the ramp pair and the hold and ramp: the remainders
+    // of profiles
     // replanned inside their last phases, which the templates reach only where they are
     // ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {

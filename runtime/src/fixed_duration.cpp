@@ -4,6 +4,7 @@
 
 #include "brake.hpp"
 #include "candidate.hpp"
+#include "generated/position_step1.hpp"
 #include "generated/position_step2.hpp"
 #include "generated/velocity_step2.hpp"
 #include "input_check.hpp"
@@ -39,12 +40,42 @@ constexpr Family kVelocityFamily{generated::kVelocityStep2CaseCount,
 
 static_assert(generated::kVelocityStep2CaseCount <= generated::kPositionStep2CaseCount);
 
+// Slots of Step 1's final pieces in a fixed-duration profile (final_piece): after the Step-2
+// cases in both directions, each Step-1 case index up, then down.
+constexpr int kFinalPieceSlots = generated::kPositionStep1CaseCount;
+static_assert(2 * generated::kPositionStep2CaseCount + 2 * kFinalPieceSlots <= 256);
+
 // The limits a fixed-duration case reports (a free plateau or cruise reaches none). Both
 // acceleration limits without the velocity limit (T123567_ACC0_ACC1) report ACC0, as they
 // always have: kept so that the typed table changes no result.
 ReachedLimits reported_limits(const generated::LimitFlags& f) noexcept {
   if (f.acc0 && f.acc1 && !f.vel) return ReachedLimits::ACC0;
   return detail::reached_limits(f);
+}
+
+// A valid candidate (into `c`) that lasts the duration in.tf. Validation clamps
+// rounding-negative phases to zero, which costs the total that much: near an axis' own minimum
+// duration (the Step-1 optimum with a phase of zero duration) this is 1e-11 of it. The longest
+// hold takes it back.
+bool lasts_duration(const generated::CaseInput& in, const detail::JerkSigns& jerk,
+                    const generated::Durations& t, detail::Candidate& c, Interface interface,
+                    double position_resolution = 0.0) noexcept {
+  const double tf = in.tf;
+  if (!detail::validate_candidate(in, jerk, t, c, interface, position_resolution)) return false;
+  const double missing = tf - c.duration;
+  if (std::abs(missing) <= tolerance::kFixedDuration * tf) return true;
+  if (!(std::abs(missing) <= tolerance::kAbsorbableDuration * tf)) return false;
+  int hold = -1;
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    if (jerk[k] == 0 && c.t[k] > 0.0 && (hold < 0 || c.t[k] > c.t[hold])) {
+      hold = static_cast<int>(k);
+    }
+  }
+  if (hold < 0) return false;
+  generated::Durations repaired = c.t;
+  repaired[hold] += missing;
+  return detail::validate_candidate(in, jerk, repaired, c, interface, position_resolution) &&
+         std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
 }
 
 // How hard a pass of the search tries: the candidates as they come; refined on the shape's
@@ -77,26 +108,7 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
     generated::Durations t;
     detail::Candidate c;
     if (!family.durations(index, in, roots[r], t)) continue;
-    const auto lasts = [&] {
-      if (!detail::validate_candidate(in, info.jerk_signs, t, c, family.interface)) return false;
-      const double missing = tf - c.duration;
-      if (std::abs(missing) <= tolerance::kFixedDuration * tf) return true;
-      // Validation clamps rounding-negative phases to zero, which costs the total that
-      // much: near an axis' own minimum duration (the Step-1 optimum with a phase of zero
-      // duration) this is 1e-11 of it. The longest hold takes it back.
-      if (!(std::abs(missing) <= tolerance::kAbsorbableDuration * tf)) return false;
-      int hold = -1;
-      for (std::size_t k = 0; k < kPhases; ++k) {
-        if (info.jerk_signs[k] == 0 && c.t[k] > 0.0 && (hold < 0 || c.t[k] > c.t[hold])) {
-          hold = static_cast<int>(k);
-        }
-      }
-      if (hold < 0) return false;
-      generated::Durations repaired = c.t;
-      repaired[hold] += missing;
-      return detail::validate_candidate(in, info.jerk_signs, repaired, c, family.interface) &&
-             std::abs(c.duration - tf) <= tolerance::kFixedDuration * tf;
-    };
+    const auto lasts = [&] { return lasts_duration(in, info.jerk_signs, t, c, family.interface); };
     const auto refine = [&] { return detail::refine_on_shape(in, info, t, family.interface); };
     if (lasts()) {
       // Valid, but with a final position short of rounding level (a long hold multiplies
@@ -185,6 +197,52 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   return false;
 }
 
+// Step 1's final pieces (a lone ramp, hold or cruise, a hold then a ramp, and the ramp pair of
+// the pinned UDUD NONE template), whose durations follow from the state alone: the remainder
+// of a synchronized profile replanned inside its last phases (a hold at a free level, then the
+// last ramp). Their position is checked to the positions' own resolution, as in Step 1: a
+// sub-cycle remainder far from the origin is resolved by its positions only to their ulps,
+// which the shapes, solving the position exactly, cannot meet in the given duration (the
+// exact minimum of the rounded state can lie beyond it: 8.12e-6 s for a remainder of 7.97e-6 s
+// at p = -38 whose displacement is six ulps of it). Their duration follows from the rounded
+// state too (a velocity sampled from a long profile carries the rounding of that profile's
+// velocities), so a piece within the synchronization's rounding of the duration is taken with
+// its own duration, as a Step-1 profile is (synchronization.cpp, profile_of_duration). Only
+// after the search failed, so no profile it finds changes. Bounded: five explicit cases in each
+// direction.
+bool final_piece(const AxisProblem& problem, double duration, Profile& out,
+                 std::size_t& tried) noexcept {
+  if (problem.interface != Interface::Position) return false;
+  const detail::Scale scale = detail::scale_of(problem, duration);
+  const double resolution = detail::position_resolution(problem, scale);
+  const double rounding = tolerance::kSynchronizationRounding * std::max(1.0, duration);
+  constexpr int kPinnedPair = static_cast<int>(generated::PositionStep1Case::UdudNone);
+  for (const Direction d : {Direction::Up, Direction::Down}) {
+    const generated::CaseInput in = detail::normalized_input(problem, scale, d);
+    for (int index = 0; index < generated::kPositionStep1CaseCount; ++index) {
+      const generated::CaseInfo& info = generated::kPositionStep1Cases[index];
+      const bool piece = info.final_piece != generated::FinalPiece::None || index == kPinnedPair;
+      if (!piece || info.degree != 0) continue;
+      ++tried;
+      generated::Durations t;
+      detail::Candidate c;
+      if (!generated::position_step1_durations(index, in, 0.0, t) ||
+          !detail::validate_candidate(in, info.jerk_signs, t, c, Interface::Position, resolution) ||
+          !(std::abs(c.duration * scale.time - duration) <= rounding)) {
+        continue;
+      }
+      detail::fill_profile(c, info, d, problem, scale, out);
+      out.limits = detail::reached_limits(info.limits);  // (none)
+      // Past the Step-2 slots, so never a preferred shape (solve_fixed_duration).
+      out.slot = static_cast<std::uint8_t>(2 * generated::kPositionStep2CaseCount + index +
+                                           (d == Direction::Down ? kFinalPieceSlots : 0));
+      out.duration = c.duration * scale.time;
+      return true;
+    }
+  }
+  return false;
+}
+
 // Where no shape has a profile of the duration from a moving start, the acceleration is first
 // ramped to zero at maximum jerk (in the pre-trajectory, Profile::brake_t), and the rest is
 // searched from there. A duration thousands of times the axis' own minimum (a tiny motion
@@ -228,6 +286,7 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
   if (!detail::start_outside_limits(problem)) {
     if (search(problem, duration, out, first, preferred_slot, order, tried)) return Result::Working;
+    if (final_piece(problem, duration, out, tried)) return Result::Working;
     return settle_then_search(problem, duration, out, first, preferred_slot, order, tried)
                ? Result::Working
                : Result::ErrorSynchronization;

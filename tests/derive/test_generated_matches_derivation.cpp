@@ -147,6 +147,7 @@ void expect_typed_table(const std::vector<CaseDerivation>& cases,
                                 : c.limits == "HOLD"        ? g::FinalPiece::Hold
                                 : c.limits == "CRUISE"      ? g::FinalPiece::Cruise
                                 : c.limits == "PAIR_FROM_P" ? g::FinalPiece::RampPairFromPosition
+                                : c.limits == "HOLD_RAMP"   ? g::FinalPiece::HoldRamp
                                                             : g::FinalPiece::None;
     EXPECT_EQ(info.final_piece, piece) << name;
     EXPECT_EQ(info.degree, c.degree()) << name;
