@@ -44,10 +44,10 @@ struct LimitFlags {
 };
 
 // A final piece of Step 1 (the remainder of a profile replanned inside its last phases): a
-// lone ramp, hold or cruise, a pair of ramps solved from the position, or a hold then a
-// ramp; None for the templates.
+// lone ramp, hold or cruise, a pair of ramps solved from the position, a hold then a ramp,
+// or a ramp onto the acceleration limit, a hold there and a ramp; None for the templates.
 enum class FinalPiece : std::uint8_t {
-  None, Ramp, Hold, Cruise, RampPairFromPosition, HoldRamp
+  None, Ramp, Hold, Cruise, RampPairFromPosition, HoldRamp, RampHoldRamp
 };
 
 // A phase of an enumerated fixed-duration shape: absent, a ramp, or a hold whose level is

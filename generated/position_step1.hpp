@@ -27,10 +27,11 @@
 #include "generated/position_step1_uddu_cruise.hpp"
 #include "generated/position_step1_uddu_pair_from_p.hpp"
 #include "generated/position_step1_uddu_hold_ramp.hpp"
+#include "generated/position_step1_uddu_ramp_hold_ramp.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kPositionStep1CaseCount = 21;
+inline constexpr int kPositionStep1CaseCount = 22;
 
 // The cases by name; the value is the case index.
 enum class PositionStep1Case : std::uint8_t {
@@ -55,9 +56,10 @@ enum class PositionStep1Case : std::uint8_t {
   UdduCruise = 18,
   UdduPairFromP = 19,
   UdduHoldRamp = 20,
+  UdduRampHoldRamp = 21,
 };
 
-inline constexpr std::array<CaseInfo, 21> kPositionStep1Cases = {{
+inline constexpr std::array<CaseInfo, 22> kPositionStep1Cases = {{
     {"position_step1_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", CaseSigns::UDDU, {true, true, false}, FinalPiece::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
@@ -79,6 +81,7 @@ inline constexpr std::array<CaseInfo, 21> kPositionStep1Cases = {{
     {"position_step1_uddu_cruise", "UDDU", "CRUISE", CaseSigns::UDDU, {false, false, false}, FinalPiece::Cruise, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_pair_from_p", "UDDU", "PAIR_FROM_P", CaseSigns::UDDU, {false, false, false}, FinalPiece::RampPairFromPosition, 3, {1, 0, -1, 0, -1, 0, 1}, false, {}},
     {"position_step1_uddu_hold_ramp", "UDDU", "HOLD_RAMP", CaseSigns::UDDU, {false, false, false}, FinalPiece::HoldRamp, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_step1_uddu_ramp_hold_ramp", "UDDU", "RAMP_HOLD_RAMP", CaseSigns::UDDU, {false, false, false}, FinalPiece::RampHoldRamp, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -112,7 +115,7 @@ inline int position_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
 
 // The cases' durations by case index: a table, not a switch, which would inline every
 // case into one function whose register saves each call would pay.
-inline constexpr std::array<DurationsFunction, 21> kPositionStep1Durations = {{
+inline constexpr std::array<DurationsFunction, 22> kPositionStep1Durations = {{
     &position_step1_uddu_acc0_acc1_vel_durations,
     &position_step1_uddu_acc0_acc1_durations,
     &position_step1_uddu_acc1_vel_durations,
@@ -134,6 +137,7 @@ inline constexpr std::array<DurationsFunction, 21> kPositionStep1Durations = {{
     &position_step1_uddu_cruise_durations,
     &position_step1_uddu_pair_from_p_durations,
     &position_step1_uddu_hold_ramp_durations,
+    &position_step1_uddu_ramp_hold_ramp_durations,
 }};
 
 // Durations for the root u (ignored by explicit cases); false where singular.

@@ -260,6 +260,37 @@ CaseDerivation hold_ramp_case(const Symbols& s) {
   return c;
 }
 
+// A ramp onto the acceleration limit, a hold there, then a ramp onto the target acceleration:
+// phases 1 to 3 of the UDDU template (up to aMax; the DOWN direction gives down to aMin), every
+// other phase of zero duration: the remainder of a profile replanned inside its ramp onto a
+// held limit before its last ramp. The accelerations give t1 and t3 and the velocity, linear in
+// t2, gives t2; the validation checks the position. The ACC0 template has it where t5 and t7
+// vanish together, a multiple root that rounding moves (a slower profile with a short pulse).
+CaseDerivation ramp_hold_ramp_case(const Symbols& s) {
+  CaseDerivation c;
+  c.signs = "UDDU";
+  c.limits = "RAMP_HOLD_RAMP";
+  c.jerk_signs = control_jerk_signs(false);
+  std::array<ex, 7> t{};
+  t.fill(0);
+  t[0] = s.aMax - s.a0;
+  t[1] = s.t2;
+  t[2] = s.aMax - s.af;
+  t[1] = solve_linear(integrate_profile({0, s.v0, s.a0}, t, c.jerk_signs)[6].v - s.vf, s.t2);
+  for (ex& d : t) d = GiNaC::normal(d);
+  c.durations = t;
+  // Exact: from a0 = 1/4 a ramp of 1/2 up to aMax = 3/4, a hold of 1/2, a ramp of 1/2 down
+  // to af = 1/4.
+  std::array<ex, 7> known_t{};
+  known_t.fill(0);
+  known_t[0] = GiNaC::numeric(1, 2);
+  known_t[1] = GiNaC::numeric(1, 2);
+  known_t[2] = GiNaC::numeric(1, 2);
+  c.known = CaseDerivation::KnownProfile{
+      known_t, GiNaC::numeric(1, 3), GiNaC::numeric(1, 4), GiNaC::numeric(3, 4), -1, 0};
+  return c;
+}
+
 // The lone final phases. The templates above reach them only where they are ill-conditioned
 // or as the limit of vanishing ramps: UDDU NONE at its singular point (zero swing), UDUD NONE
 // through a peak acceleration that is the square root of a difference of nearly equal
@@ -270,7 +301,9 @@ CaseDerivation hold_ramp_case(const Symbols& s) {
 // - CRUISE: a cruise at the start's velocity, from the position (inside a final cruise: a
 //   target met at its velocity, on a limit or not);
 // - PAIR_FROM_P: two ramps, t1 from the position (ramp_pair_case);
-// - HOLD_RAMP: a hold, then a ramp (hold_ramp_case).
+// - HOLD_RAMP: a hold, then a ramp (hold_ramp_case);
+// - RAMP_HOLD_RAMP: a ramp onto the acceleration limit, a hold there, a ramp
+//   (ramp_hold_ramp_case).
 std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
   using GiNaC::numeric;
   return {
@@ -284,6 +317,7 @@ std::vector<CaseDerivation> derive_lone_final_phases(const Symbols& s) {
           s, "CRUISE", 3, s.t4, 0, [&](const SymbolicState& e) { return e.p - s.dp; }, 0),
       ramp_pair_case(s),
       hold_ramp_case(s),
+      ramp_hold_ramp_case(s),
   };
 }
 

@@ -25,10 +25,10 @@ constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
 // (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise, the final
-// ramp pair and the final hold and ramp, each up and down (the remainders near an end, see
-// derive/src/position_step1.cpp).
+// ramp pair, the final hold and ramp and the ramp, hold and ramp onto a limit, each up and down
+// (the remainders near an end, see derive/src/position_step1.cpp).
 constexpr int kFinalRampCase = static_cast<int>(generated::PositionStep1Case::UdduRamp);
-constexpr int kFinalCases = 5;
+constexpr int kFinalCases = 6;
 static_assert(kFinalRampCase == 2 * kStep1Cases);
 static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase].final_piece ==
@@ -41,6 +41,8 @@ static_assert(generated::kPositionStep1Cases[kFinalRampCase + 3].final_piece ==
               generated::FinalPiece::RampPairFromPosition);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase + 4].final_piece ==
               generated::FinalPiece::HoldRamp);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 5].final_piece ==
+              generated::FinalPiece::RampHoldRamp);
 // The pinned UDUD NONE template: the final ramp pair from the velocity (its peak a0 + t1).
 constexpr int kRampPairFromVelocityCase = static_cast<int>(generated::PositionStep1Case::UdudNone);
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
@@ -51,11 +53,11 @@ struct Search {
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
   // The positions' own resolution (see validate_candidate), allowed to the final pieces whose
-  // position is checked, not solved for (the lone ramp, hold and cruise, the hold and ramp, and
-  // UDUD NONE, the ramp pair from the velocity): a remainder near its end lies on their manifold to
-  // the rounding of its state. There a profile within it can be faster than the exact minimum of
-  // the rounded inputs (the exact reference counts those). The other pinned UDUD templates
-  // get none.
+  // position is checked, not solved for (the lone ramp, hold and cruise, the hold and ramp, the
+  // ramp, hold and ramp, and UDUD NONE, the ramp pair from the velocity): a remainder near its end
+  // lies on their manifold to the rounding of its state. There a profile within it can be faster
+  // than the exact minimum of the rounded inputs (the exact reference counts those). The other
+  // pinned UDUD templates get none.
   double position_resolution = 0.0;
   bool touching = false;  // roots are the polynomials' touching points (second pass)
   // The candidate under validation, one per search: its boundary states are zeroed on
@@ -147,7 +149,8 @@ struct Search {
   }
 
   // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above, then
-  // the lone final ramp, hold, cruise, ramp pair and hold-and-ramp (each up, then down).
+  // the lone final ramp, hold, cruise, ramp pair, hold-and-ramp and ramp-hold-ramp (each up, then
+  // down).
   static int generated_case(std::uint8_t slot) noexcept {
     if (slot >= kFinalRampSlot) return kFinalRampCase + (slot - kFinalRampSlot) / 2;
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
@@ -288,10 +291,9 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
     }
-    // The lone final ramp, hold and cruise, the ramp pair and the hold and ramp: the remainders
-    // of profiles
-    // replanned inside their last phases, which the templates reach only where they are
-    // ill-conditioned (see derive/).
+    // The lone final ramp, hold and cruise, the ramp pair, the hold and ramp and the ramp, hold and
+    // ramp: the remainders of profiles replanned inside their last phases, which the templates
+    // reach only where they are ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {
       search.evaluate(kFinalRampSlot + k, inputs[k % 2]);
     }

@@ -197,8 +197,9 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   return false;
 }
 
-// Step 1's final pieces (a lone ramp, hold or cruise, a hold then a ramp, and the ramp pair of
-// the pinned UDUD NONE template), whose durations follow from the state alone: the remainder
+// Step 1's final pieces (a lone ramp, hold or cruise, a hold then a ramp, a ramp onto the
+// acceleration limit, a hold there and a ramp, and the ramp pair of the pinned UDUD NONE
+// template), whose durations follow from the state alone: the remainder
 // of a synchronized profile replanned inside its last phases (a hold at a free level, then the
 // last ramp). Their position is checked to the positions' own resolution, as in Step 1: a
 // sub-cycle remainder far from the origin is resolved by its positions only to their ulps,
@@ -208,7 +209,7 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
 // state too (a velocity sampled from a long profile carries the rounding of that profile's
 // velocities), so a piece within the synchronization's rounding of the duration is taken with
 // its own duration, as a Step-1 profile is (synchronization.cpp, profile_of_duration). Only
-// after the search failed, so no profile it finds changes. Bounded: five explicit cases in each
+// after the search failed, so no profile it finds changes. Bounded: six explicit cases in each
 // direction.
 bool final_piece(const AxisProblem& problem, double duration, Profile& out,
                  std::size_t& tried) noexcept {

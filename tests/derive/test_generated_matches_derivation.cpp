@@ -142,13 +142,14 @@ void expect_typed_table(const std::vector<CaseDerivation>& cases,
     EXPECT_EQ(info.limits.acc1, name_has_word(c.limits, "ACC1")) << name;
     EXPECT_EQ(info.limits.vel, name_has_word(c.limits, "VEL")) << name;
     const bool step1 = c.family == "position_step1";
-    const g::FinalPiece piece = !step1                      ? g::FinalPiece::None
-                                : c.limits == "RAMP"        ? g::FinalPiece::Ramp
-                                : c.limits == "HOLD"        ? g::FinalPiece::Hold
-                                : c.limits == "CRUISE"      ? g::FinalPiece::Cruise
-                                : c.limits == "PAIR_FROM_P" ? g::FinalPiece::RampPairFromPosition
-                                : c.limits == "HOLD_RAMP"   ? g::FinalPiece::HoldRamp
-                                                            : g::FinalPiece::None;
+    const g::FinalPiece piece = !step1                         ? g::FinalPiece::None
+                                : c.limits == "RAMP"           ? g::FinalPiece::Ramp
+                                : c.limits == "HOLD"           ? g::FinalPiece::Hold
+                                : c.limits == "CRUISE"         ? g::FinalPiece::Cruise
+                                : c.limits == "PAIR_FROM_P"    ? g::FinalPiece::RampPairFromPosition
+                                : c.limits == "HOLD_RAMP"      ? g::FinalPiece::HoldRamp
+                                : c.limits == "RAMP_HOLD_RAMP" ? g::FinalPiece::RampHoldRamp
+                                                               : g::FinalPiece::None;
     EXPECT_EQ(info.final_piece, piece) << name;
     EXPECT_EQ(info.degree, c.degree()) << name;
     EXPECT_EQ(info.jerk_signs, c.jerk_signs) << name;

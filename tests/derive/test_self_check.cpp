@@ -12,8 +12,9 @@ using namespace otgen::derive;
 TEST(SelfCheck, EveryStep1CasePasses) {
   const Symbols s;
   const auto cases = derive_position_step1(s);
-  // Both signs times 8 reached-limit cases; ramp, hold, cruise; the ramp pair; hold and ramp.
-  ASSERT_EQ(cases.size(), 16u + 5u);
+  // Both signs times 8 reached-limit cases; ramp, hold, cruise; the ramp pair; hold and ramp;
+  // ramp, hold and ramp.
+  ASSERT_EQ(cases.size(), 16u + 6u);
   for (const auto& c : cases) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 
@@ -21,7 +22,7 @@ TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   const Symbols s;
   const auto all = derive_all(s);
   ASSERT_EQ(all.size(),
-            21u + 2u + 7u + derive_position_step2(s).size() + derive_velocity_step2(s).size());
+            22u + 2u + 7u + derive_position_step2(s).size() + derive_velocity_step2(s).size());
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
 
