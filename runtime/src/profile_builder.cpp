@@ -1,5 +1,10 @@
 #include "profile_builder.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include "tolerances.hpp"
+
 namespace otgen::detail {
 
 namespace {
@@ -32,6 +37,60 @@ void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   }
 }
 
+// A sum kept as an unevaluated pair hi + lo (error-free transformations: Knuth's two-sum and
+// the fma residual of a product), so that the acceleration the segments reach is known exactly
+// to far below an ulp.
+struct ExactSum {
+  double hi = 0.0, lo = 0.0;
+  void add(double x) noexcept {
+    const double s = hi + x;
+    const double b = s - hi;
+    lo += (hi - (s - b)) + (x - b);
+    hi = s;
+  }
+  void add_product(double a, double b) noexcept {
+    const double p = a * b;
+    add(p);
+    lo += std::fma(a, b, -p);
+  }
+  double minus(double x) const noexcept { return (hi - x) + lo; }
+};
+
+// The plateau levels exact in the segments too. A hold's acceleration is, in the segments
+// (t, j) a user or the verifier integrates, a0 plus the sum of the ramps' j t, each rounded in
+// physical units: a few ulps off the level the validation snapped the ramp onto, which a long
+// hold turns into a velocity drift (3.1e-16 over a 34 302 s hold at zero: 1.8e-7 of
+// position). The ramp before each hold is lengthened or shortened by that residual over its
+// jerk (where the residual is within the snap's own tolerance, kSnapAcceleration), the hold
+// by the opposite, so the duration stays; the states move by the residual times that shift,
+// far below their rounding. Bounded: one pass over the phases.
+void level_holds(const AxisProblem& problem, Profile& p) noexcept {
+  ExactSum a;
+  a.add(problem.start.a);
+  std::size_t ramp = kPhases;  // the last ramp so far
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    if (!(p.t[k] > 0.0)) continue;
+    if (p.j[k] != 0.0) {
+      a.add_product(p.j[k], p.t[k]);
+      ramp = k;
+      continue;
+    }
+    if (ramp == kPhases) continue;
+    const double level = p.boundary[k].a;
+    const double residual = a.minus(level);
+    const double j = p.j[ramp], t = p.t[ramp];
+    const double scale = std::max({std::abs(level), std::abs(p.boundary[ramp].a), std::abs(j) * t});
+    if (residual == 0.0 || !(std::abs(residual) <= tolerance::kSnapAcceleration * scale)) continue;
+    const double shift = -residual / j;
+    if (!(t + shift > 0.0) || !(p.t[k] - shift > 0.0)) continue;
+    // The new ramp duration, and the sum again with it (the shift rounds to the ramp's ulps).
+    a.add_product(j, -t);
+    p.t[ramp] = t + shift;
+    a.add_product(j, p.t[ramp]);
+    p.t[k] -= shift;
+  }
+}
+
 }  // namespace
 
 void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction direction,
@@ -53,6 +112,7 @@ void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction
   p.brake_j = {};
   p.start = problem.start;
   p.duration = c.duration * scale.time;
+  level_holds(problem, p);
   anchor_end_on_target(problem, p);
   // (The velocity interface's UD is its UDDU; a brake has no case of its own in a Profile.)
   p.signs = info.signs == generated::CaseSigns::UDUD ? ControlSigns::UDUD : ControlSigns::UDDU;
