@@ -4,10 +4,14 @@
 // sub-cycle remainder: 1e-4 T and 1e-7 T left), for one axis (solve_axis) and for several
 // time-synchronized axes (Generator::calculate), on the random problems of the property tests.
 //
-// One axis must pass at all three times. Synchronized replans are checked at the random t
-// only, and counted near the end: there an axis' Step-2 profile a little longer than its own
-// remainder is not always found (ErrorSynchronization) and rounding-split pairs of valid
-// profiles can still block the remainder.
+// One axis must pass at all three times, synchronized axes at the random t and 1e-4 T before
+// the end; 1e-7 T before the end they are counted, not checked. Why: a synchronized (Step-2)
+// profile can end on a case boundary with its last ramp's end acceleration off its level by
+// more than the snap allows (2.3e-15 after a ramp down from 0.11, 95 ulps of it, followed by a
+// ramp of 8.4e-14 s); a state sampled inside that ramp carries the residual, so the lone final
+// ramp from it misses the target position by 7.8e-14 (1600 ulps of the positions), more than
+// anything the replan's own magnitudes resolve, and the axis' next profile is a 64 s loop. The
+// long run's one miss (problem 240391 of 300 k); a fix belongs in Step 2's end levels.
 //
 // What the inputs themselves resolve is allowed on top: where the displacement is only a few
 // thousand ulps of the positions, moving the target by the rounding of those positions moves
@@ -16,9 +20,12 @@
 // by kResolutionUlps ulps (the spread of those solves among themselves, so that a miss of the
 // solve under test does not excuse itself), not assumed. OTGEN_LONG_TESTS=1 runs a hundred
 // times as many problems and passes: one axis 0 misses in 5.8 M replans; time-synchronized 0
-// at the random t of 300 k problems, and near the end (counted) 47 errors and 291 off the
-// remainder at 1e-4 T left, 1136 and 142 at 1e-7 T left. `otgen_bellman_census` lists every
-// failing one-axis replan as a solve_axis call.
+// at the random t and 0 at 1e-4 T left of 300 k problems, and 1e-7 T left (counted) 0 errors
+// and 1 off the remainder (was 47 / 291 at 1e-4 T left and 1136 / 142 at 1e-7 T left before
+// the final pieces HOLD_RAMP and RAMP_HOLD_RAMP, Step 2's use of them and the braked profiles
+// of starts beyond the envelope). `otgen_bellman_census` lists every failing one-axis replan
+// as a solve_axis call, `otgen_bellman_census --sync` every failing synchronized one as
+// problem-file lines.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,9 +54,9 @@ std::size_t problem_count(std::size_t default_count) {
 }
 
 // The kinds that must pass: one axis at every replan time; synchronized axes at a random t
-// (the later ones are counted, see above).
+// and 1e-4 T before the end (1e-7 T before it is counted, see above).
 constexpr std::size_t kCheckedKindsOneAxis = kReplanKinds;
-constexpr std::size_t kCheckedKindsSynchronized = 1;
+constexpr std::size_t kCheckedKindsSynchronized = 2;
 
 // "N (a / b / c)": a total and its split over the first `kinds` replan kinds.
 std::string by_kind(const std::array<std::size_t, kReplanKinds>& counts,
