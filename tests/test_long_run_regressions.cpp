@@ -1,0 +1,162 @@
+// Problems the opt-in long runs found (OTGEN_LONG_TESTS=1: PropertySync, NumericRange, the
+// synchronized Bellman replans), kept in the default suite: each must solve, and every profile
+// must pass the independent verifier.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "otgen/otgen.hpp"
+#include "verifier/verifier.hpp"
+
+namespace otgen::testing {
+namespace {
+
+void expect_verified(const AxisProblem& problem, const Profile& profile) {
+  const verify::VerifyReport report = verify::verify_profile(problem, profile);
+  const verify::Tolerances tol = verify::tolerances_for(problem);
+  EXPECT_TRUE(verify::ok(report, tol)) << verify::failures(report, tol);
+}
+
+// Step 2 as time synchronization calls it (synchronization.cpp, profile_of_duration): the
+// axis' own optimum first, its direction and reached limits ordering the shapes.
+Result fixed_duration(const AxisProblem& problem, double duration, Profile& profile) {
+  AxisSolution own;
+  const Result r = solve_axis(problem, own);
+  if (is_error(r)) return r;
+  return solve_fixed_duration(problem, duration, profile, own.optimal.direction, -1, nullptr,
+                              &own.optimal);
+}
+
+// Time synchronization of `axes` through Generator::calculate: ok, every axis verified and of
+// the trajectory's duration; returns that duration.
+double synchronized(const std::vector<AxisProblem>& axes) {
+  InputParameter<kDynamicDOFs> input(axes.size());
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    input.current[k] = axes[k].start;
+    input.target[k] = axes[k].target;
+    input.limits[k] = axes[k].limits;
+  }
+  input.synchronization = Synchronization::Time;
+  Generator<kDynamicDOFs> generator(0.001);
+  Trajectory<kDynamicDOFs> trajectory;
+  const Result r = generator.calculate(input, trajectory);
+  EXPECT_FALSE(is_error(r)) << result_name(r);
+  if (is_error(r)) return -1.0;
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    SCOPED_TRACE("axis " + std::to_string(k));
+    expect_verified(axes[k], trajectory.profile(k));
+    EXPECT_NEAR(trajectory.profile(k).duration, trajectory.duration(),
+                1e-9 * trajectory.duration());
+  }
+  return trajectory.duration();
+}
+
+// A start beyond the velocity envelope only (v0 and a0 inside) meets its moving target directly
+// within [2.94, 3.11] s; later arrivals brake first (10.3 s), from 41.8 s on. The braked
+// profiles follow the direct ones, so (3.11, 41.8) is inoperative: the other axis' 18.5 s is
+// not a synchronization time (it was: ErrorSynchronization, PropertySync long, 2 axes,
+// problem 394524).
+TEST(LongRunRegressions, StartBeyondEnvelopeHasItsBrakedDurationsToo) {
+  const AxisProblem beyond{{-0.79097672894876625, 0.021960007732018436, -0.014280489274362929},
+                           {-0.79135273769249537, -0.022264291346425578, -0.015315245729224571},
+                           {0.091883385229502526, -0.047221674563196855, 0.0089426270018974543,
+                            -0.015315245729224571, 0.0014682091520815529}};
+  AxisSolution solution;
+  ASSERT_EQ(solve_axis(beyond, solution), Result::Working);
+  ASSERT_EQ(solution.valid_count, 3u);
+  EXPECT_NEAR(solution.valid[0].duration, 2.9375511263002601, 1e-9);
+  EXPECT_NEAR(solution.valid[1].duration, 3.1124773558738221, 1e-9);
+  EXPECT_NEAR(solution.valid[2].duration, 41.774266156455674, 1e-8);
+  EXPECT_GT(solution.valid[2].brake_duration(), 10.0);
+  for (std::size_t i = 0; i < solution.valid_count; ++i) {
+    expect_verified(beyond, solution.valid[i]);
+  }
+  const AxisProblem other{{-0.0019495039873921763, 0.00036583580730396224, -3.9984945254631474e-05},
+                          {-0.0020963106521082221, 0.036056111664265061, 0.0014186944288772565},
+                          {0.053014422575874645, -0.053014422575874645, 0.010561561963554567,
+                           -0.010561561963554567, 0.0015100490482410059}};
+  EXPECT_NEAR(synchronized({other, beyond}), 41.774266156455674, 1e-8);
+}
+
+// A ramp onto vmin = -2.8e-5 from a start on its envelope: UDDU/ACC0_ACC1_VEL with a clamped
+// hold missed vmin by 30 ulps of vf = 0.2 (4.8e-11 of the limit), which the validation took for
+// rounding; its neighbour UDDU/ACC1_VEL ends on the limit (NumericRange long, problem 755575
+// time-reversed).
+TEST(LongRunRegressions, RampOntoASmallVelocityLimitKeepsIt) {
+  const AxisProblem problem{{8.5262435727852335, -2.7964234967710719e-05, -0.00031410610171672795},
+                            {0, 0.20224494103322371, -0.00014269823139995716},
+                            {0.20456728431496388, -2.796423527912885e-05, 0.00037653019826884825,
+                             -0.00031444599042756337, 158408.63589770414}};
+  AxisSolution solution;
+  ASSERT_EQ(solve_axis(problem, solution), Result::Working);
+  EXPECT_NEAR(solution.optimal.duration, 2247763.345248261, 1e-3);
+  expect_verified(problem, solution.optimal);
+}
+
+// A ramp from 0.45 onto vmin = -8e-6 still solves (p470 of issue 8): the rounding it carries is
+// that of the velocity reached, which the new rule keeps.
+TEST(LongRunRegressions, RampFromALargeVelocityOntoASmallLimitStillSolves) {
+  const AxisProblem problem{{73961923.710799515, 0.45203911661456364, 0.008053881509087979},
+                            {73961909.493985847, 0.087616407034958405, 0.0037570101223818805},
+                            {0.47131427441976448, -7.9854777785330595e-06, 0.0093020766987852825,
+                             -0.0093020766987852825, 141.89042363292339}};
+  AxisSolution solution;
+  ASSERT_EQ(solve_axis(problem, solution), Result::Working);
+  EXPECT_NEAR(solution.optimal.duration, 3207509.3119769, 1e-6);
+  expect_verified(problem, solution.optimal);
+}
+
+// A 34 302 s hold at zero acceleration after a Step-2 ramp: its segments carried 3.1e-16 of
+// acceleration, 1.85e-7 of position at the end, beyond the verifier's segment rounding; the
+// ramp is now shifted so that the segments hold the level (PropertySync long, 5 axes, problem
+// 628489).
+TEST(LongRunRegressions, LongHoldAfterARampKeepsItsLevelInTheSegments) {
+  const AxisProblem problem{{0, 0.14755233866835904, -0.335089175386315},
+                            {0, 0, 0},
+                            {0.91796088206251891, -0.91796088206251891, 0.9109448074927291,
+                             -0.9109448074927291, 0.068825205679967874}};
+  Profile profile;
+  ASSERT_EQ(fixed_duration(problem, 34322.344536452634, profile), Result::Working);
+  expect_verified(problem, profile);
+}
+
+// Replanned 1e-4 T before the end of a synchronized trajectory (T = 60.74 s), inside an axis'
+// hold at amin before its last ramp: HOLD_RAMP gives that remainder (the ACC0 template found a
+// profile 6.5e-7 s longer, with a pulse, and the other axis had none of that duration:
+// ErrorSynchronization; Bellman census --sync, problem 2682).
+TEST(LongRunRegressions, RemainderInsideTheLastHoldIsFound) {
+  const AxisProblem moving{{0.80670863923084746, 2.6782140491931754, 1.7277782704604501},
+                           {0.82300874167863125, 2.6887161743941812, 1.7301231999214872},
+                           {4.4392505107613154, -4.4392505107613154, 4.5079200456624093,
+                            -2.2756215234596837, 0.38604258071909509}};
+  const AxisProblem at_rest{{47.326072302221952, 0.00027660448967857569, -0.052225000283644032},
+                            {47.326073039992778, 0, 0},
+                            {7.7929253510926992, -7.7929253510926992, 0.061634841273007987,
+                             -0.052225000283644032, 33.568942601286558}};
+  const double remainder = 0.0060742767201489301;
+  AxisSolution solution;
+  ASSERT_EQ(solve_axis(at_rest, solution), Result::Working);
+  EXPECT_NEAR(solution.optimal.duration, remainder, 1e-9 * 60.74);
+  EXPECT_NEAR(synchronized({moving, at_rest}), remainder, 1e-9 * 60.74);
+}
+
+// Replanned 1e-7 T before the end, inside a hold at a free level before the last ramp of an
+// axis whose target is at rest: from the rounded state a ramp pair is 1.6% faster within the
+// positions' resolution, and the exact minimum 8.12e-6 s lies past the remainder; Step 2 takes
+// the HOLD_RAMP final piece (ErrorSynchronization before; Bellman census --sync, problem 473,
+// axis 6 with the axis whose remainder sets the duration).
+TEST(LongRunRegressions, StepTwoTakesTheRemainderAsAFinalPiece) {
+  const AxisProblem tiny{{-38.003229522328638, -1.4688103251193247e-08, 0.0029766216200861357},
+                         {-38.003229522328681, 0, 0},
+                         {19.320075931771957, -13.719021541742167, 23.675350742910556,
+                          -23.675350742910556, 490.49965937512337}};
+  const double remainder = 7.9687627732027977e-06;
+  Profile profile;
+  ASSERT_EQ(fixed_duration(tiny, remainder, profile), Result::Working);
+  EXPECT_NEAR(profile.duration, remainder, 1e-10);
+  expect_verified(tiny, profile);
+}
+
+}  // namespace
+}  // namespace otgen::testing
