@@ -166,6 +166,7 @@ struct Search {
       generated::Durations t;
       if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
       const bool final_piece = slot >= kFinalRampSlot || case_index == kRampPairFromVelocityCase;
+      if (slot >= kFinalRampSlot && !detail::final_piece_durations(t)) return;
       const double resolution = final_piece ? position_resolution : 0.0;
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
                                      resolution) ||

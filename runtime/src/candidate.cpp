@@ -61,7 +61,7 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
   double a_swing = std::max(std::abs(in.a0), std::abs(in.af));
   double v_peak = v_swing, a_peak = a_swing;
   double v_changes = std::abs(in.v0);  // the start velocity and the changes summed since
-  double hold_timing = 0.0;            // see below
+  double hold_rounding = 0.0;          // see below
   out.duration = 0.0;
 #pragma GCC unroll 7  // (a phase of zero duration costs little more than the loop's control)
   for (std::size_t k = 0; k < kPhases; ++k) {
@@ -118,10 +118,15 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     a_peak = std::max(a_peak, std::abs(s.a));
     // A hold at an acceleration ends where its velocity is reached: its duration is a
     // difference of velocities over that acceleration, known to their rounding, and the axis
-    // moves at its velocity meanwhile.
+    // moves at its velocity meanwhile. Not by more than the hold itself lasts, though: a hold
+    // shorter than its own timing's rounding is no resolved piece of the motion (a hold of
+    // 5.6e-10 s at 3.3e-7 beside a velocity of 1.6, rounding 4e-9 s, would have forgiven the
+    // whole displacement of a profile that moved 2.1e-9 to a target at its start).
     if (j == 0.0 && s.a != 0.0) {
       const double v = std::max(std::abs(v_start), std::abs(s.v));
-      hold_timing = std::max(hold_timing, v * v / std::abs(s.a));
+      const double timing = tolerance::kVelocityUlpsInPosition *
+                            std::numeric_limits<double>::epsilon() * v / std::abs(s.a);
+      hold_rounding = std::max(hold_rounding, v * std::min(timing, h));
     }
     a_swing += h * std::abs(j);
   }
@@ -136,8 +141,6 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
   // at a velocity far above the acceleration's scale, ends no closer to the target).
   const double ramp_timing = tolerance::kAccelerationUlpsInPosition *
                              std::numeric_limits<double>::epsilon() * a_peak * v_peak;
-  const double hold_rounding =
-      tolerance::kVelocityUlpsInPosition * std::numeric_limits<double>::epsilon() * hold_timing;
   // (A profile that does not move is no motion to a target a few ulps away: the resolution
   // allows for the rounding of a motion's end, not for standing still.)
   const double resolution = out.duration > 0.0 && position_resolution > 0.0

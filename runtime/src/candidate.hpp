@@ -48,6 +48,22 @@ inline double envelope_edge_ramp(const generated::CaseInput& in) noexcept {
   return std::sqrt(2 * tolerance::kInputOnLimit * std::max(std::abs(in.vMax), std::abs(in.vMin)));
 }
 
+// A final piece's durations (axis.cpp) follow from the state alone: one below zero by more
+// than the rounding of the piece's own duration (kNegativeDuration) belongs to the other
+// direction's piece. Not the wider allowances of validate_candidate (the magnitudes of the
+// velocities, a start on its envelope), which are for the templates' ramps: the validation's
+// clamping would hand such a ramp to the one before it, another shape at another level (a
+// hold of 7e-10 s at 3e-7 beside a velocity of 1.6, whose timing the positions' resolution
+// then forgave, moved the axis 2.3e-9 off its target).
+inline bool final_piece_durations(const generated::Durations& t) noexcept {
+  double total = 0.0, lowest = 0.0;
+  for (double tk : t) {
+    total += std::abs(tk);
+    lowest = std::min(lowest, tk);
+  }
+  return !(lowest < -tolerance::kNegativeDuration * total);
+}
+
 // Inline: most candidates fail the duration test, and need not pay for a call that sets up
 // the integration.
 inline bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,

@@ -228,6 +228,7 @@ bool final_piece(const AxisProblem& problem, double duration, Profile& out,
       generated::Durations t;
       detail::Candidate c;
       if (!generated::position_step1_durations(index, in, 0.0, t) ||
+          (index != kPinnedPair && !detail::final_piece_durations(t)) ||
           !detail::validate_candidate(in, info.jerk_signs, t, c, Interface::Position, resolution) ||
           !(std::abs(c.duration * scale.time - duration) <= rounding)) {
         continue;
