@@ -158,5 +158,27 @@ TEST(LongRunRegressions, StepTwoTakesTheRemainderAsAFinalPiece) {
   expect_verified(tiny, profile);
 }
 
+// A start on vmax with its target at the same position and a velocity 3e-15 higher: the
+// HOLD_RAMP piece of the wrong direction (its ramp negative, handed to the ramp before it by
+// the validation's clamping) held 3.3e-7 for 5.6e-10 s beside a velocity of 1.6 and moved the
+// axis 2.1e-9 off its target, which the hold's timing rounding (4e-9 s) forgave; the answer is
+// the loop (NumericRange long, problem 421256 and its time reversal).
+TEST(LongRunRegressions, FinalPieceOfTheWrongDirectionIsNoProfile) {
+  const Limits limits{1.5923115631625653, -0.54521911427977898, 1.7159361829764883e-05,
+                      -2.2779158937429586e-06, 12186.782044986789};
+  const AxisProblem forward{{-0.76956505169176259, 1.5923115631625622, 8.8335267242355693e-06},
+                            {-0.76956505169176259, 1.5923115631625653, -3.3478531897790171e-07},
+                            limits};
+  const AxisProblem reversed{{-0.76956505169176259, -1.5923115631625653, -3.3478531897790171e-07},
+                             {-0.76956505169176259, -1.5923115631625622, 8.8335267242355693e-06},
+                             {-limits.vmin, -limits.vmax, limits.amax, limits.amin, limits.jmax}};
+  for (const AxisProblem& problem : {forward, reversed}) {
+    AxisSolution solution;
+    ASSERT_EQ(solve_axis(problem, solution), Result::Working);
+    EXPECT_GT(solution.optimal.duration, 1e6);
+    expect_verified(problem, solution.optimal);
+  }
+}
+
 }  // namespace
 }  // namespace otgen::testing
