@@ -4,10 +4,14 @@
 // sub-cycle remainder: 1e-4 T and 1e-7 T left), for one axis (solve_axis) and for several
 // time-synchronized axes (Generator::calculate), on the random problems of the property tests.
 //
-// One axis must pass at all three times. Synchronized replans are checked at the random t
-// only, and counted near the end: there an axis' Step-2 profile a little longer than its own
-// remainder is not always found (ErrorSynchronization) and rounding-split pairs of valid
-// profiles can still block the remainder.
+// One axis must pass at all three times, synchronized axes at the random t and 1e-4 T before
+// the end; 1e-7 T before the end they are counted, not checked. Why: a synchronized (Step-2)
+// profile can end on a case boundary with its last ramp's end acceleration off its level by
+// more than the snap allows (2.3e-15 after a ramp down from 0.11, 95 ulps of it, followed by a
+// ramp of 8.4e-14 s); a state sampled inside that ramp carries the residual, so the lone final
+// ramp from it misses the target position by 7.8e-14 (1600 ulps of the positions), more than
+// anything the replan's own magnitudes resolve, and the axis' next profile is a 64 s loop. The
+// long run's one miss (problem 240391 of 300 k); a fix belongs in Step 2's end levels.
 //
 // What the inputs themselves resolve is allowed on top: where the displacement is only a few
 // thousand ulps of the positions, moving the target by the rounding of those positions moves
@@ -16,9 +20,12 @@
 // by kResolutionUlps ulps (the spread of those solves among themselves, so that a miss of the
 // solve under test does not excuse itself), not assumed. OTGEN_LONG_TESTS=1 runs a hundred
 // times as many problems and passes: one axis 0 misses in 5.8 M replans; time-synchronized 0
-// at the random t of 300 k problems, and near the end (counted) 47 errors and 291 off the
-// remainder at 1e-4 T left, 1136 and 142 at 1e-7 T left. `otgen_bellman_census` lists every
-// failing one-axis replan as a solve_axis call.
+// at the random t and 0 at 1e-4 T left of 300 k problems, and 1e-7 T left (counted) 0 errors
+// and 1 off the remainder (was 47 / 291 at 1e-4 T left and 1136 / 142 at 1e-7 T left before
+// the final pieces HOLD_RAMP and RAMP_HOLD_RAMP, Step 2's use of them and the braked profiles
+// of starts beyond the envelope). `otgen_bellman_census` lists every failing one-axis replan
+// as a solve_axis call, `otgen_bellman_census --sync` every failing synchronized one as
+// problem-file lines.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,9 +54,9 @@ std::size_t problem_count(std::size_t default_count) {
 }
 
 // The kinds that must pass: one axis at every replan time; synchronized axes at a random t
-// (the later ones are counted, see above).
+// and 1e-4 T before the end (1e-7 T before it is counted, see above).
 constexpr std::size_t kCheckedKindsOneAxis = kReplanKinds;
-constexpr std::size_t kCheckedKindsSynchronized = 1;
+constexpr std::size_t kCheckedKindsSynchronized = 2;
 
 // "N (a / b / c)": a total and its split over the first `kinds` replan kinds.
 std::string by_kind(const std::array<std::size_t, kReplanKinds>& counts,
@@ -96,53 +103,23 @@ TEST(Bellman, TimeSynchronizedAxesReplannedFromTheirOwnStates) {
   std::size_t tried = 0, shown = 0;
   std::array<std::size_t, kReplanKinds> failures{}, errors{};
   Generator<kDynamicDOFs> generator(0.001);
-  Trajectory<kDynamicDOFs> first, again;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t axes = 2 + i % (sync_property::kMaxAxes - 1);
-    const auto problem = sync_property::random_problem(kSeed, axes, i);
-    InputParameter<kDynamicDOFs> input(axes);
-    for (std::size_t k = 0; k < axes; ++k) {
-      const AxisProblem& p = problem.axis[k].problem;
-      input.current[k] = p.start;
-      input.target[k] = p.target;
-      input.limits[k] = p.limits;
-      input.interface[k] = p.interface;
-    }
-    input.synchronization = Synchronization::Time;
-    if (is_error(generator.calculate(input, first))) continue;
-    const double T = first.duration();
-    if (!(T > 0.0)) continue;
-    const auto times = replan_times(i, T);
-    for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
-      const double t = times[kind];
-      InputParameter<kDynamicDOFs> replan = input;
-      first.at_time(t, replan.current);
+    replan_synchronized(i, generator, [&](const SynchronizedReplan& r) {
       ++tried;
-      const Result r = generator.calculate(replan, again);
-      if (is_error(r)) {
-        ++errors[kind];
-        if (kind < kCheckedKindsSynchronized && ++shown <= 5) {
-          ADD_FAILURE() << "problem " << i << " (" << axes << " axes), replanned at t = " << t
-                        << " of " << T << ": " << result_name(r);
-        }
-        continue;
+      if (!r.error() && !r.off_remainder()) return;
+      ++(r.error() ? errors : failures)[r.kind];
+      if (r.kind >= kCheckedKindsSynchronized || ++shown > 5) return;
+      if (r.error()) {
+        ADD_FAILURE() << "problem " << i << " (" << r.axes << " axes), replanned at t = " << r.t
+                      << " of " << r.T << ": " << result_name(r.result) << "\n"
+                      << input_csv(r.replan, "replan" + std::to_string(i));
+      } else {
+        ADD_FAILURE() << "problem " << i << " (" << r.axes << " axes), replanned at t = " << r.t
+                      << " of T = " << r.T << ": " << r.duration << " s instead of " << r.T - r.t
+                      << " (allowed " << r.allowed << ")\n"
+                      << input_csv(r.replan, "replan" + std::to_string(i));
       }
-      // The synchronization time is the largest of the axes' own minima (or a later one where
-      // some axis cannot take it): each axis' spread bounds how far its minimum may move.
-      double spread = 0.0;
-      for (std::size_t k = 0; k < axes; ++k) {
-        const AxisProblem p{replan.current[k], replan.target[k], replan.limits[k],
-                            replan.interface[k]};
-        spread = std::max(spread, duration_spread(p));
-      }
-      const double deviation = std::abs(again.duration() - (T - t));
-      if (deviation <= kBellman * T + spread) continue;
-      ++failures[kind];
-      if (kind < kCheckedKindsSynchronized && ++shown <= 5) {
-        ADD_FAILURE() << "problem " << i << " (" << axes << " axes), replanned at t = " << t
-                      << " of T = " << T << ": " << again.duration() << " s instead of " << T - t;
-      }
-    }
+    });
   }
   std::printf("time-synchronized: %zu replans; errors %s; off the remainder %s\n", tried,
               by_kind(errors).c_str(), by_kind(failures).c_str());

@@ -28,10 +28,11 @@ namespace {
 constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
 
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
-// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise and the final
-// ramp pair, each up and down (the remainders near an end, see derive/src/position_step1.cpp).
+// (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise, the final
+// ramp pair, the final hold and ramp and the ramp, hold and ramp onto a limit, each up and down
+// (the remainders near an end, see derive/src/position_step1.cpp).
 constexpr int kFinalRampCase = static_cast<int>(generated::PositionStep1Case::UdduRamp);
-constexpr int kFinalCases = 4;
+constexpr int kFinalCases = 6;
 static_assert(kFinalRampCase == 2 * kStep1Cases);
 static_assert(generated::kPositionStep1CaseCount == kFinalRampCase + kFinalCases);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase].final_piece ==
@@ -42,6 +43,10 @@ static_assert(generated::kPositionStep1Cases[kFinalRampCase + 2].final_piece ==
               generated::FinalPiece::Cruise);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase + 3].final_piece ==
               generated::FinalPiece::RampPairFromPosition);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 4].final_piece ==
+              generated::FinalPiece::HoldRamp);
+static_assert(generated::kPositionStep1Cases[kFinalRampCase + 5].final_piece ==
+              generated::FinalPiece::RampHoldRamp);
 // The pinned UDUD NONE template: the final ramp pair from the velocity (its peak a0 + t1).
 constexpr int kRampPairFromVelocityCase = static_cast<int>(generated::PositionStep1Case::UdudNone);
 constexpr std::uint8_t kFinalRampSlot = 2 * kCaseSlots;
@@ -94,11 +99,11 @@ struct Search {
   AxisSolution& solution;
   std::size_t cases_per_direction = kStep1Cases;
   // The positions' own resolution (see validate_candidate), allowed to the final pieces whose
-  // position is checked, not solved for (the lone ramp, hold and cruise, and UDUD NONE, the
-  // ramp pair from the velocity): a remainder near its end lies on their manifold to the
-  // rounding of its state. There a profile within it can be faster than the exact minimum of
-  // the rounded inputs (the exact reference counts those). The other pinned UDUD templates
-  // get none.
+  // position is checked, not solved for (the lone ramp, hold and cruise, the hold and ramp, the
+  // ramp, hold and ramp, and UDUD NONE, the ramp pair from the velocity): a remainder near its end
+  // lies on their manifold to the rounding of its state. There a profile within it can be faster
+  // than the exact minimum of the rounded inputs (the exact reference counts those). The other
+  // pinned UDUD templates get none.
   double position_resolution = 0.0;
   bool touching = false;  // roots are the polynomials' touching points (second pass)
   // The candidate under validation, one per search: its boundary states are zeroed on
@@ -413,7 +418,8 @@ struct Search {
   }
 
   // The generated position case of a slot: UDDU for slots below kCaseSlots, UDUD above, then
-  // the lone final ramp, hold, cruise and ramp pair (each up, then down).
+  // the lone final ramp, hold, cruise, ramp pair, hold-and-ramp and ramp-hold-ramp (each up, then
+  // down).
   static int generated_case(std::uint8_t slot) noexcept {
     if (slot >= kFinalRampSlot) return kFinalRampCase + (slot - kFinalRampSlot) / 2;
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
@@ -429,6 +435,7 @@ struct Search {
       generated::Durations t;
       if (!generated::position_step1_durations(case_index, in, 0.0, t)) return;
       const bool final_piece = slot >= kFinalRampSlot || case_index == kRampPairFromVelocityCase;
+      if (slot >= kFinalRampSlot && !detail::final_piece_durations(t)) return;
       const double resolution = final_piece ? position_resolution : 0.0;
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
                                      resolution) ||
@@ -560,9 +567,9 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
       search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
     }
-    // The lone final ramp, hold and cruise and the ramp pair: the remainders of profiles
-    // replanned inside their last phases, which the templates reach only where they are
-    // ill-conditioned (see derive/).
+    // The lone final ramp, hold and cruise, the ramp pair, the hold and ramp and the ramp, hold and
+    // ramp: the remainders of profiles replanned inside their last phases, which the templates
+    // reach only where they are ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {
       search.evaluate(kFinalRampSlot + k, inputs[k % 2]);
     }
@@ -601,6 +608,27 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
   p.brake_j = brake.j;
   p.start = start;
   p.duration += brake.t[0] + brake.t[1];
+}
+
+// A start beyond the velocity envelope only, with `direct` holding its valid profiles that meet
+// the target before the velocity crosses its limit: their durations are bounded sets, [T1, T2]
+// (an even count of bounds), which the braked ones follow ([T3, T4], ..., [Tn, inf): an odd
+// count). Appended when they lie beyond the direct ones and fit, so that the combined count is
+// odd again; otherwise (never seen) the direct profiles are left as they are. The direct
+// optimum stays the optimum. Bounded: one more Step-1 search.
+void append_braked(const AxisProblem& rest, const detail::Brake& brake, const State& start,
+                   AxisSolution& direct) noexcept {
+  const std::size_t n = direct.valid_count;
+  if (n % 2 != 0 || (rest.target.v == 0.0 && rest.target.a == 0.0)) return;
+  AxisSolution braked;
+  if (is_error(solve_inside(rest, braked, nullptr))) return;
+  direct.cases_evaluated += braked.cases_evaluated;
+  const std::size_t m = braked.valid_count;
+  if (m % 2 == 0 || n + m > kMaxValidProfiles) return;
+  for (std::size_t i = 0; i < m; ++i) prepend_brake(brake, start, braked.valid[i]);
+  if (!(braked.valid[0].duration > direct.valid[n - 1].duration)) return;
+  for (std::size_t i = 0; i < m; ++i) direct.valid[n + i] = braked.valid[i];
+  direct.valid_count = n + m;
 }
 
 // The start already is the target: exactly, or but for an acceleration residual that
@@ -651,14 +679,22 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
     return Result::Working;
   }
   if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order);
+  detail::Brake brake;
+  AxisProblem rest = problem;
   if (!detail::start_beyond_limits(problem) && !is_error(solve_inside(problem, solution, order))) {
-    return Result::Working;  // the target is met before the velocity crosses its limit
+    // The target is met before the velocity crosses its limit, but only within a bounded set
+    // of durations: a later arrival crosses the limit, so it brakes first. The braked
+    // profiles follow the direct ones, so that time synchronization sees the durations in
+    // between as inoperative (without them a synchronization time past the direct ones had
+    // no profile of the templates: ErrorSynchronization).
+    detail::compute_brake(problem, brake);
+    rest.start = brake.end;
+    append_braked(rest, brake, problem.start, solution);
+    return Result::Working;
   }
 
   // A start outside the limits: brake back inside, then the time-optimal profile.
-  detail::Brake brake;
   detail::compute_brake(problem, brake);
-  AxisProblem rest = problem;
   rest.start = brake.end;
   const Result r = solve_inside(rest, solution, order);
   if (is_error(r)) return r;
