@@ -557,7 +557,8 @@ TEST(FreeComponents, ClosedLoopEndsAtTheConstrainedComponents) {
 
 // Nothing free gives exactly today's results: the fingerprint of every bit of solve_axis'
 // and Generator's results on seeded random problems equals the one commit a04f74c's runtime
-// gave (tests/data/free_none_fingerprint.txt).
+// gave, or the one a later change of the fixed-target results moved it to, computed without
+// free components (tests/data/free_none_fingerprint.txt says which).
 TEST(FreeComponents, NothingFreeGivesTodaysResultsBitForBit) {
   std::ifstream file(std::string(OTGEN_TEST_DATA_DIR) + "/free_none_fingerprint.txt");
   ASSERT_TRUE(file) << "tests/data/free_none_fingerprint.txt";
