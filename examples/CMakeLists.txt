@@ -1,4 +1,5 @@
 # Example programs, built on the runtime alone (like an embedder would use otgen).
+add_subdirectory(support)
 add_subdirectory(kroeger)
 add_subdirectory(beul_behnke)
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "otgen/otgen.hpp"
+#include "otgen/waypoints.hpp"
 
 namespace {
 
@@ -334,6 +335,50 @@ TEST(HeapAllocations, FreeComponentsNeverAllocate) {
       for (std::size_t k = 0; k < 3; ++k) {
         input->current[k] = output->new_state[k];
         input->current[k].p = std::nextafter(input->current[k].p, -1e9);  // plans anew
+      }
+    }
+    region.stop();
+    EXPECT_EQ(region.allocations_seen(), 0u) << otgen::synchronization_name(sync);
+    EXPECT_EQ(errors, 0u) << otgen::synchronization_name(sync);
+    EXPECT_GT(cycles, 10u) << otgen::synchronization_name(sync);
+  }
+}
+
+// Moving targets (the target frame, the absolute-frame search of an accelerating target) and
+// waypoint chains: no heap, in a loop that re-predicts the target every cycle.
+TEST(HeapAllocations, MovingTargetsAndWaypointsNeverAllocate) {
+  for (const otgen::Synchronization sync :
+       {otgen::Synchronization::None, otgen::Synchronization::Time,
+        otgen::Synchronization::Phase}) {
+    auto generator = std::make_unique<otgen::Generator<3>>(0.01);
+    auto input = std::make_unique<otgen::InputParameter<3>>();
+    auto output = std::make_unique<otgen::OutputParameter<3>>();
+    auto chain = std::make_unique<otgen::WaypointTrajectory<3, 3>>();
+    auto scratch = std::make_unique<otgen::InputParameter<3>>();
+    auto leg = std::make_unique<otgen::Trajectory<3>>();
+    std::array<otgen::Waypoint<3>, 2> waypoints{};
+    input->synchronization = sync;
+    input->limits.fill({1.0, -1.0, 0.5, -0.5, 1.0});
+    input->current = {otgen::State{0, 0.2, 0}, {0, 0, 0.1}, {1, -0.1, 0}};
+    input->target = {otgen::State{2, 0.3, 0}, {-1, -0.2, 0.02}, {0.5, 0.1, -0.01}};
+    input->target_motion.fill(otgen::TargetMotion::Moving);
+    waypoints[0].state = {otgen::State{1, 0.5, 0}, {0, 0, 0}, {2, 0, 0}};
+    waypoints[0].free[0].velocity = true;
+    waypoints[1].state = {otgen::State{3, 0.2, 0}, {1, 0, 0}, {0, -0.2, 0}};
+    waypoints[1].motion[1] = otgen::TargetMotion::Moving;
+    std::size_t cycles = 0, errors = 0;
+    CountedRegion region;
+    if (otgen::is_error(
+            otgen::calculate_waypoints(*generator, *input, waypoints, *chain, *scratch, *leg))) {
+      ++errors;
+    }
+    for (; cycles < 2000; ++cycles) {
+      const otgen::Result r = generator->update(*input, *output);
+      if (otgen::is_error(r)) ++errors;
+      if (r != otgen::Result::Working) break;
+      output->pass_to_input(*input);
+      for (std::size_t k = 0; k < 3; ++k) {
+        input->target[k] = otgen::target_state_at(input->target[k], 0.01);  // plans anew
       }
     }
     region.stop();

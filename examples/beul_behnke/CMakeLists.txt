@@ -3,7 +3,7 @@
 find_package(fmt REQUIRED)
 add_executable(otgen_beul_behnke main.cpp common.cpp moving_target.cpp waypoints.cpp
                                  disturbance.cpp)
-target_link_libraries(otgen_beul_behnke PRIVATE otgen_runtime otgen_cli_lib fmt::fmt)
+target_link_libraries(otgen_beul_behnke PRIVATE otgen_runtime otgen_example_plots fmt::fmt)
 target_compile_definitions(otgen_beul_behnke PRIVATE
   OTGEN_BEUL_BEHNKE_DEFAULT_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 

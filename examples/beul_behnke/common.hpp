@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "otgen/types.hpp"
+#include "staged_plots.hpp"
 
 namespace beul_behnke {
 
@@ -24,43 +25,18 @@ struct Check {
 std::string describe_checks(const std::vector<Check>& checks);
 bool all_passed(const std::vector<Check>& checks);
 
-class StagedOutput {
- public:
-  // Creates `dir` (and parents) and a staging directory inside it.
-  explicit StagedOutput(std::filesystem::path dir);
-  ~StagedOutput();  // removes the staging directory (and whatever was not committed)
-  StagedOutput(const StagedOutput&) = delete;
-  StagedOutput& operator=(const StagedOutput&) = delete;
+// The staged output directory and gnuplot (examples/support).
+using otgen::examples::find_gnuplot;
+using otgen::examples::gp_header;
+using otgen::examples::gp_string;
+using otgen::examples::run_gnuplot;
+using otgen::examples::StagedOutput;
+using otgen::examples::write_text;
 
-  const std::filesystem::path& dir() const { return dir_; }
-  const std::filesystem::path& staging() const { return staging_; }
-  // Where file `name` is written until commit(); registers it for commit().
-  std::filesystem::path add(const std::string& name);
-  // Renames every registered file from the staging directory into dir().
-  void commit();
-
- private:
-  std::filesystem::path dir_;
-  std::filesystem::path staging_;
-  std::vector<std::string> names_;
-};
-
-void write_text(const std::filesystem::path& path, std::string_view text);
-
-// The gnuplot executable in PATH (tools/cli/gnuplot.hpp), if any.
-std::optional<std::filesystem::path> find_gnuplot();
-// Runs gnuplot on `script` inside `dir` (where its data files are). Throws on failure.
-void run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& dir,
-                 const std::filesystem::path& script);
 // Writes `script` as `name`.gp into the staging directory, plots it there, and registers both
 // the script and `name`.svg (which the script must write) for commit.
 void plot(const std::filesystem::path& gnuplot, StagedOutput& output, const std::string& name,
           const std::string& script);
-
-// A gnuplot single-quoted string literal ('' is an escaped quote).
-std::string gp_string(std::string_view text);
-// set terminal svg ..., set output, CSV separator, grid.
-std::string gp_header(const std::string& svg, int width, int height);
 
 // The largest |x| / limit over v, a and j of a state and its jerk, relative to the limits
 // (1 = on a limit): what a commanded sample uses of them.

@@ -43,7 +43,7 @@ int run_example(const Example& example, const std::filesystem::path& out) {
     fmt::print(stderr, "otgen_beul_behnke: gnuplot not found in PATH (install gnuplot-nox)\n");
     return 1;
   }
-  StagedOutput output(out);
+  StagedOutput output(out, "beul_behnke");
   std::string summary;
   const bool ok = example.run(*gnuplot, output, summary);
   summary += fmt::format("\n{}: written to {}\n", ok ? "all checks passed" : "CHECKS FAILED",

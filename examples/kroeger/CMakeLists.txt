@@ -2,7 +2,7 @@
 # switches, run in a 1 kHz loop with time and with phase synchronization.
 find_package(fmt REQUIRED)
 add_executable(otgen_kroeger main.cpp experiment.cpp checks.cpp output.cpp)
-target_link_libraries(otgen_kroeger PRIVATE otgen_runtime otgen_cli_lib fmt::fmt)
+target_link_libraries(otgen_kroeger PRIVATE otgen_runtime otgen_example_plots fmt::fmt)
 target_compile_definitions(otgen_kroeger PRIVATE
   OTGEN_KROEGER_DEFAULT_OUT="${CMAKE_CURRENT_BINARY_DIR}")
 

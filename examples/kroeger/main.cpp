@@ -130,7 +130,7 @@ int run_example(const std::filesystem::path& out) {
     fmt::print(stderr, "otgen_kroeger: gnuplot not found in PATH (install gnuplot-nox)\n");
     return 1;
   }
-  StagedOutput output(out);
+  StagedOutput output(out, "kroeger");
 
   std::string summary = describe_setup();
   bool ok = true;

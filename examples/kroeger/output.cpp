@@ -1,36 +1,17 @@
 #include "output.hpp"
 
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <array>
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
-#include <stdexcept>
-#include <system_error>
-
-#include "gnuplot.hpp"  // tools/cli: finding gnuplot in PATH
-
-extern char** environ;
 
 namespace kroeger {
+
+using otgen::examples::gp_header;
+using otgen::examples::gp_string;
 
 namespace fs = std::filesystem;
 
 namespace {
-
-[[noreturn]] void fail(const std::string& message) { throw std::runtime_error(message); }
-
-// A gnuplot single-quoted string literal ('' is an escaped quote).
-std::string gp_string(std::string_view text) {
-  std::string out = "'";
-  for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
 // x, y solid, z grey (masked), rotations dashed, as in the paper's Fig. 6.
 constexpr std::array<std::string_view, kAxes> kColors = {"#1f77b4", "#d62728", "#999999",
@@ -40,60 +21,7 @@ std::string axis_style(std::size_t k) {
   return fmt::format("lw {} lc rgb '{}'{}", k == kZ ? 1 : 2, kColors[k], k >= 3 ? " dt 2" : "");
 }
 
-std::string header(const std::string& svg, int width, int height) {
-  return fmt::format(
-      "set encoding utf8\n"
-      "set terminal svg size {},{} dynamic noenhanced font 'sans,11'\n"
-      "set output {}\n"
-      "set datafile separator ','\n"
-      "set grid\n",
-      width, height, gp_string(svg));
-}
-
 }  // namespace
-
-StagedOutput::StagedOutput(fs::path dir) : dir_(std::move(dir)) {
-  std::error_code error;
-  fs::create_directories(dir_, error);
-  if (error) {
-    fail(
-        fmt::format("cannot create the output directory '{}': {}", dir_.string(), error.message()));
-  }
-  staging_ = dir_ / fmt::format(".kroeger.tmp.{}", ::getpid());
-  fs::remove_all(staging_, error);  // a leftover of a killed run with the same pid
-  if (!fs::create_directory(staging_, error) || error) {
-    fail(fmt::format("cannot write into the output directory '{}': {}", dir_.string(),
-                     error ? error.message() : "exists"));
-  }
-}
-
-StagedOutput::~StagedOutput() {
-  std::error_code ignored;
-  fs::remove_all(staging_, ignored);
-}
-
-fs::path StagedOutput::add(const std::string& name) {
-  names_.push_back(name);
-  return staging_ / name;
-}
-
-void StagedOutput::commit() {
-  for (const std::string& name : names_) {
-    std::error_code error;
-    fs::rename(staging_ / name, dir_ / name, error);
-    if (error) {
-      fail(fmt::format("cannot move '{}' into '{}': {}", name, dir_.string(), error.message()));
-    }
-  }
-}
-
-void write_text(const fs::path& path, std::string_view text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) fail(fmt::format("cannot create '{}': {}", path.string(), std::strerror(errno)));
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) fail(fmt::format("write error on '{}'", path.string()));
-}
 
 void write_csv(const Run& run, const fs::path& path) {
   std::string text = "t";
@@ -115,10 +43,8 @@ void write_csv(const Run& run, const fs::path& path) {
   write_text(path, text);
 }
 
-std::optional<fs::path> find_gnuplot() { return otgen::cli::find_gnuplot(); }
-
 std::string pvaj_script(const Run& run, const std::string& csv, const std::string& svg) {
-  std::string gp = header(svg, 1000, 1100);
+  std::string gp = gp_header(svg, 1000, 1100);
   gp += "set lmargin 12\nset rmargin 14\nset autoscale xfix\n";
   gp += fmt::format("set multiplot layout 4,1 title {}\n",
                     gp_string(fmt::format("Kröger's experiment, {} synchronization: p, v, a, j "
@@ -151,7 +77,7 @@ std::string pvaj_script(const Run& run, const std::string& csv, const std::strin
 std::string xy_script(const std::vector<const Run*>& runs, const std::vector<std::string>& csvs,
                       const std::string& svg) {
   const Setup& s = setup();
-  std::string gp = header(svg, 800, 1000);
+  std::string gp = gp_header(svg, 800, 1000);
   gp += "set size ratio -1\nset xlabel 'x [mm]'\nset ylabel 'y [mm]'\nset key below\n";
   gp += "set offsets graph 0.1, graph 0.1, graph 0.05, graph 0.05\n";
   gp += "set title \"Kröger's experiment: XY path, time vs phase synchronization\"\n";
@@ -187,26 +113,6 @@ std::string xy_script(const std::vector<const Run*>& runs, const std::vector<std
   gp += "$targets using 1:2 with points pt 7 ps 1.5 lc 'black' title 'start, targets'\n";
   gp += "set output\n";
   return gp;
-}
-
-void run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const fs::path& script) {
-  std::string program = gnuplot.string();
-  std::string e = "-e";
-  std::string cd = fmt::format("cd {}", gp_string(dir.string()));
-  std::string file = script.string();
-  std::array<char*, 5> argv = {program.data(), e.data(), cd.data(), file.data(), nullptr};
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv.data(), environ);
-  if (error != 0) fail(fmt::format("cannot run {}: {}", program, std::strerror(error)));
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) fail(fmt::format("waiting for {} failed", program));
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    fail(fmt::format("gnuplot failed on '{}' ({})", script.filename().string(),
-                     WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))
-                                       : fmt::format("signal {}", WTERMSIG(status))));
-  }
 }
 
 }  // namespace kroeger
