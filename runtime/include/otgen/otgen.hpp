@@ -354,19 +354,20 @@ class Generator {
           add_target_motion(trajectory.profiles_[k], input.current[k], input.target[k]);
       }
     }
-    if (!any_relaxed) return r;
+    // An error is returned as it is: the other axes' profiles may not be planned, so no
+    // search may pass them on as ok.
+    if (!any_relaxed || is_error(r)) return r;
     // A relaxed axis whose trajectory keeps the absolute velocity limits met its target at
     // the earliest time (a lower bound that is feasible); otherwise search from that bound.
     std::array<bool, kCapacity> search{};
     bool search_synchronized = false;
     for (std::size_t k = 0; k < n; ++k) {
-      search[k] = relaxed[k] && (is_error(r) || !keeps_velocity_limits(trajectory.profiles_[k],
-                                                                       absolute[k].limits));
+      search[k] = relaxed[k] && !keeps_velocity_limits(trajectory.profiles_[k], absolute[k].limits);
       search_synchronized =
           search_synchronized || (search[k] && is_synchronized(input, k, moving.data()));
     }
     return search_interception(input, absolute, moving, windows, search, search_synchronized,
-                               is_error(r) ? 0.0 : trajectory.duration_, trajectory);
+                               trajectory.duration_, trajectory);
   }
 
   // The axes `search` marks found no interception in the relaxed frame: each free one is
@@ -399,8 +400,7 @@ class Generator {
         double duration = 0.0;
         const Result r = intercept_by_search(axes_of(absolute, kAxisEnabled, k, 1, trajectory),
                                              std::span<const bool>(moving.data() + k, 1),
-                                             relaxed_duration > 0.0 ? p.duration : 0.0,
-                                             windows[k].end, own, duration);
+                                             p.duration, windows[k].end, own, duration);
         if (is_error(r)) return r;
       }
       free_longest = std::max(free_longest, p.duration);
