@@ -75,6 +75,28 @@ double snap_to_limit(double a, double swing, const Limits& limits) noexcept {
   return a;
 }
 
+// The brake integrated in physical units: where the main profile starts.
+State integrate(const AxisProblem& problem, const Brake& brake) noexcept {
+  State s = problem.start;
+  for (std::size_t k = 0; k < kBrakePhases; ++k) {
+    const double h = brake.t[k], j = brake.j[k];
+    const double a_start = s.a;
+    s = {s.p + h * (s.v + h * (s.a / 2 + h * j / 6)), s.v + h * (s.a + h * j / 2), s.a + h * j};
+    s.a = snap_to_limit(s.a, std::max(std::abs(a_start), std::abs(h * j)), problem.limits);
+  }
+  return s;
+}
+
+// Whether the end of a brake of the UP form (sign 1: jerk -jmax, decelerating) is beyond the
+// lower envelope edge, where ramping its acceleration to zero at maximum jerk ends below vmin
+// (the mirror for sign -1).
+bool beyond_far_edge(const AxisProblem& problem, const State& end, double sign) noexcept {
+  const double a = sign * end.a, v = sign * end.v;
+  const double v_min = sign > 0.0 ? problem.limits.vmin : -problem.limits.vmax;
+  return problem.interface == Interface::Position && a < 0.0 &&
+         v - a * a / (2 * problem.limits.jmax) < v_min;
+}
+
 }  // namespace
 
 void compute_brake(const AxisProblem& problem, Brake& brake) noexcept {
@@ -101,15 +123,23 @@ void compute_brake(const AxisProblem& problem, Brake& brake) noexcept {
   const double jerk = -sign * problem.limits.jmax;
   brake.t = {ramp * scale.time, hold * scale.time};
   brake.j = {jerk, 0.0};
-  // Integrate the brake in physical units: where the main profile starts.
-  State s = problem.start;
-  for (std::size_t k = 0; k < kBrakePhases; ++k) {
-    const double h = brake.t[k], j = brake.j[k];
-    const double a_start = s.a;
-    s = {s.p + h * (s.v + h * (s.a / 2 + h * j / 6)), s.v + h * (s.a + h * j / 2), s.a + h * j};
-    s.a = snap_to_limit(s.a, std::max(std::abs(a_start), std::abs(h * j)), problem.limits);
+  brake.end = integrate(problem, brake);
+  // A brake that ends on the far envelope edge (a velocity brake that holds, or ramps, until
+  // the ramp to zero acceleration lands on the other limit) ends there only to rounding: an
+  // ulp beyond it, the main profile's ramp onto that limit is the square root of a negative
+  // excess, and Step 1 has no profile (a brake of 191 s from 14.5 m/s^2 to a cruise at vmin =
+  // -0.0526, 5e-16 beyond). Its last phase is shortened until the end is on the edge's inner
+  // side: it ramps less far, or holds its deceleration for less. Bounded: kBrakeEdgeSteps.
+  const std::size_t last = brake.t[1] > 0.0 ? 1 : 0;
+  double shortening = 0.0;
+  for (int step = 0; step < tolerance::kBrakeEdgeSteps && beyond_far_edge(problem, brake.end, sign);
+       ++step) {
+    const double h = brake.t[last];
+    shortening = shortening == 0.0 ? h - std::nextafter(h, 0.0) : 2 * shortening;
+    if (!(shortening < h)) break;
+    brake.t[last] = h - shortening;
+    brake.end = integrate(problem, brake);
   }
-  brake.end = s;
 }
 
 }  // namespace otgen::detail

@@ -62,6 +62,10 @@ inline constexpr double kEnvelopeRoundingUlps = 4.0;
 // A brake's ramp that ends within this many ulps of its swing from an acceleration limit ends
 // on it (see brake.cpp).
 inline constexpr double kBrakeEndUlps = 8.0;
+// A brake designed to end on the far envelope edge (its last ramp to zero acceleration lands on
+// the other velocity limit) that rounding left beyond that edge has its last phase shortened by
+// one ulp, then twice as many, at most this many times (see brake.cpp).
+inline constexpr int kBrakeEdgeSteps = 16;
 // Newton polish of a polynomial root on the original equations: steps, and the relative
 // difference step of its slope.
 inline constexpr int kPolishSteps = 2;
