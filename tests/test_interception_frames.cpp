@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cinttypes>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <memory>
 #include <sstream>
@@ -194,9 +194,12 @@ std::string describe(const InputParameter<3>& in, std::size_t n) {
 // The online loop: the target re-predicted every cycle (its new state given as the target),
 // the commanded state fed back. Every cycle plans anew; the axes arrive when the first plan
 // said (Bellman in the target frame, to a cycle) and then move with the target, without error.
+// 200 loops (OTGEN_LONG_TESTS=1: 2000, about six minutes).
 TEST(InterceptionFrames, OnlineLoopConverges) {
-  std::size_t loops = 0, late = 0, unfinished = 0, near_end_failures = 0;
-  for (std::uint64_t i = 0; i < 200; ++i) {
+  const char* long_tests = std::getenv("OTGEN_LONG_TESTS");
+  const std::uint64_t count = long_tests && std::string(long_tests) == "1" ? 2000 : 200;
+  std::size_t loops = 0, late = 0, unfinished = 0;
+  for (std::uint64_t i = 0; i < count; ++i) {
     Rng rng(4242 + 1000003 * i);
     const std::size_t n = 1 + i % 3;
     auto input = std::make_unique<InputParameter<3>>();
@@ -234,17 +237,6 @@ TEST(InterceptionFrames, OnlineLoopConverges) {
       // An accelerating target leaves the velocity limits at last: no axis can follow it.
       if (target_left && finished_at != 0) break;
       r = generator.update(*input, *output);
-      // Known, counted: a time-synchronized replan in the last 2% of the plan from a state the
-      // frame change rounded (the synchronized remainders are checked from exact states in
-      // test_bellman.cpp; these come a few ulps off them) may find no profile.
-      const bool near_end = static_cast<double>(c) * cycle > 0.98 * planned;
-      if (r == Result::ErrorSynchronization && near_end &&
-          input->synchronization == Synchronization::Time) {
-        ++near_end_failures;
-        std::printf("counted: loop %" PRIu64 " cycle %zu of %zu: ErrorSynchronization\n%s", i, c,
-                    arrival, describe(*input, n).c_str());
-        break;
-      }
       EXPECT_FALSE(is_error(r)) << i << " cycle " << c << ": " << result_name(r) << " (finished at "
                                 << finished_at << ", planned " << planned << " s, window end "
                                 << target_velocity_window(input->target[0], input->limits[0]).end
@@ -264,15 +256,13 @@ TEST(InterceptionFrames, OnlineLoopConverges) {
         }
       }
     }
-    if (is_error(r)) continue;  // counted above, or failed
+    if (is_error(r)) continue;  // (failed above)
     if (finished_at == 0) ++unfinished;
     EXPECT_NE(finished_at, 0u) << i << ": never finished (planned " << planned << " s)";
     if (finished_at > arrival + 1) ++late;
   }
-  std::printf(
-      "%zu online loops, %zu unfinished, %zu finished later than the first plan said, "
-      "%zu time-synchronized near-end replans without a profile (counted)\n",
-      loops, unfinished, late, near_end_failures);
+  std::printf("%zu online loops, %zu unfinished, %zu finished later than the first plan said\n",
+              loops, unfinished, late);
   EXPECT_EQ(late, 0u);
 }
 

@@ -15,6 +15,7 @@
 #include "generated/velocity_free_a.hpp"
 #include "generated/velocity_step1.hpp"
 #include "input_check.hpp"
+#include "near_piece_rescue.hpp"
 #include "normalization.hpp"
 #include "profile_builder.hpp"
 #include "root_finding.hpp"
@@ -587,6 +588,14 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     if (solution.valid[i].finite()) solution.valid[finite++] = solution.valid[i];
   }
   solution.valid_count = finite;
+  // Just off a final piece the cases may all lose the profile to cancellation: Step 2 near the
+  // piece's duration (near_piece_rescue.hpp). Its profile numbers a Step-2 slot, so the case
+  // order stays as it was.
+  const bool rescued =
+      solution.valid_count == 0 && problem.interface == Interface::Position &&
+      !problem.free.any() &&
+      detail::rescue_near_final_piece(problem, solution.valid[0], solution.cases_evaluated);
+  if (rescued) solution.valid_count = 1;
   if (solution.valid_count == 0) return Result::ErrorNoProfile;
 
   std::sort(solution.valid.begin(), solution.valid.begin() + solution.valid_count,
@@ -598,7 +607,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     solution.valid_count = 1;
   }
   solution.optimal = solution.valid[0];
-  if (order && problem.interface == Interface::Position && !problem.free.any())
+  if (order && problem.interface == Interface::Position && !problem.free.any() && !rescued)
     order->move_to_front(solution.optimal.slot);
   return Result::Working;
 }

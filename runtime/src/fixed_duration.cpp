@@ -197,11 +197,20 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   return false;
 }
 
+// A profile that ends at its target at rest, with its last phase unused: that phase holds the
+// target until `duration` (its end state, anchored on the target, stays exact).
+void hold_at_rest(double duration, Profile& p) noexcept {
+  p.t[kPhases - 1] = duration - p.duration;
+  p.j[kPhases - 1] = 0.0;
+  p.boundary[kPhases - 1] = p.boundary[kPhases];
+  p.duration = duration;
+}
+
 // Step 1's final pieces (a lone ramp, hold or cruise, a hold then a ramp, a ramp onto the
-// acceleration limit, a hold there and a ramp, and the ramp pair of the pinned UDUD NONE
-// template), whose durations follow from the state alone: the remainder
-// of a synchronized profile replanned inside its last phases (a hold at a free level, then the
-// last ramp). Their position is checked to the positions' own resolution, as in Step 1: a
+// acceleration limit, a hold there and a ramp, the ramp pair from the position, and the ramp
+// pair of the pinned UDUD NONE template), whose durations follow from the state alone: the
+// remainder of a synchronized profile replanned inside its last phases (a hold at a free level,
+// then the last ramp). Their position is checked to the positions' own resolution, as in Step 1: a
 // sub-cycle remainder far from the origin is resolved by its positions only to their ulps,
 // which the shapes, solving the position exactly, cannot meet in the given duration (the
 // exact minimum of the rounded state can lie beyond it: 8.12e-6 s for a remainder of 7.97e-6 s
@@ -209,37 +218,60 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
 // state too (a velocity sampled from a long profile carries the rounding of that profile's
 // velocities), so a piece within the synchronization's rounding of the duration is taken with
 // its own duration, as a Step-1 profile is (synchronization.cpp, profile_of_duration). Only
-// after the search failed, so no profile it finds changes. Bounded: six explicit cases in each
-// direction.
+// after the search failed, so no profile it finds changes. Bounded: six explicit cases and the
+// ramp pair's cubic in each direction. A target at rest is also met by a shorter piece, which then
+// holds it (hold_at_rest): the remainder of a synchronized profile that waits at its target,
+// replanned from a state the positions resolve only to their rounding (the shapes, which solve for
+// the position exactly, lose that remainder to cancellation).
 bool final_piece(const AxisProblem& problem, double duration, Profile& out,
                  std::size_t& tried) noexcept {
   if (problem.interface != Interface::Position) return false;
   const detail::Scale scale = detail::scale_of(problem, duration);
   const double resolution = detail::position_resolution(problem, scale);
   const double rounding = tolerance::kSynchronizationRounding * std::max(1.0, duration);
+  const bool at_rest = problem.target.v == 0.0 && problem.target.a == 0.0 && !problem.free.any();
   constexpr int kPinnedPair = static_cast<int>(generated::PositionStep1Case::UdudNone);
   for (const Direction d : {Direction::Up, Direction::Down}) {
     const generated::CaseInput in = detail::normalized_input(problem, scale, d);
     for (int index = 0; index < generated::kPositionStep1CaseCount; ++index) {
       const generated::CaseInfo& info = generated::kPositionStep1Cases[index];
       const bool piece = info.final_piece != generated::FinalPiece::None || index == kPinnedPair;
-      if (!piece || info.degree != 0) continue;
+      if (!piece) continue;
       ++tried;
-      generated::Durations t;
-      detail::Candidate c;
-      if (!generated::position_step1_durations(index, in, 0.0, t) ||
-          (index != kPinnedPair && !detail::final_piece_durations(t)) ||
-          !detail::validate_candidate(in, info.jerk_signs, t, c, Interface::Position, resolution) ||
-          !(std::abs(c.duration * scale.time - duration) <= rounding)) {
-        continue;
+      // The ramp pair from the position solves a cubic for it, so its position gets no
+      // resolution (as in Step 1); the others' durations are explicit.
+      double roots[detail::kMaxRoots];
+      roots[0] = 0.0;
+      int n = 1;
+      if (info.degree > 0) {
+        generated::CasePolynomial poly;
+        const int degree = generated::position_step1_polynomial(index, in, poly);
+        n = degree > 0 ? detail::roots_in_interval(poly.c.data(), degree, poly.lo, poly.hi,
+                                                   detail::RootKind::Crossing,
+                                                   detail::IntervalEnds::Exact, roots)
+                       : 0;
       }
-      detail::fill_profile(c, info, d, problem, scale, out);
-      out.limits = detail::reached_limits(info.limits);  // (none)
-      // Past the Step-2 slots, so never a preferred shape (solve_fixed_duration).
-      out.slot = static_cast<std::uint8_t>(2 * generated::kPositionStep2CaseCount + index +
-                                           (d == Direction::Down ? kFinalPieceSlots : 0));
-      out.duration = c.duration * scale.time;
-      return true;
+      const double own_resolution = info.degree > 0 ? 0.0 : resolution;
+      for (int r = 0; r < n; ++r) {
+        generated::Durations t;
+        detail::Candidate c;
+        if (!generated::position_step1_durations(index, in, roots[r], t) ||
+            (index != kPinnedPair && !detail::final_piece_durations(t)) ||
+            !detail::validate_candidate(in, info.jerk_signs, t, c, Interface::Position,
+                                        own_resolution)) {
+          continue;
+        }
+        const double own = c.duration * scale.time;
+        const bool waits = at_rest && own < duration - rounding && c.t[kPhases - 1] == 0.0;
+        if (!waits && !(std::abs(own - duration) <= rounding)) continue;
+        detail::fill_profile(c, info, d, problem, scale, out);
+        if (waits) hold_at_rest(duration, out);
+        out.limits = detail::reached_limits(info.limits);  // (none)
+        // Past the Step-2 slots, so never a preferred shape (solve_fixed_duration).
+        out.slot = static_cast<std::uint8_t>(2 * generated::kPositionStep2CaseCount + index +
+                                             (d == Direction::Down ? kFinalPieceSlots : 0));
+        return true;
+      }
     }
   }
   return false;

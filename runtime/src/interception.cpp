@@ -54,7 +54,7 @@ class InterceptionProblems {
   bool feasible(double duration) noexcept {
     if (!reachable(duration)) return false;
     double synchronized = 0.0;
-    const DurationRequest exactly{duration, 0.0};
+    const DurationRequest exactly{duration, 0.0, true};
     if (is_error(synchronize_time_solved(aimed(), exactly, synchronized))) return false;
     // The targets were aimed at their states at T: the synchronization may take a profile
     // within its rounding of it (an inoperative interval's end moves with the target).

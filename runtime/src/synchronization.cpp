@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tolerances.hpp"
 
@@ -139,9 +140,11 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k,
 }
 
 // Every enabled axis' profile of exactly `duration`. The axes marked in `first` are solved
-// before the others: where one of them has no profile, the others' work is saved.
+// before the others: where one of them has no profile, the others' work is saved. `failed`,
+// when given, is set to the axis that had none.
 Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
-                            const std::array<bool, kMaxSynchronizedAxes>& first = {}) noexcept {
+                            const std::array<bool, kMaxSynchronizedAxes>& first = {},
+                            std::size_t* failed = nullptr) noexcept {
   const std::span<const AxisProblem> problems = axes.problems;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     if (axes.enabled[k]) continue;
@@ -154,7 +157,10 @@ Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
     for (std::size_t k = 0; k < problems.size(); ++k) {
       if (!axes.enabled[k] || first[k] != marked) continue;
       const Result r = profile_of_duration(axes, k, duration);
-      if (is_error(r)) return r;
+      if (is_error(r)) {
+        if (failed) *failed = k;
+        return r;
+      }
     }
   }
   return Result::Working;
@@ -197,7 +203,32 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     }
   }
   if (duration < 0.0) return Result::ErrorSynchronization;
-  return profiles_of_duration(axes, duration);
+  std::size_t failed = 0;
+  Result r = profiles_of_duration(axes, duration, {}, &failed);
+  if (!is_error(r) || request.exact) return r;
+  // A numerical hole of an axis' Step 2 (synchronization.hpp): slightly longer durations, the
+  // axis that had none first.
+  const std::span<const AxisDurations> all{reachable.data(), active};
+  double stretch = tolerance::kSynchronizationRetryFirst;
+  double t = duration;
+  for (int retry = 0; retry < tolerance::kSynchronizationRetries; ++retry) {
+    if (request.step > 0.0) {
+      t = multiple_at_or_after(std::nextafter(t, std::numeric_limits<double>::infinity()),
+                               request.step);
+    } else {
+      t = duration * (1.0 + stretch);
+      stretch *= tolerance::kSynchronizationRetryGrowth;
+    }
+    if (blocking(t, all)) break;
+    std::array<bool, kMaxSynchronizedAxes> first{};
+    first[failed] = true;
+    r = profiles_of_duration(axes, t, first, &failed);
+    if (!is_error(r)) {
+      duration = t;
+      return r;
+    }
+  }
+  return r;
 }
 
 Result fix_free_components(const AxisProblem& problem, const Profile& optimum, int attempt,

@@ -103,6 +103,27 @@ inline constexpr double kOnLimitInside = 64.0;
 // Step-1 profile this close to the synchronization time is taken as it is (within the 1e-9
 // to which a synchronized profile must last the trajectory's duration).
 inline constexpr double kSynchronizationRounding = 1e-10;
+// Where an axis' Step 2 has no profile of the synchronization time outside its inoperative
+// intervals (a numerical hole: from a remainder a few ulps off a synchronized trajectory, whose
+// short phases are 1e-5 of its long ramp, the generated polynomials' coefficients are rounding
+// of 1e-15 beside terms of 1; holes of 1e-9 relative seen, scattered over the first 1e-8
+// above the axis' minimum), the synchronization is tried at durations this much longer,
+// relative, then each time kSynchronizationRetryGrowth times that, kSynchronizationRetries times
+// in all: bounded work, and at worst 4.1e-6 relative slower than the synchronization time
+// (Ruckig's own answer for the first such problem seen was 5.5e-7 relative above it).
+// Step 1's last resort (near_piece_rescue.hpp): a final piece whose end state misses the target
+// by at most this (normalized, relative to the state's magnitudes, at least 1: a thousand times
+// the validation's tolerances) has the remainder just off its manifold; seen 1.5e-10 off, from a
+// synchronized profile replanned in a moving target's frame. Step 2 is tried at its duration
+// times 1 + kNearPieceStretchFirst, then each time kNearPieceStretchGrowth times that stretch,
+// kNearPieceStretches times (up to 6.6e-6 relative): the first that has a profile is the answer.
+inline constexpr double kNearFinalPiece = 1e-7;
+inline constexpr double kNearPieceStretchFirst = 1e-10;
+inline constexpr double kNearPieceStretchGrowth = 4.0;
+inline constexpr int kNearPieceStretches = 9;
+inline constexpr double kSynchronizationRetryFirst = 1e-9;
+inline constexpr double kSynchronizationRetryGrowth = 4.0;
+inline constexpr int kSynchronizationRetries = 7;
 // Phase synchronization, Condition 1: a component of the vectors pf - p0, v0, vf, a0, af is on
 // the line when its distance from it, weighed by its contribution to the path (1, T, T^2/2),
 // is at most this times the largest contribution; pf - p0 may in addition be off by

@@ -53,6 +53,10 @@ AxisDurations reachable_durations(const AxisSolution& solution) noexcept;
 struct DurationRequest {
   double minimum = 0.0;  // the duration is at least this (InputParameter::minimum_duration)
   double step = 0.0;     // > 0: the duration is a multiple of it (the control cycle)
+  // The synchronization time itself or an error: no lengthening where an axis' Step 2 finds
+  // no profile of it (see synchronize_time_solved). Interception aims the targets at the
+  // duration, so a longer one would miss them.
+  bool exact = false;
 };
 
 // The smallest duration, at least every axis' minimum and request.minimum, a multiple of
@@ -83,7 +87,13 @@ struct SynchronizationAxes {
 
 // Time synchronization (disabled axes hold still): Step 1 per axis, the synchronization time
 // (with `request`), then per axis a valid Step-1 profile of that duration or a Step-2 one.
-// Writes the profiles, each axis' own minimum and the common duration.
+// Writes the profiles, each axis' own minimum and the common duration. Where an axis' Step 2
+// finds no profile of the synchronization time although no inoperative interval holds it (the
+// shapes' polynomials lose it to cancellation: a remainder whose minimum has phases of 1e-5 of
+// its long ramp), the duration is lengthened by kSynchronizationRetryFirst relative, then four
+// times as much, at most kSynchronizationRetries times (1e-9 to 4.1e-6 relative), each outside
+// every axis' inoperative intervals; with request.step the next multiples are tried instead.
+// Unless request.exact. The duration written is the one every profile lasts.
 Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& request,
                         double& duration) noexcept;
 
