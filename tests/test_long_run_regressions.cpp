@@ -7,16 +7,10 @@
 #include <vector>
 
 #include "otgen/otgen.hpp"
-#include "verifier/verifier.hpp"
+#include "support/verified_synchronization.hpp"
 
 namespace otgen::testing {
 namespace {
-
-void expect_verified(const AxisProblem& problem, const Profile& profile) {
-  const verify::VerifyReport report = verify::verify_profile(problem, profile);
-  const verify::Tolerances tol = verify::tolerances_for(problem);
-  EXPECT_TRUE(verify::ok(report, tol)) << verify::failures(report, tol);
-}
 
 // Step 2 as time synchronization calls it (synchronization.cpp, profile_of_duration): the
 // axis' own optimum first, its direction and reached limits ordering the shapes.
@@ -26,30 +20,6 @@ Result fixed_duration(const AxisProblem& problem, double duration, Profile& prof
   if (is_error(r)) return r;
   return solve_fixed_duration(problem, duration, profile, own.optimal.direction, -1, nullptr,
                               &own.optimal);
-}
-
-// Time synchronization of `axes` through Generator::calculate: ok, every axis verified and of
-// the trajectory's duration; returns that duration.
-double synchronized(const std::vector<AxisProblem>& axes) {
-  InputParameter<kDynamicDOFs> input(axes.size());
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    input.current[k] = axes[k].start;
-    input.target[k] = axes[k].target;
-    input.limits[k] = axes[k].limits;
-  }
-  input.synchronization = Synchronization::Time;
-  Generator<kDynamicDOFs> generator(0.001);
-  Trajectory<kDynamicDOFs> trajectory;
-  const Result r = generator.calculate(input, trajectory);
-  EXPECT_FALSE(is_error(r)) << result_name(r);
-  if (is_error(r)) return -1.0;
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    SCOPED_TRACE("axis " + std::to_string(k));
-    expect_verified(axes[k], trajectory.profile(k));
-    EXPECT_NEAR(trajectory.profile(k).duration, trajectory.duration(),
-                1e-9 * trajectory.duration());
-  }
-  return trajectory.duration();
 }
 
 // A start beyond the velocity envelope only (v0 and a0 inside) meets its moving target directly

@@ -5,47 +5,16 @@
 // profile must pass the independent verifier.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "otgen/otgen.hpp"
-#include "verifier/verifier.hpp"
+#include "support/verified_synchronization.hpp"
 
 namespace otgen::testing {
 namespace {
 
-void expect_verified(const AxisProblem& problem, const Profile& profile) {
-  const verify::VerifyReport report = verify::verify_profile(problem, profile);
-  const verify::Tolerances tol = verify::tolerances_for(problem);
-  EXPECT_TRUE(verify::ok(report, tol)) << verify::failures(report, tol);
-}
-
 AxisProblem to_rest(const State& start, const Limits& limits) { return {start, {}, limits}; }
-
-// Time synchronization through Generator::calculate: ok, every axis verified and of the
-// trajectory's duration; returns that duration and each axis' own minimum.
-double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>& minima) {
-  InputParameter<kDynamicDOFs> input(axes.size());
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    input.current[k] = axes[k].start;
-    input.target[k] = axes[k].target;
-    input.limits[k] = axes[k].limits;
-  }
-  input.synchronization = Synchronization::Time;
-  Generator<kDynamicDOFs> generator(0.001);
-  Trajectory<kDynamicDOFs> trajectory;
-  const Result r = generator.calculate(input, trajectory);
-  EXPECT_FALSE(is_error(r)) << result_name(r);
-  if (is_error(r)) return -1.0;
-  minima.clear();
-  for (std::size_t k = 0; k < axes.size(); ++k) {
-    SCOPED_TRACE("axis " + std::to_string(k));
-    expect_verified(axes[k], trajectory.profile(k));
-    EXPECT_NEAR(trajectory.profile(k).duration, trajectory.duration(),
-                1e-9 * trajectory.duration());
-    minima.push_back(trajectory.independent_min_durations()[k]);
-  }
-  return trajectory.duration();
-}
 
 double slowest(const std::vector<double>& minima) {
   double t = 0.0;
@@ -69,7 +38,7 @@ TEST(NearEndRemainders, SynchronizationStepsOverAHoleOfStep2) {
               {1.5106705836128735, -0.7269460871481368, 1.3634620668064448, -0.86967898638244301,
                0.51831138562505497})};
   std::vector<double> minima;
-  const double duration = synchronized(axes, minima);
+  const double duration = synchronized(axes, &minima);
   ASSERT_EQ(minima.size(), 3u);
   EXPECT_GE(duration, slowest(minima));
   EXPECT_LE(duration, slowest(minima) * (1 + 4.1e-6));
@@ -109,7 +78,7 @@ TEST(NearEndRemainders, PieceWaitsAtItsTarget) {
       to_rest({0.0010930141721237074, -0.026586261191907573, 0.43111931646806928},
               {1.8909859302487324, -1.9997464644390301, 0.65259679349546806, -0.79410464518735602,
                3.4954870805314515})};
-  const double after_lone_ramp = synchronized(lone_ramp, minima);
+  const double after_lone_ramp = synchronized(lone_ramp, &minima);
   EXPECT_EQ(after_lone_ramp, slowest(minima));
   const std::vector<AxisProblem> ramp_pair = {
       to_rest({4.806398064793882e-05, -0.0036292711225810459, 0.18269549182990585},
@@ -118,7 +87,7 @@ TEST(NearEndRemainders, PieceWaitsAtItsTarget) {
       to_rest({0.00020008842196017618, -0.013664465665182313, 0.49763565090555412},
               {0.16719622858178751, -0.87762232340801982, 0.49763565090555412, -0.42325344028013906,
                20.28104795652461})};
-  const double after_ramp_pair = synchronized(ramp_pair, minima);
+  const double after_ramp_pair = synchronized(ramp_pair, &minima);
   EXPECT_EQ(after_ramp_pair, slowest(minima));
 }
 

@@ -1,0 +1,41 @@
+#include "support/verified_synchronization.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "verifier/verifier.hpp"
+
+namespace otgen::testing {
+
+void expect_verified(const AxisProblem& problem, const Profile& profile) {
+  const verify::VerifyReport report = verify::verify_profile(problem, profile);
+  const verify::Tolerances tol = verify::tolerances_for(problem);
+  EXPECT_TRUE(verify::ok(report, tol)) << verify::failures(report, tol);
+}
+
+double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima) {
+  InputParameter<kDynamicDOFs> input(axes.size());
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    input.current[k] = axes[k].start;
+    input.target[k] = axes[k].target;
+    input.limits[k] = axes[k].limits;
+  }
+  input.synchronization = Synchronization::Time;
+  Generator<kDynamicDOFs> generator(0.001);
+  Trajectory<kDynamicDOFs> trajectory;
+  const Result r = generator.calculate(input, trajectory);
+  EXPECT_FALSE(is_error(r)) << result_name(r);
+  if (is_error(r)) return -1.0;
+  if (minima) minima->clear();
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    SCOPED_TRACE("axis " + std::to_string(k));
+    expect_verified(axes[k], trajectory.profile(k));
+    EXPECT_NEAR(trajectory.profile(k).duration, trajectory.duration(),
+                1e-9 * trajectory.duration());
+    if (minima) minima->push_back(trajectory.independent_min_durations()[k]);
+  }
+  return trajectory.duration();
+}
+
+}  // namespace otgen::testing
