@@ -4,14 +4,12 @@
 // sub-cycle remainder: 1e-4 T and 1e-7 T left), for one axis (solve_axis) and for several
 // time-synchronized axes (Generator::calculate), on the random problems of the property tests.
 //
-// One axis must pass at all three times, synchronized axes at the random t and 1e-4 T before
-// the end; 1e-7 T before the end they are counted, not checked. Why: a synchronized (Step-2)
-// profile can end on a case boundary with its last ramp's end acceleration off its level by
-// more than the snap allows (2.3e-15 after a ramp down from 0.11, 95 ulps of it, followed by a
-// ramp of 8.4e-14 s); a state sampled inside that ramp carries the residual, so the lone final
-// ramp from it misses the target position by 7.8e-14 (1600 ulps of the positions), more than
-// anything the replan's own magnitudes resolve, and the axis' next profile is a 64 s loop. The
-// long run's one miss (problem 240391 of 300 k); a fix belongs in Step 2's end levels.
+// Both must pass at all three times. A synchronized (Step-2) profile can end on a case boundary
+// whose last ramp's segments leave the acceleration a few ulps off its level (6.1e-16 after
+// ramps of 0.11, the last one of 8.4e-14 s); a state sampled inside that ramp carried the
+// residual, so the lone final ramp from it missed the target position by 7.8e-14 and the axis'
+// next profile was a 64 s loop (problem 240391 of the long run's 300 k, the last test below).
+// The last ramp is now levelled onto the target acceleration (profile_builder.cpp, level_end).
 //
 // What the inputs themselves resolve is allowed on top: where the displacement is only a few
 // thousand ulps of the positions, moving the target by the rounding of those positions moves
@@ -20,11 +18,11 @@
 // by kResolutionUlps ulps (the spread of those solves among themselves, so that a miss of the
 // solve under test does not excuse itself), not assumed. OTGEN_LONG_TESTS=1 runs a hundred
 // times as many problems and passes: one axis 0 misses in 5.8 M replans; time-synchronized 0
-// at the random t and 0 at 1e-4 T left of 300 k problems, and 1e-7 T left (counted) 0 errors
-// and 1 off the remainder (was 47 / 291 at 1e-4 T left and 1136 / 142 at 1e-7 T left before
-// the final pieces HOLD_RAMP and RAMP_HOLD_RAMP, Step 2's use of them and the braked profiles
-// of starts beyond the envelope). `otgen_bellman_census` lists every failing one-axis replan
-// as a solve_axis call, `otgen_bellman_census --sync` every failing synchronized one as
+// errors and 0 off the remainder at each of the three times of 300 k problems (was 47 / 291 at
+// 1e-4 T left and 1136 / 142 at 1e-7 T left before the final pieces HOLD_RAMP and
+// RAMP_HOLD_RAMP, Step 2's use of them and the braked profiles of starts beyond the envelope,
+// and 0 / 1 at 1e-7 T left before level_end). `otgen_bellman_census` lists every failing one-axis
+// replan as a solve_axis call, `otgen_bellman_census --sync` every failing synchronized one as
 // problem-file lines.
 #include <gtest/gtest.h>
 
@@ -53,10 +51,9 @@ std::size_t problem_count(std::size_t default_count) {
 #endif
 }
 
-// The kinds that must pass: one axis at every replan time; synchronized axes at a random t
-// and 1e-4 T before the end (1e-7 T before it is counted, see above).
+// The kinds that must pass: every replan time, for one axis and for synchronized axes.
 constexpr std::size_t kCheckedKindsOneAxis = kReplanKinds;
-constexpr std::size_t kCheckedKindsSynchronized = 2;
+constexpr std::size_t kCheckedKindsSynchronized = kReplanKinds;
 
 // "N (a / b / c)": a total and its split over the first `kinds` replan kinds.
 std::string by_kind(const std::array<std::size_t, kReplanKinds>& counts,
@@ -125,6 +122,20 @@ TEST(Bellman, TimeSynchronizedAxesReplannedFromTheirOwnStates) {
               by_kind(errors).c_str(), by_kind(failures).c_str());
   EXPECT_EQ(by_kind(errors, kCheckedKindsSynchronized), by_kind({}, kCheckedKindsSynchronized));
   EXPECT_EQ(by_kind(failures, kCheckedKindsSynchronized), by_kind({}, kCheckedKindsSynchronized));
+}
+
+// The long run's one synchronized miss (see above): 1e-7 T before the end, the replan takes the
+// remainder (it took a 71.6 s loop).
+TEST(Bellman, TimeSynchronizedRemainderOfALastRampOnACaseBoundary) {
+  Generator<kDynamicDOFs> generator(0.001);
+  std::size_t checked = 0;
+  replan_synchronized(240391, generator, [&](const SynchronizedReplan& r) {
+    ++checked;
+    EXPECT_FALSE(r.error()) << kReplanKindNames[r.kind] << ": " << result_name(r.result);
+    EXPECT_FALSE(r.off_remainder())
+        << kReplanKindNames[r.kind] << ": " << r.duration << " s instead of " << r.T - r.t;
+  });
+  EXPECT_EQ(checked, kReplanKinds);
 }
 
 }  // namespace

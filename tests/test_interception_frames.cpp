@@ -194,7 +194,7 @@ std::string describe(const InputParameter<3>& in, std::size_t n) {
 // The online loop: the target re-predicted every cycle (its new state given as the target),
 // the commanded state fed back. Every cycle plans anew; the axes arrive when the first plan
 // said (Bellman in the target frame, to a cycle) and then move with the target, without error.
-// 200 loops (OTGEN_LONG_TESTS=1: 2000, about six minutes).
+// 200 loops (OTGEN_LONG_TESTS=1: 2000, about 18 minutes on a loaded 2-core machine).
 TEST(InterceptionFrames, OnlineLoopConverges) {
   const char* long_tests = std::getenv("OTGEN_LONG_TESTS");
   const std::uint64_t count = long_tests && std::string(long_tests) == "1" ? 2000 : 200;

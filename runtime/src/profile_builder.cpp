@@ -91,6 +91,45 @@ void level_holds(const AxisProblem& problem, Profile& p) noexcept {
   }
 }
 
+// The end on the target acceleration exactly in the segments too. After the last ramp, a0 plus
+// the ramps' j t, each rounded in physical units, is a few ulps of the largest of them off af
+// (6.1e-16 after ramps of 0.11, whose last one, a case boundary's 8.4e-14 s, was to end on it):
+// the anchored end says af, the segments before it do not, and a state sampled inside the last
+// ramp carries the difference, so the lone final ramp from it misses the remainder (a 3e-14 s
+// shorter ramp, 7.8e-14 of position at 2.7 m/s). The last ramp is lengthened or shortened by
+// that residual over its jerk (where it is within kSnapAcceleration of the ramps' magnitudes),
+// the longest hold by the opposite, so the duration stays (without a hold it changes by that
+// much). Bounded: one pass over the phases.
+void level_end(const AxisProblem& problem, Profile& p) noexcept {
+  if (problem.free.acceleration) return;
+  ExactSum a;
+  a.add(problem.start.a);
+  double magnitude = std::max(std::abs(problem.start.a), std::abs(problem.target.a));
+  std::size_t ramp = kPhases, hold = kPhases;
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    if (!(p.t[k] > 0.0)) continue;
+    if (p.j[k] != 0.0) {
+      a.add_product(p.j[k], p.t[k]);
+      magnitude = std::max(magnitude, std::abs(p.j[k] * p.t[k]));
+      ramp = k;
+    } else if (hold == kPhases || p.t[k] > p.t[hold]) {
+      hold = k;
+    }
+  }
+  if (ramp == kPhases) return;
+  const double residual = a.minus(problem.target.a);
+  if (residual == 0.0 || !(std::abs(residual) <= tolerance::kSnapAcceleration * magnitude)) return;
+  const double shift = -residual / p.j[ramp];
+  if (!(p.t[ramp] + shift > 0.0)) return;
+  if (hold != kPhases) {
+    if (!(p.t[hold] - shift > 0.0)) return;
+    p.t[hold] -= shift;
+  } else {
+    p.duration += shift;
+  }
+  p.t[ramp] += shift;
+}
+
 }  // namespace
 
 void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction direction,
@@ -113,6 +152,7 @@ void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction
   p.start = problem.start;
   p.duration = c.duration * scale.time;
   level_holds(problem, p);
+  level_end(problem, p);
   anchor_end_on_target(problem, p);
   // (The velocity interface's UD is its UDDU; a brake has no case of its own in a Profile.)
   p.signs = info.signs == generated::CaseSigns::UDUD ? ControlSigns::UDUD : ControlSigns::UDDU;
