@@ -93,6 +93,63 @@ constexpr std::uint8_t kFreeFinalSlot = 128;
 static_assert(2 * generated::kPositionFreeACaseCount <= kFreeOnLimitSlot);
 static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFreeFinalSlot);
 
+// Necessary conditions of a valid profile of a polynomial case, from the case's typed
+// properties (generated::CaseInfo: control signs, reached limits, final piece; derive/) and
+// `in` (its direction's input, jerk 1), each in a few operations (docs/performance.md). False
+// only where the validation rejects every candidate the case could give: each condition holds
+// for any durations of the case's template that the validation accepts (after its clamping,
+// within its tolerances; kNecessaryConditionMargin is far beyond those), whatever root, polish
+// or refinement produced them.
+//  - UDDU ACC0, ACC1, ACC0_ACC1 (no cruise): where the acceleration crosses zero on its way down
+//    the velocity peaks, and the validation keeps that peak at or below the limit (or the start
+//    velocity, after a brake). With ACC0 the first ramp reaches aMax, so the peak is at least
+//    v0 + aMax^2 - a0^2 / 2 (the ramps up to aMax and down to zero; the hold adds), unless the
+//    acceleration never comes down to zero (ACC0 alone): then it rises again to af >= 0 and the
+//    final velocity vf is at least that bound less af^2 / 2. With ACC1 the hold at aMin and the
+//    ramp to af follow the peak, which is then at least vf + aMin^2 - af^2 / 2, unless the
+//    acceleration never was above zero (ACC1 alone: a0 <= 0), when the velocity only fell from
+//    v0 + a0^2 / 2 to that bound.
+//  - The final ramp pair (phases 1 and 3, jerk +1 then -1; derive/src/position_step1.cpp,
+//    ramp_pair_case): its peak acceleration am lies between max(a0, af) and aMax, and its end
+//    velocity v0 + am^2 - (a0^2 + af^2) / 2 must be vf: so vf - v0 + (a0^2 + af^2) / 2 lies
+//    within the squares of that interval.
+bool may_be_valid(const generated::CaseInfo& info, const generated::CaseInput& in) noexcept {
+  const bool pair = info.final_piece == generated::FinalPiece::RampPairFromPosition;
+  const bool peak = info.signs == generated::CaseSigns::UDDU &&
+                    info.final_piece == generated::FinalPiece::None && !info.limits.vel &&
+                    (info.limits.acc0 || info.limits.acc1);
+  if (!pair && !peak) return true;
+  const double a_abs = in.aMax - in.aMin + std::abs(in.a0) + std::abs(in.af);
+  const double v_abs = std::abs(in.vMax) + std::abs(in.v0) + std::abs(in.vf);
+  if (pair) {
+    const double lo = std::max(in.a0, in.af), hi = in.aMax;
+    const double margin = tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs);
+    const double square = in.vf - in.v0 + (in.a0 * in.a0 + in.af * in.af) / 2;
+    const double least = lo > 0.0 ? lo * lo : hi < 0.0 ? hi * hi : 0.0;
+    const double most = std::max(lo * lo, hi * hi);
+    return !(lo > hi + margin || square < least - margin || square > most + margin);
+  }
+  // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
+  // to the velocities over aMax times the accelerations: allowed for.)
+  const double margin =
+      tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs + v_abs * a_abs / in.aMax) +
+      4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  const double cap = std::max(in.vMax, in.v0) + margin;
+  if (info.limits.acc0) {
+    const double least = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
+    const bool no_crossing =
+        !info.limits.acc1 && in.af >= -margin && in.vf + in.af * in.af / 2 >= least - margin;
+    if (least > cap && !no_crossing) return false;
+  }
+  if (info.limits.acc1) {
+    const double least = in.vf + in.aMin * in.aMin - in.af * in.af / 2;
+    const bool no_crossing =
+        !info.limits.acc0 && in.a0 <= margin && least <= in.v0 + in.a0 * in.a0 / 2 + margin;
+    if (least > cap && !no_crossing) return false;
+  }
+  return true;
+}
+
 struct Search {
   const AxisProblem& problem;
   const detail::Scale& scale;
@@ -105,7 +162,8 @@ struct Search {
   // than the exact minimum of the rounded inputs (the exact reference counts those). The other
   // pinned UDUD templates get none.
   double position_resolution = 0.0;
-  bool touching = false;  // roots are the polynomials' touching points (second pass)
+  bool touching = false;        // roots are the polynomials' touching points (second pass)
+  bool skip_impossible = true;  // Step1Cases::SkipImpossible (may_be_valid)
   // The candidate under validation, one per search: its boundary states are zeroed on
   // construction (State's initializers), which is not worth doing for every slot. Nothing
   // reads it before a validation that integrated it (position_error finite) writes it whole.
@@ -428,6 +486,8 @@ struct Search {
   void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
     const int case_index = generated_case(slot);
     const auto& info = generated::kPositionStep1Cases[case_index];
+    // (Only a polynomial case is worth a condition: an explicit one costs little more.)
+    if (info.degree != 0 && skip_impossible && !may_be_valid(info, in)) return;
     ++solution.cases_evaluated;
     // The table's degree is the generated polynomial's (0: explicit durations), so an
     // explicit case builds no polynomial.
@@ -518,7 +578,8 @@ struct Search {
 namespace {
 
 // Step 1 from a start inside the limits.
-Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
+Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order,
+                    Step1Cases cases) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
   const generated::CaseInput inputs[2] = {
       detail::normalized_input(problem, scale, Direction::Up),
@@ -526,6 +587,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};
+  search.skip_impossible = cases == Step1Cases::SkipImpossible;
   search.position_resolution = detail::position_resolution(problem, scale);
   static const CaseOrder kCold;
 
@@ -617,11 +679,11 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
 // odd again; otherwise (never seen) the direct profiles are left as they are. The direct
 // optimum stays the optimum. Bounded: one more Step-1 search.
 void append_braked(const AxisProblem& rest, const detail::Brake& brake, const State& start,
-                   AxisSolution& direct) noexcept {
+                   AxisSolution& direct, Step1Cases cases) noexcept {
   const std::size_t n = direct.valid_count;
   if (n % 2 != 0 || (rest.target.v == 0.0 && rest.target.a == 0.0)) return;
   AxisSolution braked;
-  if (is_error(solve_inside(rest, braked, nullptr))) return;
+  if (is_error(solve_inside(rest, braked, nullptr, cases))) return;
   direct.cases_evaluated += braked.cases_evaluated;
   const std::size_t m = braked.valid_count;
   if (m % 2 == 0 || n + m > kMaxValidProfiles) return;
@@ -645,7 +707,8 @@ bool at_target(const AxisProblem& p) noexcept {
 
 }  // namespace
 
-Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* order) noexcept {
+Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* order,
+                  Step1Cases cases) noexcept {
   solution.shapes_evaluated = 0;  // (Step 2 counts its own, in synchronize_time_solved)
   const Result valid = validate_axis_problem(given, nullptr);
   if (is_error(valid)) return valid;
@@ -663,7 +726,7 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
                         (problem.start.a != 0.0 ||
                          (problem.interface == Interface::Position && problem.start.v != 0.0));
     if (moving && !detail::start_outside_limits(problem) &&
-        !is_error(solve_inside(problem, solution, nullptr))) {
+        !is_error(solve_inside(problem, solution, nullptr, cases))) {
       for (std::size_t i = 0; i < solution.valid_count; ++i) {
         if (solution.valid[i].duration > 0.0) solution.valid[loops++] = solution.valid[i];
       }
@@ -678,10 +741,11 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
     solution.optimal = p;
     return Result::Working;
   }
-  if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order);
+  if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order, cases);
   detail::Brake brake;
   AxisProblem rest = problem;
-  if (!detail::start_beyond_limits(problem) && !is_error(solve_inside(problem, solution, order))) {
+  if (!detail::start_beyond_limits(problem) &&
+      !is_error(solve_inside(problem, solution, order, cases))) {
     // The target is met before the velocity crosses its limit, but only within a bounded set
     // of durations: a later arrival crosses the limit, so it brakes first. The braked
     // profiles follow the direct ones, so that time synchronization sees the durations in
@@ -689,14 +753,14 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
     // no profile of the templates: ErrorSynchronization).
     detail::compute_brake(problem, brake);
     rest.start = brake.end;
-    append_braked(rest, brake, problem.start, solution);
+    append_braked(rest, brake, problem.start, solution, cases);
     return Result::Working;
   }
 
   // A start outside the limits: brake back inside, then the time-optimal profile.
   detail::compute_brake(problem, brake);
   rest.start = brake.end;
-  const Result r = solve_inside(rest, solution, order);
+  const Result r = solve_inside(rest, solution, order, cases);
   if (is_error(r)) return r;
   for (std::size_t i = 0; i < solution.valid_count; ++i) {
     prepend_brake(brake, problem.start, solution.valid[i]);

@@ -89,6 +89,11 @@ inline constexpr double kRootAtEnd = 1e-8;
 inline constexpr double kPolishPosition = 1e-13;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
+// A Step-1 case is skipped where a necessary condition of its valid profiles fails by more
+// than this, relative to the condition's magnitudes (axis.cpp, may_be_valid): far beyond what
+// the validation forgives (its clamped durations, limit and end-state tolerances, rounding), so
+// that a case that could give a valid profile is evaluated.
+inline constexpr double kNecessaryConditionMargin = 1e-6;
 // A free final velocity that ends on a velocity limit is also tried this many ulps of the
 // problem's velocity scale inside it, where the limit itself has no profile (its swing's
 // rounding; axis.cpp, evaluate_free).

@@ -56,10 +56,17 @@ struct AxisSolution {
 // the CLI and the API alike. Writes a static message describing the failure.
 Result validate_axis_problem(const AxisProblem& problem, const char** message) noexcept;
 
+// Which Step-1 cases a solve evaluates. `SkipImpossible` (the default): a polynomial case a
+// necessary condition of its valid profiles rules out, in a few operations, is not evaluated
+// (no polynomial, roots or back-substitution; docs/performance.md, "Necessary conditions");
+// the conditions only hold where the validation would reject every candidate of the case, so
+// the valid profiles are the same. `All`: every case, as before (tests compare the two).
+enum class Step1Cases : std::uint8_t { SkipImpossible, All };
+
 // Solves one axis. With `order` == nullptr the cold order (all cases in index order) is
 // used; otherwise the order is used and updated.
-Result solve_axis(const AxisProblem& problem, AxisSolution& solution,
-                  CaseOrder* order = nullptr) noexcept;
+Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order = nullptr,
+                  Step1Cases cases = Step1Cases::SkipImpossible) noexcept;
 
 // Step 2: a profile of exactly `duration` (at least the axis' minimum, outside its
 // inoperative intervals), through the fixed-duration cases; ErrorSynchronization when none

@@ -1,0 +1,178 @@
+// The necessary conditions that let Step 1 skip a case (Step1Cases::SkipImpossible, the
+// default; runtime/src/axis.cpp, may_be_valid) never change a result: every problem solved
+// both ways gives the same status and the same valid profiles, bit for bit (durations, slots,
+// phases, boundary states), the optimum included. Over the reference sets' axes, random
+// problems inside the limits (symmetric and strongly asymmetric limits, targets at rest and
+// moving), starts outside them (the brake), and remainders replanned from a profile's own
+// states (the final pieces and the case boundaries, where the conditions are tightest).
+// OTGEN_LONG_TESTS=1 runs a hundred times as many random problems.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "otgen/axis.hpp"
+#include "otgen/types.hpp"
+#include "support/reference_sets.hpp"
+
+namespace otgen::testing {
+namespace {
+
+std::size_t count(std::size_t default_count) {
+  const char* e = std::getenv("OTGEN_LONG_TESTS");
+  return e != nullptr && std::string(e) == "1" ? 100 * default_count : default_count;
+}
+
+// splitmix64: reproducible on every platform.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
+  bool chance(double p) { return uniform() < p; }
+
+ private:
+  std::uint64_t state_;
+};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool same_state(const State& a, const State& b) {
+  return same_bits(a.p, b.p) && same_bits(a.v, b.v) && same_bits(a.a, b.a);
+}
+
+bool same_profile(const Profile& a, const Profile& b) {
+  bool same = same_bits(a.duration, b.duration) && a.slot == b.slot && a.signs == b.signs &&
+              a.limits == b.limits && a.direction == b.direction && same_state(a.start, b.start);
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    same = same && same_bits(a.t[k], b.t[k]) && same_bits(a.j[k], b.j[k]);
+  }
+  for (std::size_t k = 0; k < kBrakePhases; ++k) {
+    same = same && same_bits(a.brake_t[k], b.brake_t[k]) && same_bits(a.brake_j[k], b.brake_j[k]);
+  }
+  for (std::size_t k = 0; k <= kPhases; ++k)
+    same = same && same_state(a.boundary[k], b.boundary[k]);
+  return same;
+}
+
+struct Comparison {
+  std::size_t problems = 0, solved = 0, differing = 0;
+  std::size_t cases_all = 0, cases_skipping = 0;
+  std::string first_difference;
+};
+
+// Solves `p` both ways; records a difference. Returns the default solve's result.
+Result compare(const AxisProblem& p, Comparison& c, AxisSolution& skipping) {
+  AxisSolution all;
+  const Result r_all = solve_axis(p, all, nullptr, Step1Cases::All);
+  const Result r_skipping = solve_axis(p, skipping, nullptr, Step1Cases::SkipImpossible);
+  ++c.problems;
+  bool same = r_all == r_skipping;
+  if (same && !is_error(r_all)) {
+    ++c.solved;
+    c.cases_all += all.cases_evaluated;
+    c.cases_skipping += skipping.cases_evaluated;
+    same = all.valid_count == skipping.valid_count && same_profile(all.optimal, skipping.optimal);
+    for (std::size_t i = 0; same && i < all.valid_count; ++i) {
+      same = same_profile(all.valid[i], skipping.valid[i]);
+    }
+  }
+  if (!same && c.differing++ == 0) {
+    c.first_difference = describe_axis(p.start, p.target, p.limits);
+  }
+  return r_skipping;
+}
+
+void expect_same(const Comparison& c, const char* what) {
+  EXPECT_EQ(c.differing, 0u) << what << ": " << c.differing << " of " << c.problems
+                             << " problems differ, the first: " << c.first_difference;
+  EXPECT_GT(c.solved, c.problems / 2) << what;
+  // (The conditions are worth having: they skip some cases.)
+  EXPECT_LT(c.cases_skipping, c.cases_all) << what;
+}
+
+// A random problem: limits log-uniform over six decades, every third one strongly
+// asymmetric; a start inside the limits (or, with `outside`, beyond them); a target at rest or
+// moving, inside its envelope.
+AxisProblem random_problem(Rng& rng, bool outside) {
+  AxisProblem p;
+  const double scale = rng.log_uniform(1e-3, 1e3);
+  const bool asymmetric = rng.chance(1.0 / 3);
+  p.limits.vmax = scale * rng.log_uniform(0.1, 10);
+  p.limits.vmin = -p.limits.vmax * (asymmetric ? rng.log_uniform(1e-3, 1e3) : 1.0);
+  p.limits.amax = scale * rng.log_uniform(0.1, 10);
+  p.limits.amin = -p.limits.amax * (asymmetric ? rng.log_uniform(1e-3, 1e3) : 1.0);
+  p.limits.jmax = scale * rng.log_uniform(0.1, 10);
+  const Limits& l = p.limits;
+  const auto state = [&](bool start) {
+    State s;
+    s.p = scale * rng.uniform(-10, 10);
+    const double reach = outside && start ? 1.5 : 1.0;
+    s.a = rng.chance(0.2) ? 0.0 : rng.uniform(l.amin, l.amax) * reach;
+    s.v = rng.chance(0.2) ? 0.0 : rng.uniform(l.vmin, l.vmax) * reach;
+    return s;
+  };
+  p.start = state(true);
+  p.target = state(false);
+  if (rng.chance(0.3)) p.target.v = p.target.a = 0.0;  // at rest
+  if (rng.chance(0.1)) p.target.a = 0.0;
+  return p;
+}
+
+TEST(Step1Conditions, ReferenceSetAxesSolveTheSameWithTheConditions) {
+  for (const char* name : {"pos1_inside", "pos1_zero", "pos3_time", "pos3_phase", "pos7_time",
+                           "edge1", "edge3", "pos1_uniform"}) {
+    Comparison c;
+    AxisSolution solution;
+    for (const ReferenceProblem& problem : reference_set(name).problems) {
+      if (problem.interface != "position") continue;
+      for (const ReferenceAxis& axis : problem.axes) {
+        AxisProblem p;
+        p.start = axis.start;
+        p.target = axis.target;
+        p.limits = axis.limits;
+        compare(p, c, solution);
+      }
+    }
+    expect_same(c, name);
+  }
+}
+
+TEST(Step1Conditions, RandomProblemsSolveTheSameWithTheConditions) {
+  Rng rng(20261224);
+  Comparison inside, outside, replanned;
+  AxisSolution solution;
+  const std::size_t n = count(20000);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool beyond = i % 8 == 7;
+    const AxisProblem p = random_problem(rng, beyond);
+    const Result r = compare(p, beyond ? outside : inside, solution);
+    if (is_error(r) || !(solution.optimal.duration > 0.0)) continue;
+    // Remainders from the profile's own states: inside its last phases (the final pieces)
+    // and anywhere along it (its case boundaries).
+    const Profile profile = solution.optimal;
+    for (double fraction :
+         {rng.uniform(), 1.0 - 0.01 * rng.uniform(), 1.0 - 1e-6 * rng.uniform()}) {
+      AxisProblem rest = p;
+      rest.start = profile.at_time(fraction * profile.duration);
+      AxisSolution unused;
+      compare(rest, replanned, unused);
+    }
+  }
+  expect_same(inside, "inside the limits");
+  expect_same(outside, "starts outside the limits");
+  expect_same(replanned, "remainders replanned from their own states");
+}
+
+}  // namespace
+}  // namespace otgen::testing
