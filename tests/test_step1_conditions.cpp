@@ -126,6 +126,11 @@ AxisProblem random_problem(Rng& rng, bool outside) {
   p.target = state(false);
   if (rng.chance(0.3)) p.target.v = p.target.a = 0.0;  // at rest
   if (rng.chance(0.1)) p.target.a = 0.0;
+  if (rng.chance(0.1)) {  // on its envelope, at the velocity limit after its last ramp
+    const bool up = rng.chance(0.5);
+    p.target.a = rng.chance(0.5) ? 0.0 : rng.uniform(l.amin, l.amax);
+    p.target.v = (up ? l.vmax : l.vmin) + p.target.a * std::abs(p.target.a) / (2 * l.jmax);
+  }
   return p;
 }
 
@@ -158,17 +163,49 @@ TEST(Step1Conditions, RandomProblemsSolveTheSameWithTheConditions) {
     const AxisProblem p = random_problem(rng, beyond);
     const Result r = compare(p, beyond ? outside : inside, solution);
     if (is_error(r) || !(solution.optimal.duration > 0.0)) continue;
-    // Remainders from the profile's own states: inside its last phases (the final pieces)
-    // and anywhere along it (its case boundaries).
-    const Profile profile = solution.optimal;
-    for (double fraction :
-         {rng.uniform(), 1.0 - 0.01 * rng.uniform(), 1.0 - 1e-6 * rng.uniform()}) {
-      AxisProblem rest = p;
-      rest.start = profile.at_time(fraction * profile.duration);
-      AxisSolution unused;
-      compare(rest, replanned, unused);
+    // Remainders from the profile's own states, and from those of a profile of a longer
+    // duration (Step 2, as a synchronized axis follows): anywhere along it (its case
+    // boundaries) and inside each of its last three phases (the final pieces).
+    Profile profiles[2] = {solution.optimal, {}};
+    const bool slower = !is_error(solve_fixed_duration(
+        p, solution.optimal.duration * (1.0 + rng.log_uniform(1e-3, 1.0)), profiles[1]));
+    for (int k = 0; k < (slower ? 2 : 1); ++k) {
+      const Profile& profile = profiles[k];
+      double times[4] = {rng.uniform() * profile.duration, 0, 0, 0};
+      double end = profile.duration;
+      for (int phase = static_cast<int>(kPhases) - 1, n = 1; phase >= 0 && n < 4; --phase) {
+        if (!(profile.t[phase] > 0.0)) continue;
+        times[n++] = end - profile.t[phase] * rng.uniform();
+        end -= profile.t[phase];
+      }
+      for (double time : times) {
+        if (!(time > 0.0)) continue;
+        AxisProblem rest = p;
+        rest.start = profile.at_time(time);
+        AxisSolution unused;
+        compare(rest, replanned, unused);
+      }
     }
   }
+  // Remainders that are one piece exactly (the final hold, cruise and ramp): a target at the
+  // end of a hold at the start's acceleration (zero: a cruise), or of a ramp from it.
+  Comparison pieces;
+  for (std::size_t i = 0; i < n / 4; ++i) {
+    AxisProblem p = random_problem(rng, false);
+    const Limits& l = p.limits;
+    const double t = p.limits.amax / p.limits.jmax * rng.log_uniform(1e-3, 1.0);
+    State& s = p.start;
+    const int piece = static_cast<int>(i % 3);
+    if (piece == 1) s.a = 0.0;  // a cruise
+    if (piece == 1 && s.v == 0.0) s.v = 0.5 * l.vmax;
+    const double j = piece == 2 ? (rng.chance(0.5) ? l.jmax : -l.jmax) : 0.0;
+    p.target.p = s.p + t * (s.v + t * (s.a / 2 + t * j / 6));
+    p.target.v = s.v + t * (s.a + t * j / 2);
+    p.target.a = s.a + j * t;
+    AxisSolution unused;
+    compare(p, pieces, unused);
+  }
+  expect_same(pieces, "lone final pieces");
   expect_same(inside, "inside the limits");
   expect_same(outside, "starts outside the limits");
   expect_same(replanned, "remainders replanned from their own states");

@@ -93,58 +93,117 @@ constexpr std::uint8_t kFreeFinalSlot = 128;
 static_assert(2 * generated::kPositionFreeACaseCount <= kFreeOnLimitSlot);
 static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFreeFinalSlot);
 
-// Necessary conditions of a valid profile of a polynomial case, from the case's typed
-// properties (generated::CaseInfo: control signs, reached limits, final piece; derive/) and
+// Necessary conditions of a valid profile of a Step-1 case, from the case's typed properties
+// (generated::CaseInfo: control signs, reached limits, final piece, jerk signs; derive/) and
 // `in` (its direction's input, jerk 1), each in a few operations (docs/performance.md). False
 // only where the validation rejects every candidate the case could give: each condition holds
 // for any durations of the case's template that the validation accepts (after its clamping,
 // within its tolerances; kNecessaryConditionMargin is far beyond those), whatever root, polish
 // or refinement produced them.
-//  - UDDU ACC0, ACC1, ACC0_ACC1 (no cruise): where the acceleration crosses zero on its way down
-//    the velocity peaks, and the validation keeps that peak at or below the limit (or the start
-//    velocity, after a brake). With ACC0 the first ramp reaches aMax, so the peak is at least
-//    v0 + aMax^2 - a0^2 / 2 (the ramps up to aMax and down to zero; the hold adds), unless the
-//    acceleration never comes down to zero (ACC0 alone): then it rises again to af >= 0 and the
-//    final velocity vf is at least that bound less af^2 / 2. With ACC1 the hold at aMin and the
-//    ramp to af follow the peak, which is then at least vf + aMin^2 - af^2 / 2, unless the
-//    acceleration never was above zero (ACC1 alone: a0 <= 0), when the velocity only fell from
-//    v0 + a0^2 / 2 to that bound.
-//  - The final ramp pair (phases 1 and 3, jerk +1 then -1; derive/src/position_step1.cpp,
+//  - Peak (UDDU ACC0, ACC1, ACC0_ACC1; UDUD ACC0; no cruise): where the acceleration crosses
+//    zero on its way down the velocity peaks, and the validation keeps that peak at or below the
+//    limit (or the start velocity, after a brake). With ACC0 the first ramp reaches aMax, so the
+//    peak is at least v0 + aMax^2 - a0^2 / 2 (the ramps up to aMax and down to zero; the holds,
+//    and a UDUD rise before a later crossing, add), unless the acceleration never comes down to
+//    zero (ACC0 alone): then it ends at af >= 0 and the final velocity vf is at least that bound
+//    less af^2 / 2. With UDDU ACC1 the hold at aMin and the ramp to af follow the peak, which is
+//    then at least vf + aMin^2 - af^2 / 2, unless the acceleration never was above zero (ACC1
+//    alone: a0 <= 0), when the velocity only fell from v0 + a0^2 / 2 to that bound.
+//  - UdudCruise (UDUD with VEL): after the cruise at vMax the acceleration rises to a5 >=
+//    max(0, af) and falls to af, so vf >= vMax + af |af| / 2.
+//  - RampPair (the final ramp pair: phases 1 and 3, jerk +1 then -1; derive/src/position_step1.cpp,
 //    ramp_pair_case): its peak acceleration am lies between max(a0, af) and aMax, and its end
 //    velocity v0 + am^2 - (a0^2 + af^2) / 2 must be vf: so vf - v0 + (a0^2 + af^2) / 2 lies
 //    within the squares of that interval.
-bool may_be_valid(const generated::CaseInfo& info, const generated::CaseInput& in) noexcept {
-  const bool pair = info.final_piece == generated::FinalPiece::RampPairFromPosition;
-  const bool peak = info.signs == generated::CaseSigns::UDDU &&
-                    info.final_piece == generated::FinalPiece::None && !info.limits.vel &&
-                    (info.limits.acc0 || info.limits.acc1);
-  if (!pair && !peak) return true;
+//  - LoneRamp (the final ramp, phase 7, from the acceleration): its end velocity
+//    v0 + (af^2 - a0^2) / (2 j) must be vf.
+//  - LoneHold (the final hold and cruise: one phase of zero jerk): the acceleration stays a0,
+//    which must be af.
+enum class Condition : std::uint8_t { None, Peak, UdudCruise, RampPair, LoneRamp, LoneHold };
+
+constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
+  using generated::CaseSigns;
+  using generated::FinalPiece;
+  switch (info.final_piece) {
+    case FinalPiece::None:
+      break;
+    case FinalPiece::RampPairFromPosition:
+      return Condition::RampPair;
+    case FinalPiece::Ramp:
+      return Condition::LoneRamp;
+    case FinalPiece::Hold:
+    case FinalPiece::Cruise:
+      return Condition::LoneHold;
+    default:
+      return Condition::None;
+  }
+  if (info.signs == CaseSigns::UDUD && info.limits.vel) return Condition::UdudCruise;
+  if (info.limits.vel) return Condition::None;
+  if (info.signs == CaseSigns::UDDU && (info.limits.acc0 || info.limits.acc1)) {
+    return Condition::Peak;
+  }
+  if (info.signs == CaseSigns::UDUD && info.limits.acc0 && !info.limits.acc1) {
+    return Condition::Peak;
+  }
+  return Condition::None;
+}
+
+template <std::size_t N>
+constexpr std::array<Condition, N> conditions_of(const std::array<generated::CaseInfo, N>& cases) {
+  std::array<Condition, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = condition_of(cases[i]);
+  return out;
+}
+
+constexpr auto kStep1Conditions = conditions_of(generated::kPositionStep1Cases);
+// (The derivation behind each condition: the templates' jerk signs, as the comment says.)
+static_assert(generated::kPositionStep1Cases[kFinalRampCase].jerk_signs[6] == 1);
+static_assert(kStep1Conditions[static_cast<int>(generated::PositionStep1Case::UdduNone)] ==
+              Condition::None);
+
+bool may_be_valid(Condition condition, const generated::CaseInfo& info,
+                  const generated::CaseInput& in) noexcept {
   const double a_abs = in.aMax - in.aMin + std::abs(in.a0) + std::abs(in.af);
   const double v_abs = std::abs(in.vMax) + std::abs(in.v0) + std::abs(in.vf);
-  if (pair) {
-    const double lo = std::max(in.a0, in.af), hi = in.aMax;
-    const double margin = tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs);
-    const double square = in.vf - in.v0 + (in.a0 * in.a0 + in.af * in.af) / 2;
-    const double least = lo > 0.0 ? lo * lo : hi < 0.0 ? hi * hi : 0.0;
-    const double most = std::max(lo * lo, hi * hi);
-    return !(lo > hi + margin || square < least - margin || square > most + margin);
+  const double margin = tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs);
+  switch (condition) {
+    case Condition::None:
+      return true;
+    case Condition::RampPair: {
+      const double lo = std::max(in.a0, in.af), hi = in.aMax;
+      const double square = in.vf - in.v0 + (in.a0 * in.a0 + in.af * in.af) / 2;
+      const double least = lo > 0.0 ? lo * lo : hi < 0.0 ? hi * hi : 0.0;
+      const double most = std::max(lo * lo, hi * hi);
+      return !(lo > hi + margin || square < least - margin || square > most + margin);
+    }
+    case Condition::LoneRamp: {
+      const double j = info.jerk_signs[6];
+      return !(std::abs(in.vf - in.v0 - (in.af * in.af - in.a0 * in.a0) / (2 * j)) > margin);
+    }
+    case Condition::LoneHold:
+      return !(std::abs(in.af - in.a0) >
+               tolerance::kNecessaryConditionMargin * a_abs + std::numeric_limits<double>::min());
+    case Condition::UdudCruise:
+      return !(in.vf - in.af * std::abs(in.af) / 2 < in.vMax - margin);
+    case Condition::Peak:
+      break;
   }
   // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
   // to the velocities over aMax times the accelerations: allowed for.)
-  const double margin =
-      tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs + v_abs * a_abs / in.aMax) +
-      4.0 * detail::envelope_edge_ramp(in) * a_abs;
-  const double cap = std::max(in.vMax, in.v0) + margin;
+  const double peak_margin = margin +
+                             tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
+                             4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  const double cap = std::max(in.vMax, in.v0) + peak_margin;
   if (info.limits.acc0) {
     const double least = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
-    const bool no_crossing =
-        !info.limits.acc1 && in.af >= -margin && in.vf + in.af * in.af / 2 >= least - margin;
+    const bool no_crossing = !info.limits.acc1 && in.af >= -peak_margin &&
+                             in.vf + in.af * in.af / 2 >= least - peak_margin;
     if (least > cap && !no_crossing) return false;
   }
-  if (info.limits.acc1) {
+  if (info.limits.acc1) {  // (UDDU only)
     const double least = in.vf + in.aMin * in.aMin - in.af * in.af / 2;
-    const bool no_crossing =
-        !info.limits.acc0 && in.a0 <= margin && least <= in.v0 + in.a0 * in.a0 / 2 + margin;
+    const bool no_crossing = !info.limits.acc0 && in.a0 <= peak_margin &&
+                             least <= in.v0 + in.a0 * in.a0 / 2 + peak_margin;
     if (least > cap && !no_crossing) return false;
   }
   return true;
@@ -486,8 +545,10 @@ struct Search {
   void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
     const int case_index = generated_case(slot);
     const auto& info = generated::kPositionStep1Cases[case_index];
-    // (Only a polynomial case is worth a condition: an explicit one costs little more.)
-    if (info.degree != 0 && skip_impossible && !may_be_valid(info, in)) return;
+    const Condition condition = kStep1Conditions[case_index];
+    if (condition != Condition::None && skip_impossible && !may_be_valid(condition, info, in)) {
+      return;
+    }
     ++solution.cases_evaluated;
     // The table's degree is the generated polynomial's (0: explicit durations), so an
     // explicit case builds no polynomial.
