@@ -707,7 +707,9 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   // A profile whose values overflowed is no answer (never an ok with a non-finite value).
   std::size_t finite = 0;
   for (std::size_t i = 0; i < solution.valid_count; ++i) {
-    if (solution.valid[i].finite()) solution.valid[finite++] = solution.valid[i];
+    if (!solution.valid[i].finite()) continue;
+    if (finite != i) solution.valid[finite] = solution.valid[i];  // (no copy onto itself)
+    ++finite;
   }
   solution.valid_count = finite;
   if (solution.valid_count == 0) return Result::ErrorNoProfile;
