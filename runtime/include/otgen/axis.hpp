@@ -58,7 +58,7 @@ Result validate_axis_problem(const AxisProblem& problem, const char** message) n
 
 // Which Step-1 cases a solve evaluates. `SkipImpossible` (the default): a polynomial case a
 // necessary condition of its valid profiles rules out, in a few operations, is not evaluated
-// (no polynomial, roots or back-substitution; docs/performance.md, "Necessary conditions");
+// (no polynomial, roots or back-substitution; docs/performance.md, section 5);
 // the conditions only hold where the validation would reject every candidate of the case, so
 // the valid profiles are the same. `All`: every case, as before (tests compare the two).
 enum class Step1Cases : std::uint8_t { SkipImpossible, All };
