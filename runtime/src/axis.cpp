@@ -109,6 +109,12 @@ static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFree
 //    less af^2 / 2. With UDDU ACC1 the hold at aMin and the ramp to af follow the peak, which is
 //    then at least vf + aMin^2 - af^2 / 2, unless the acceleration never was above zero (ACC1
 //    alone: a0 <= 0), when the velocity only fell from v0 + a0^2 / 2 to that bound.
+//  - UdduCruise (UDDU with VEL): the cruise at vMax is reached through the hold at aMax (ACC0)
+//    exactly where the ramps up to aMax and down to zero do not overshoot it, the bound of Peak
+//    at most vMax (the hold's duration is that difference over aMax), and without it where they
+//    would (the first ramp's peak at most aMax); it is left through the hold at aMin (ACC1)
+//    exactly where vf + aMin^2 - af^2 / 2 is at most vMax, and without it where that is at least
+//    vMax. So of the four cruise cases of a direction one passes (both, on a boundary).
 //  - UdudCruise (UDUD with VEL): after the cruise at vMax the acceleration rises to a5 >=
 //    max(0, af) and falls to af, so vf >= vMax + af |af| / 2.
 //  - RampPair (the final ramp pair: phases 1 and 3, jerk +1 then -1; derive/src/position_step1.cpp,
@@ -119,7 +125,15 @@ static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFree
 //    v0 + (af^2 - a0^2) / (2 j) must be vf.
 //  - LoneHold (the final hold and cruise: one phase of zero jerk): the acceleration stays a0,
 //    which must be af.
-enum class Condition : std::uint8_t { None, Peak, UdudCruise, RampPair, LoneRamp, LoneHold };
+enum class Condition : std::uint8_t {
+  None,
+  Peak,
+  UdduCruise,
+  UdudCruise,
+  RampPair,
+  LoneRamp,
+  LoneHold
+};
 
 constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
   using generated::CaseSigns;
@@ -138,7 +152,8 @@ constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
       return Condition::None;
   }
   if (info.signs == CaseSigns::UDUD && info.limits.vel) return Condition::UdudCruise;
-  if (info.limits.vel) return Condition::None;
+  if (info.limits.vel)
+    return info.signs == CaseSigns::UDDU ? Condition::UdduCruise : Condition::None;
   if (info.signs == CaseSigns::UDDU && (info.limits.acc0 || info.limits.acc1)) {
     return Condition::Peak;
   }
@@ -186,6 +201,7 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
     case Condition::UdudCruise:
       return !(in.vf - in.af * std::abs(in.af) / 2 < in.vMax - margin);
     case Condition::Peak:
+    case Condition::UdduCruise:
       break;
   }
   // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
@@ -193,6 +209,15 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
   const double peak_margin = margin +
                              tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
                              4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  if (condition == Condition::UdduCruise) {
+    const double up = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
+    const double down = in.vf + in.aMin * in.aMin - in.af * in.af / 2;
+    const bool up_ok =
+        info.limits.acc0 ? !(up > in.vMax + peak_margin) : !(up < in.vMax - peak_margin);
+    const bool down_ok =
+        info.limits.acc1 ? !(down > in.vMax + peak_margin) : !(down < in.vMax - peak_margin);
+    return up_ok && down_ok;
+  }
   const double cap = std::max(in.vMax, in.v0) + peak_margin;
   if (info.limits.acc0) {
     const double least = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
