@@ -94,6 +94,147 @@ constexpr std::uint8_t kFreeFinalSlot = 128;
 static_assert(2 * generated::kPositionFreeACaseCount <= kFreeOnLimitSlot);
 static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFreeFinalSlot);
 
+// Necessary conditions of a valid profile of a Step-1 case, from the case's typed properties
+// (generated::CaseInfo: control signs, reached limits, final piece, jerk signs; derive/) and
+// `in` (its direction's input, jerk 1), each in a few operations (docs/performance.md). False
+// only where the validation rejects every candidate the case could give: each condition holds
+// for any durations of the case's template that the validation accepts (after its clamping,
+// within its tolerances; kNecessaryConditionMargin is far beyond those), whatever root, polish
+// or refinement produced them.
+//  - Peak (UDDU ACC0, ACC1, ACC0_ACC1; UDUD ACC0; no cruise): where the acceleration crosses
+//    zero on its way down the velocity peaks, and the validation keeps that peak at or below the
+//    limit (or the start velocity, after a brake). With ACC0 the first ramp reaches aMax, so the
+//    peak is at least v0 + aMax^2 - a0^2 / 2 (the ramps up to aMax and down to zero; the holds,
+//    and a UDUD rise before a later crossing, add), unless the acceleration never comes down to
+//    zero (ACC0 alone): then it ends at af >= 0 and the final velocity vf is at least that bound
+//    less af^2 / 2. With UDDU ACC1 the hold at aMin and the ramp to af follow the peak, which is
+//    then at least vf + aMin^2 - af^2 / 2, unless the acceleration never was above zero (ACC1
+//    alone: a0 <= 0), when the velocity only fell from v0 + a0^2 / 2 to that bound.
+//  - UdduCruise (UDDU with VEL): the cruise at vMax is reached through the hold at aMax (ACC0)
+//    exactly where the ramps up to aMax and down to zero do not overshoot it, the bound of Peak
+//    at most vMax (the hold's duration is that difference over aMax), and without it where they
+//    would (the first ramp's peak at most aMax); it is left through the hold at aMin (ACC1)
+//    exactly where vf + aMin^2 - af^2 / 2 is at most vMax, and without it where that is at least
+//    vMax. So of the four cruise cases of a direction one passes (both, on a boundary).
+//  - UdudCruise (UDUD with VEL): after the cruise at vMax the acceleration rises to a5 >=
+//    max(0, af) and falls to af, so vf >= vMax + af |af| / 2.
+//  - RampPair (the final ramp pair: phases 1 and 3, jerk +1 then -1; derive/src/position_step1.cpp,
+//    ramp_pair_case): its peak acceleration am lies between max(a0, af) and aMax, and its end
+//    velocity v0 + am^2 - (a0^2 + af^2) / 2 must be vf: so vf - v0 + (a0^2 + af^2) / 2 lies
+//    within the squares of that interval.
+//  - LoneRamp (the final ramp, phase 7, from the acceleration): its end velocity
+//    v0 + (af^2 - a0^2) / (2 j) must be vf.
+//  - LoneHold (the final hold and cruise: one phase of zero jerk): the acceleration stays a0,
+//    which must be af.
+enum class Condition : std::uint8_t {
+  None,
+  Peak,
+  UdduCruise,
+  UdudCruise,
+  RampPair,
+  LoneRamp,
+  LoneHold
+};
+
+constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
+  using generated::CaseSigns;
+  using generated::FinalPiece;
+  switch (info.final_piece) {
+    case FinalPiece::None:
+      break;
+    case FinalPiece::RampPairFromPosition:
+      return Condition::RampPair;
+    case FinalPiece::Ramp:
+      return Condition::LoneRamp;
+    case FinalPiece::Hold:
+    case FinalPiece::Cruise:
+      return Condition::LoneHold;
+    default:
+      return Condition::None;
+  }
+  if (info.signs == CaseSigns::UDUD && info.limits.vel) return Condition::UdudCruise;
+  if (info.limits.vel)
+    return info.signs == CaseSigns::UDDU ? Condition::UdduCruise : Condition::None;
+  if (info.signs == CaseSigns::UDDU && (info.limits.acc0 || info.limits.acc1)) {
+    return Condition::Peak;
+  }
+  if (info.signs == CaseSigns::UDUD && info.limits.acc0 && !info.limits.acc1) {
+    return Condition::Peak;
+  }
+  return Condition::None;
+}
+
+template <std::size_t N>
+constexpr std::array<Condition, N> conditions_of(const std::array<generated::CaseInfo, N>& cases) {
+  std::array<Condition, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = condition_of(cases[i]);
+  return out;
+}
+
+constexpr auto kStep1Conditions = conditions_of(generated::kPositionStep1Cases);
+// (The derivation behind each condition: the templates' jerk signs, as the comment says.)
+static_assert(generated::kPositionStep1Cases[kFinalRampCase].jerk_signs[6] == 1);
+static_assert(kStep1Conditions[static_cast<int>(generated::PositionStep1Case::UdduNone)] ==
+              Condition::None);
+
+bool may_be_valid(Condition condition, const generated::CaseInfo& info,
+                  const generated::CaseInput& in) noexcept {
+  const double a_abs = in.aMax - in.aMin + std::abs(in.a0) + std::abs(in.af);
+  const double v_abs = std::abs(in.vMax) + std::abs(in.v0) + std::abs(in.vf);
+  const double margin = tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs);
+  switch (condition) {
+    case Condition::None:
+      return true;
+    case Condition::RampPair: {
+      const double lo = std::max(in.a0, in.af), hi = in.aMax;
+      const double square = in.vf - in.v0 + (in.a0 * in.a0 + in.af * in.af) / 2;
+      const double least = lo > 0.0 ? lo * lo : hi < 0.0 ? hi * hi : 0.0;
+      const double most = std::max(lo * lo, hi * hi);
+      return !(lo > hi + margin || square < least - margin || square > most + margin);
+    }
+    case Condition::LoneRamp: {
+      const double j = info.jerk_signs[6];
+      return !(std::abs(in.vf - in.v0 - (in.af * in.af - in.a0 * in.a0) / (2 * j)) > margin);
+    }
+    case Condition::LoneHold:
+      return !(std::abs(in.af - in.a0) >
+               tolerance::kNecessaryConditionMargin * a_abs + std::numeric_limits<double>::min());
+    case Condition::UdudCruise:
+      return !(in.vf - in.af * std::abs(in.af) / 2 < in.vMax - margin);
+    case Condition::Peak:
+    case Condition::UdduCruise:
+      break;
+  }
+  // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
+  // to the velocities over aMax times the accelerations: allowed for.)
+  const double peak_margin = margin +
+                             tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
+                             4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  if (condition == Condition::UdduCruise) {
+    const double up = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
+    const double down = in.vf + in.aMin * in.aMin - in.af * in.af / 2;
+    const bool up_ok =
+        info.limits.acc0 ? !(up > in.vMax + peak_margin) : !(up < in.vMax - peak_margin);
+    const bool down_ok =
+        info.limits.acc1 ? !(down > in.vMax + peak_margin) : !(down < in.vMax - peak_margin);
+    return up_ok && down_ok;
+  }
+  const double cap = std::max(in.vMax, in.v0) + peak_margin;
+  if (info.limits.acc0) {
+    const double least = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
+    const bool no_crossing = !info.limits.acc1 && in.af >= -peak_margin &&
+                             in.vf + in.af * in.af / 2 >= least - peak_margin;
+    if (least > cap && !no_crossing) return false;
+  }
+  if (info.limits.acc1) {  // (UDDU only)
+    const double least = in.vf + in.aMin * in.aMin - in.af * in.af / 2;
+    const bool no_crossing = !info.limits.acc0 && in.a0 <= peak_margin &&
+                             least <= in.v0 + in.a0 * in.a0 / 2 + peak_margin;
+    if (least > cap && !no_crossing) return false;
+  }
+  return true;
+}
+
 struct Search {
   const AxisProblem& problem;
   const detail::Scale& scale;
@@ -106,7 +247,8 @@ struct Search {
   // than the exact minimum of the rounded inputs (the exact reference counts those). The other
   // pinned UDUD templates get none.
   double position_resolution = 0.0;
-  bool touching = false;  // roots are the polynomials' touching points (second pass)
+  bool touching = false;        // roots are the polynomials' touching points (second pass)
+  bool skip_impossible = true;  // Step1Cases::SkipImpossible (may_be_valid)
   // The candidate under validation, one per search: its boundary states are zeroed on
   // construction (State's initializers), which is not worth doing for every slot. Nothing
   // reads it before a validation that integrated it (position_error finite) writes it whole.
@@ -429,6 +571,10 @@ struct Search {
   void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
     const int case_index = generated_case(slot);
     const auto& info = generated::kPositionStep1Cases[case_index];
+    const Condition condition = kStep1Conditions[case_index];
+    if (condition != Condition::None && skip_impossible && !may_be_valid(condition, info, in)) {
+      return;
+    }
     ++solution.cases_evaluated;
     // The table's degree is the generated polynomial's (0: explicit durations), so an
     // explicit case builds no polynomial.
@@ -519,7 +665,8 @@ struct Search {
 namespace {
 
 // Step 1 from a start inside the limits.
-Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order) noexcept {
+Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order,
+                    Step1Cases cases) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
   const generated::CaseInput inputs[2] = {
       detail::normalized_input(problem, scale, Direction::Up),
@@ -527,6 +674,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};
+  search.skip_impossible = cases == Step1Cases::SkipImpossible;
   search.position_resolution = detail::position_resolution(problem, scale);
   static const CaseOrder kCold;
 
@@ -585,7 +733,9 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   // A profile whose values overflowed is no answer (never an ok with a non-finite value).
   std::size_t finite = 0;
   for (std::size_t i = 0; i < solution.valid_count; ++i) {
-    if (solution.valid[i].finite()) solution.valid[finite++] = solution.valid[i];
+    if (!solution.valid[i].finite()) continue;
+    if (finite != i) solution.valid[finite] = solution.valid[i];  // (no copy onto itself)
+    ++finite;
   }
   solution.valid_count = finite;
   // Just off a final piece the cases may all lose the profile to cancellation: Step 2 near the
@@ -626,11 +776,11 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
 // odd again; otherwise (never seen) the direct profiles are left as they are. The direct
 // optimum stays the optimum. Bounded: one more Step-1 search.
 void append_braked(const AxisProblem& rest, const detail::Brake& brake, const State& start,
-                   AxisSolution& direct) noexcept {
+                   AxisSolution& direct, Step1Cases cases) noexcept {
   const std::size_t n = direct.valid_count;
   if (n % 2 != 0 || (rest.target.v == 0.0 && rest.target.a == 0.0)) return;
   AxisSolution braked;
-  if (is_error(solve_inside(rest, braked, nullptr))) return;
+  if (is_error(solve_inside(rest, braked, nullptr, cases))) return;
   direct.cases_evaluated += braked.cases_evaluated;
   const std::size_t m = braked.valid_count;
   if (m % 2 == 0 || n + m > kMaxValidProfiles) return;
@@ -654,7 +804,8 @@ bool at_target(const AxisProblem& p) noexcept {
 
 }  // namespace
 
-Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* order) noexcept {
+Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* order,
+                  Step1Cases cases) noexcept {
   solution.shapes_evaluated = 0;  // (Step 2 counts its own, in synchronize_time_solved)
   const Result valid = validate_axis_problem(given, nullptr);
   if (is_error(valid)) return valid;
@@ -672,7 +823,7 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
                         (problem.start.a != 0.0 ||
                          (problem.interface == Interface::Position && problem.start.v != 0.0));
     if (moving && !detail::start_outside_limits(problem) &&
-        !is_error(solve_inside(problem, solution, nullptr))) {
+        !is_error(solve_inside(problem, solution, nullptr, cases))) {
       for (std::size_t i = 0; i < solution.valid_count; ++i) {
         if (solution.valid[i].duration > 0.0) solution.valid[loops++] = solution.valid[i];
       }
@@ -687,10 +838,11 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
     solution.optimal = p;
     return Result::Working;
   }
-  if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order);
+  if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order, cases);
   detail::Brake brake;
   AxisProblem rest = problem;
-  if (!detail::start_beyond_limits(problem) && !is_error(solve_inside(problem, solution, order))) {
+  if (!detail::start_beyond_limits(problem) &&
+      !is_error(solve_inside(problem, solution, order, cases))) {
     // The target is met before the velocity crosses its limit, but only within a bounded set
     // of durations: a later arrival crosses the limit, so it brakes first. The braked
     // profiles follow the direct ones, so that time synchronization sees the durations in
@@ -698,14 +850,14 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
     // no profile of the templates: ErrorSynchronization).
     detail::compute_brake(problem, brake);
     rest.start = brake.end;
-    append_braked(rest, brake, problem.start, solution);
+    append_braked(rest, brake, problem.start, solution, cases);
     return Result::Working;
   }
 
   // A start outside the limits: brake back inside, then the time-optimal profile.
   detail::compute_brake(problem, brake);
   rest.start = brake.end;
-  const Result r = solve_inside(rest, solution, order);
+  const Result r = solve_inside(rest, solution, order, cases);
   if (is_error(r)) return r;
   for (std::size_t i = 0; i < solution.valid_count; ++i) {
     prepend_brake(brake, problem.start, solution.valid[i]);
