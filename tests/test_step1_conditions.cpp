@@ -17,6 +17,7 @@
 #include "otgen/axis.hpp"
 #include "otgen/types.hpp"
 #include "support/reference_sets.hpp"
+#include "support/splitmix_rng.hpp"
 
 namespace otgen::testing {
 namespace {
@@ -26,24 +27,7 @@ std::size_t count(std::size_t default_count) {
   return e != nullptr && std::string(e) == "1" ? 100 * default_count : default_count;
 }
 
-// splitmix64: reproducible on every platform.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
-  bool chance(double p) { return uniform() < p; }
-
- private:
-  std::uint64_t state_;
-};
+using Rng = SplitMixRng;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
