@@ -9,6 +9,7 @@
 #include <string>
 
 #include "otgen/axis.hpp"
+#include "support/closed_loop.hpp"
 #include "support/fingerprint.hpp"
 #include "verifier/verifier.hpp"
 
@@ -70,6 +71,40 @@ TEST(BrakeFarEdge, FingerprintProblemsAllSolve) {
               solved, unreachable, failed, wrong);
   EXPECT_EQ(failed, 0u);
   EXPECT_EQ(wrong, 0u);
+}
+
+// In a closed loop: memoryless replanning every cycle from the state the last plan commanded,
+// about 200 cycles per plan, for the first ten of the fingerprint's problems that were
+// ErrorNoProfile (indices 33 to 5947 of its single-axis problems): every replan ok and verified,
+// each ending when the one before it did (Bellman), the loop finishing in the cycle the first plan
+// said. The replans start inside the brake, on the far edge and after it.
+TEST(BrakeFarEdge, ClosedLoopsReplanFromTheirOwnStates) {
+  const std::size_t indices[] = {33, 1618, 1883, 2386, 2551, 2943, 3438, 3889, 5529, 5947};
+  FingerprintRng rng(0x5eed2026);
+  std::size_t next = 0, loops = 0, cycles = 0;
+  for (std::size_t i = 0; next < std::size(indices); ++i) {
+    AxisProblem p;
+    random_axis(rng, p.start, p.target, p.limits, p.interface);
+    if (i != indices[next]) continue;
+    ++next;
+    AxisSolution s;
+    ASSERT_EQ(solve_axis(p, s), Result::Working) << "problem " << i;
+    closed_loop::Loop loop;
+    loop.problem.axes = 1;
+    loop.problem.index = i;
+    loop.problem.axis[0].problem = p;
+    loop.problem.axis[0].degenerated = true;
+    loop.sync = Synchronization::None;
+    loop.cycle = 1 / 200.5;  // of the first plan (a sub-cycle remainder at the end)
+    loop.feedback = closed_loop::Feedback::Replan;
+    const closed_loop::LoopOutcome out = closed_loop::run_loop(loop);
+    EXPECT_TRUE(out.passed) << "problem " << i << ": " << out.failure << "\n" << out.reproducer;
+    loops += out.passed;
+    cycles += out.cycles;
+    EXPECT_EQ(out.cycles, out.expected_cycles) << "problem " << i;
+  }
+  std::printf("%zu of %zu loops passed, %zu cycles\n", loops, std::size(indices), cycles);
+  EXPECT_GE(cycles, 200 * std::size(indices));
 }
 
 }  // namespace

@@ -83,7 +83,8 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
 // start is outside the limits (before and after the brake): docs/performance.md. Where no
 // shape has one from a start inside the limits, a Step-1 final piece (the remainder of a
 // profile replanned inside its last phases) whose duration is `duration` to the
-// synchronization's rounding (1e-10 of max(1 s, duration)) is taken, with its own duration.
+// synchronization's rounding (1e-10 of max(1 s, duration)) is taken, with its own duration;
+// for a target at rest also a shorter one, which then holds the target until `duration`.
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
                             Direction first = Direction::Up, int preferred_slot = -1,
                             std::size_t* shapes_tried = nullptr,
