@@ -58,6 +58,7 @@
 #include <vector>
 
 #include "otgen/axis.hpp"
+#include "otgen/otgen.hpp"
 #include "otgen/types.hpp"
 #include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
@@ -563,6 +564,69 @@ TEST(NumericRange, RandomDegeneratedStartsSolveVerifyAndAreInvariant) {
       sum.problems, sum.solved, sum.braked, sum.scaled, sum.shortest, sum.longest, sum.max_mirror,
       sum.max_scale, sum.ill_conditioned);
   failures.report();
+}
+
+// Time synchronization over the same range: 2 to 4 axes, each a random problem or (one in five)
+// a degenerated start, whose own minima are within kMaxDuration. Every one must synchronize
+// (no ErrorSynchronization where each axis solves alone) with every axis verified at the
+// common duration (counted: how many took a duration past the slowest minimum, where an
+// inoperative interval of another axis holds it).
+TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
+  const std::size_t n = count(20000);
+  Rng rng(0x5A1C7u);
+  FailureLog log("time synchronization over the numeric range");
+  std::size_t solved = 0, braked = 0, later = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t axes = 2 + static_cast<std::size_t>(rng.uniform() * 3);
+    InputParameter<kDynamicDOFs> input(axes);
+    std::vector<AxisProblem> problems;
+    std::vector<bool> degenerated;
+    for (std::size_t k = 0; k < axes; ++k) {
+      degenerated.push_back(rng.chance(0.2));
+      problems.push_back(degenerated.back() ? random_degenerated_problem(rng)
+                                            : random_problem(rng));
+      input.current[k] = problems[k].start;
+      input.target[k] = problems[k].target;
+      input.limits[k] = problems[k].limits;
+    }
+    input.synchronization = Synchronization::Time;
+    std::string where = "problem " + std::to_string(i) + ":";
+    for (const AxisProblem& p : problems) where += "\n    " + describe(p);
+    Generator<kDynamicDOFs> generator(0.001);
+    Trajectory<kDynamicDOFs> trajectory;
+    const Result r = generator.calculate(input, trajectory);
+    if (is_error(r)) {
+      log.add(where, std::string("Generator::calculate returned ") + result_name(r));
+      continue;
+    }
+    ++solved;
+    const double T = trajectory.duration();
+    double slowest = 0.0;
+    for (std::size_t k = 0; k < axes; ++k) {
+      slowest = std::max(slowest, trajectory.independent_min_durations()[k]);
+      const Profile& profile = trajectory.profile(k);
+      if (profile.brake_duration() > 0.0) ++braked;
+      const VerifyReport report = verify_segments(profile, problems[k].target, problems[k].limits);
+      Tolerances tol;
+      tol.allow_start_excess = degenerated[k];
+      if (!ok(report, tol)) {
+        log.add(where, format("axis %.0f not verified: ", static_cast<double>(k)) +
+                           verify::failures(report, tol));
+      }
+      // (An axis whose own profile is within the synchronization's rounding of T, 1e-10 of
+      // it or below one second 1e-10 s, keeps that profile: a denormal residual at its target.)
+      if (!(std::fabs(profile.duration - T) <= kRelative * std::max(1.0, T))) {
+        log.add(where, format("axis %.0f lasts %.17g of the trajectory's %.17g",
+                              static_cast<double>(k), profile.duration, T));
+      }
+    }
+    if (T > slowest * (1 + kRelative)) ++later;
+  }
+  std::printf(
+      "[ synchronized numeric range ] %zu problems of 2 to 4 axes, %zu synchronized and "
+      "verified (%zu braked axes), %zu at a duration past the slowest minimum\n",
+      n, solved, braked, later);
+  log.report();
 }
 
 // Rest to rest only, over the whole range of displacements for each decade of limits.

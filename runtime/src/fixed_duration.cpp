@@ -303,6 +303,28 @@ bool settle_then_search(const AxisProblem& problem, double duration, Profile& ou
   return true;
 }
 
+// A braked start whose search failed was settled after the brake (settle_then_search on the
+// brake's end state, whose `out` has the settling ramp as its pre-trajectory): the brake's
+// pieces come first, then the ramp, in the brake's unused second piece or, after a ramp and a
+// hold at an acceleration limit, as the first phase's beginning where that phase is empty or
+// ramps with the same jerk (the ramp's end state is that of the phase's first part, so the
+// boundaries after it stay exact). False where neither fits (a first phase of opposite jerk).
+bool append_settle_to_brake(const detail::Brake& brake, Profile& out) noexcept {
+  const double ramp = out.brake_t[0], jerk = out.brake_j[0];
+  if (brake.t[1] == 0.0) {
+    out.brake_t = {brake.t[0], ramp};
+    out.brake_j = {brake.j[0], jerk};
+    return true;
+  }
+  if (out.t[0] > 0.0 && out.j[0] != jerk) return false;
+  out.t[0] += ramp;
+  out.j[0] = jerk;
+  out.boundary[0] = brake.end;
+  out.brake_t = brake.t;
+  out.brake_j = brake.j;
+  return true;
+}
+
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
@@ -335,10 +357,14 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
   AxisProblem rest = problem;
   rest.start = brake.end;
   const double remaining = duration - (brake.t[0] + brake.t[1]);
-  if (!(remaining > 0.0) || !search(rest, remaining, out, first, preferred_slot, order, tried))
+  if (!(remaining > 0.0)) return Result::ErrorSynchronization;
+  if (search(rest, remaining, out, first, preferred_slot, order, tried)) {
+    out.brake_t = brake.t;
+    out.brake_j = brake.j;
+  } else if (!settle_then_search(rest, remaining, out, first, preferred_slot, order, tried) ||
+             !append_settle_to_brake(brake, out)) {
     return Result::ErrorSynchronization;
-  out.brake_t = brake.t;
-  out.brake_j = brake.j;
+  }
   out.start = problem.start;
   out.duration = duration;
   return Result::Working;
