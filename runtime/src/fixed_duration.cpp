@@ -325,6 +325,67 @@ bool append_settle_to_brake(const detail::Brake& brake, Profile& out) noexcept {
   return true;
 }
 
+// A start beyond the limits: braked back inside, then searched from the brake's end, and where
+// no shape meets the rest of the duration from there, settled first (append_settle_to_brake).
+bool braked_search(const AxisProblem& problem, double duration, Profile& out, Direction first,
+                   int preferred_slot, const detail::PositionShapeOrder& order,
+                   std::size_t& tried) noexcept {
+  detail::Brake brake;
+  detail::compute_brake(problem, brake);
+  AxisProblem rest = problem;
+  rest.start = brake.end;
+  const double remaining = duration - (brake.t[0] + brake.t[1]);
+  if (!(remaining > 0.0)) return false;
+  if (search(rest, remaining, out, first, preferred_slot, order, tried)) {
+    out.brake_t = brake.t;
+    out.brake_j = brake.j;
+  } else if (!settle_then_search(rest, remaining, out, first, preferred_slot, order, tried) ||
+             !append_settle_to_brake(brake, out)) {
+    return false;
+  }
+  out.start = problem.start;
+  out.duration = duration;
+  return true;
+}
+
+// Makes the last phase free (zero duration) by dropping a phase of zero duration before it,
+// whose start and end states are one: the later phases move up by one. False where all seven
+// last.
+bool free_last_phase(Profile& p) noexcept {
+  if (p.t[kPhases - 1] == 0.0) return true;
+  std::size_t empty = 0;
+  while (empty < kPhases && p.t[empty] != 0.0) ++empty;
+  if (empty == kPhases) return false;
+  for (std::size_t k = empty; k + 1 < kPhases; ++k) {
+    p.t[k] = p.t[k + 1];
+    p.j[k] = p.j[k + 1];
+    p.boundary[k] = p.boundary[k + 1];  // the start of the phase that moved up
+  }
+  p.t[kPhases - 1] = 0.0;
+  p.j[kPhases - 1] = 0.0;
+  p.boundary[kPhases - 1] = p.boundary[kPhases];
+  return true;
+}
+
+// The last resort for a target at rest: the axis arrives on its own optimum and holds the
+// target until `duration` (in its last phase, freed where the optimum uses it). Its motion can
+// lie below the positions' resolution (a stop of 1e-8 m at p = 2e8, whose ulp is 3e-8): the
+// optimum then ends within that resolution, as Step 1 allows, while the shapes solve for the
+// position exactly and meet it only from a duration a hundred times longer (Ruckig 0.17.3's
+// minimum). Only after every search failed, so no profile they find changes.
+bool arrive_and_wait(const AxisProblem& problem, double duration, const Profile* own_optimum,
+                     Profile& out) noexcept {
+  const bool at_rest = problem.target.v == 0.0 && problem.target.a == 0.0 && !problem.free.any();
+  if (!at_rest || own_optimum == nullptr || !(own_optimum->duration <= duration)) return false;
+  Profile arrival = *own_optimum;
+  if (!free_last_phase(arrival)) return false;
+  out = arrival;
+  hold_at_rest(duration, out);
+  // Past the Step-2 slots, where final_piece puts the same Step-1 case: never a preferred shape.
+  out.slot = static_cast<std::uint8_t>(2 * generated::kPositionStep2CaseCount + own_optimum->slot);
+  return true;
+}
+
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
@@ -340,34 +401,20 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
           : detail::kPositionIndexOrder;
   std::size_t unused = 0;
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
+  bool found = false;
   if (!detail::start_outside_limits(problem)) {
-    if (search(problem, duration, out, first, preferred_slot, order, tried)) return Result::Working;
-    if (final_piece(problem, duration, out, tried)) return Result::Working;
-    return settle_then_search(problem, duration, out, first, preferred_slot, order, tried)
-               ? Result::Working
-               : Result::ErrorSynchronization;
+    found = search(problem, duration, out, first, preferred_slot, order, tried) ||
+            final_piece(problem, duration, out, tried) ||
+            settle_then_search(problem, duration, out, first, preferred_slot, order, tried);
+  } else {
+    // Outside only by the envelope: met before the velocity crosses its limit, or braked.
+    found = (!detail::start_beyond_limits(problem) &&
+             search(problem, duration, out, first, preferred_slot, order, tried)) ||
+            braked_search(problem, duration, out, first, preferred_slot, order, tried);
   }
-  // Outside only by the envelope: met before the velocity crosses its limit, or braked.
-  if (!detail::start_beyond_limits(problem) &&
-      search(problem, duration, out, first, preferred_slot, order, tried)) {
-    return Result::Working;
-  }
-  detail::Brake brake;
-  detail::compute_brake(problem, brake);
-  AxisProblem rest = problem;
-  rest.start = brake.end;
-  const double remaining = duration - (brake.t[0] + brake.t[1]);
-  if (!(remaining > 0.0)) return Result::ErrorSynchronization;
-  if (search(rest, remaining, out, first, preferred_slot, order, tried)) {
-    out.brake_t = brake.t;
-    out.brake_j = brake.j;
-  } else if (!settle_then_search(rest, remaining, out, first, preferred_slot, order, tried) ||
-             !append_settle_to_brake(brake, out)) {
-    return Result::ErrorSynchronization;
-  }
-  out.start = problem.start;
-  out.duration = duration;
-  return Result::Working;
+  return found || arrive_and_wait(problem, duration, own_optimum, out)
+             ? Result::Working
+             : Result::ErrorSynchronization;
 }
 
 }  // namespace otgen
