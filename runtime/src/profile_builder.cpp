@@ -130,6 +130,70 @@ void level_end(const AxisProblem& problem, Profile& p) noexcept {
   p.t[ramp] += shift;
 }
 
+// A ramp from a hold onto a velocity limit ends on the limit in the segments too. The velocity
+// the segments (t, j) reach there is v0 plus the phases' a t + j t^2 / 2, each rounded in
+// physical units: a few ulps of the velocity swing off the limit the validation snapped the
+// cruise onto, which beside a limit 10^4 times smaller than the swing is beyond it by more than
+// its own rounding (8e-16 beyond vmax = 2.9e-5 after a swing of 0.46: 1.4e-11 of the limit,
+// which the independent verifier rejects). Where the segments' velocity is beyond by at most
+// the snap's tolerance (kSnapVelocity of the swing), the hold is shortened by that excess over
+// its acceleration, and the cruise after the ramp lengthened by as much (without one, at the
+// profile's end, the duration changes by that much); the states move by the excess, the
+// rounding of their own magnitudes. Bounded: one pass over the phases.
+void land_on_velocity_limits(const AxisProblem& problem, Profile& p) noexcept {
+  if (problem.interface != Interface::Position) return;
+  // Only beside a limit over 10^3 times smaller than the swing can a few ulps of the swing exceed
+  // the limit's own rounding; the swing is at most some times the start's and target's
+  // velocities and the limits' span.
+  const Limits& l = problem.limits;
+  const double span = std::abs(problem.start.v) + std::abs(problem.target.v) + l.vmax - l.vmin;
+  if (span < 100 * std::min(l.vmax, -l.vmin)) return;
+  ExactSum a, v;
+  a.add(problem.start.a);
+  v.add(problem.start.v);
+  double swing = std::abs(problem.start.v);
+  std::size_t hold = kPhases;  // the hold at an acceleration just before, if any
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    const double h = p.t[k], j = p.j[k];
+    if (!(h > 0.0)) continue;
+    // v += a h + j h^2 / 2 with a = a.hi + a.lo, and j h as its product and residual.
+    const double jh = j * h, jh_residual = std::fma(j, h, -jh);
+    v.add_product(a.hi, h);
+    v.add_product(a.lo, h);
+    v.add_product(jh, h / 2);
+    v.add_product(jh_residual, h / 2);
+    a.add_product(j, h);
+    swing += std::abs(p.boundary[k].a) * h + std::abs(jh) * h / 2;
+    const State& end = p.boundary[k + 1];
+    // (The state's velocity is the limit to the rounding of its scaling from the normalized
+    // units the validation snapped it in.)
+    const double near = tolerance::kSnapVelocity * swing;
+    const double vmax = problem.limits.vmax, vmin = problem.limits.vmin;
+    const bool onto_vmax = std::abs(end.v - vmax) <= near,
+               onto_vmin = std::abs(end.v - vmin) <= near;
+    if (j != 0.0 && end.a == 0.0 && (onto_vmax || onto_vmin) && hold != kPhases) {
+      const double excess = v.minus(onto_vmax ? vmax : vmin);
+      const bool beyond = onto_vmax ? excess > 0.0 : excess < 0.0;
+      const double level = p.boundary[hold].a;
+      const double shift = excess / level;  // the hold's velocity change: level * shift
+      if (beyond && std::abs(excess) <= tolerance::kSnapVelocity * swing && shift > 0.0 &&
+          p.t[hold] - shift > 0.0) {
+        const double before = p.t[hold];
+        p.t[hold] = before - shift;
+        const double cut = before - p.t[hold];  // (exact: the shift as the hold's ulps round it)
+        v.add_product(level, -cut);
+        const bool cruise = k + 1 < kPhases && p.j[k + 1] == 0.0 && p.t[k + 1] > 0.0;
+        if (cruise) {
+          p.t[k + 1] += cut;
+        } else {
+          p.duration -= cut;
+        }
+      }
+    }
+    hold = j == 0.0 && p.boundary[k].a != 0.0 ? k : kPhases;
+  }
+}
+
 }  // namespace
 
 void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction direction,
@@ -153,6 +217,7 @@ void fill_profile(const Candidate& c, const generated::CaseInfo& info, Direction
   p.duration = c.duration * scale.time;
   level_holds(problem, p);
   level_end(problem, p);
+  land_on_velocity_limits(problem, p);
   anchor_end_on_target(problem, p);
   // (The velocity interface's UD is its UDDU; a brake has no case of its own in a Profile.)
   p.signs = info.signs == generated::CaseSigns::UDUD ? ControlSigns::UDUD : ControlSigns::UDDU;

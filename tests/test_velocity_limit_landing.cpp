@@ -1,0 +1,82 @@
+// A ramp from a hold onto a velocity limit 10^4 times smaller than the velocity swing before it:
+// the segments (t, j), each rounded in physical units, reached the limit only to a few ulps of
+// that swing, 1e-12 to 1.4e-11 of the limit beyond it, which the independent verifier rejects
+// (its allowance is the limit's own rounding plus the drift of a plateau's rounding). The hold
+// before the ramp is now shortened by the excess the segments integrate to
+// (profile_builder.cpp, land_on_velocity_limits). Found by
+// NumericRange.RandomSynchronizedAxesSolveAndVerify's long run (5 of its 9 limit excesses in
+// 2·10^6 problems; the other 4 reach the limit without a hold before it, see the README).
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "otgen/otgen.hpp"
+#include "support/verified_synchronization.hpp"
+
+namespace otgen::testing {
+namespace {
+
+AxisProblem position_axis(State start, State target, Limits limits) {
+  AxisProblem p;
+  p.start = start;
+  p.target = target;
+  p.limits = limits;
+  return p;
+}
+
+// The first axis swings from -0.456 m/s onto vmax = 2.9e-5 and cruises there for 9,743 s; its
+// segments ended 8e-16 m/s beyond (1.4e-11 of the limit).
+TEST(VelocityLimitLanding, CruiseOnATinyVmaxAfterAHold) {
+  const std::vector<AxisProblem> axes{
+      position_axis({-0.0022104024873100176, -0.45617053387234896, 0},
+                    {-0.0062751954120483858, -1.1410703690242783, -22.342441137196005},
+                    {2.8922273171031075e-05, -2.1084616812814083, 3237.5699493233687,
+                     -107.3466758895413, 218.72972833130345}),
+      position_axis({-0.0060348721021213168, 1574.478468578468, -3.1178861634483477},
+                    {-0.0060349022590565826, 52351.707342295027, 25.213735000048679},
+                    {58497.564951304739, -6189.2050400187291, 30.209954688093877,
+                     -8.3968521074242179, 50.298089370736733})};
+  EXPECT_GT(synchronized(axes), 9744.0);
+}
+
+// The second axis swings from -650 m/s onto vmax = 0.084 (8.7e-12 of it beyond before).
+TEST(VelocityLimitLanding, CruiseOnASmallVmaxAfterALargeSwing) {
+  const std::vector<AxisProblem> axes{
+      position_axis({0, -765.67648440568178, 398.8325043271908},
+                    {0.46269009673721123, -225.75176848908274, -20.129132435974842},
+                    {1114.6833771511713, -1806.84991239482, 1937.0306112052419, -222.52455908022901,
+                     494.59815739854997}),
+      position_axis({84.100989277404452, -649.73767341221992, 0},
+                    {84.104707668539262, -3135.4828925144452, -5378.0738799885876},
+                    {0.084349459488885045, -3738.9473553697271, 507025.48561972566,
+                     -103845.96442923622, 4612.1923764593184}),
+      position_axis({0.68559650038608888, 0.00018550450878203199, 0},
+                    {-64.215469923316093, -0.00024035409764407815, 0},
+                    {0.00018550450878203199, -0.00034004019335640836, 1.8768368312005574,
+                     -15.585356524412965, 0.33231739318971487}),
+      position_axis({1.0084845216490437e-08, -7.6118174791162216, 0},
+                    {-1.1361198602729467e-07, -0.029626723545187483, -0.00053435099156558231},
+                    {0.00025892206966468648, -7.6118174791162216, 0.10241398700233513,
+                     -0.17523995474263385, 0.0020179903380966183})};
+  EXPECT_GT(synchronized(axes), 1.8e6);
+}
+
+// The third axis ends on its target velocity, vmax = 0.0085, after a swing to -2.7 m/s: the last
+// ramp comes from a hold (1.1e-12 of the limit beyond before).
+TEST(VelocityLimitLanding, TargetOnATinyVmaxAfterAHold) {
+  const std::vector<AxisProblem> axes{
+      position_axis({57.119231464208248, -3740.8625317772699, 0}, {-41864.641668271928, 0, 0},
+                    {67.394456653133517, -3740.8625317772699, 1226.2057818808044,
+                     -2379.5469519870157, 3.7546001822498747}),
+      position_axis({-17981684.330573685, 16.240386856318764, -0.0004547437940509788},
+                    {-17981684.330560524, -11.984190059736584, 0},
+                    {71.699618128218333, -11.984190059736584, 0.00059285848092598234,
+                     -0.0030804809335249076, 35.739244855099493}),
+      position_axis({-400.77291027205933, 0, 0}, {-15257.256399327036, 0.0085166707938047915, 0},
+                    {0.0085166707938047915, -96.644623979261212, 0.0011565141492312547,
+                     -2.6567386851537305, 3.9959581853506629e-06})};
+  EXPECT_GT(synchronized(axes), 10789.0);
+}
+
+}  // namespace
+}  // namespace otgen::testing
