@@ -386,6 +386,45 @@ bool arrive_and_wait(const AxisProblem& problem, double duration, const Profile*
   return true;
 }
 
+// Makes the first phase free by dropping a phase of zero duration after it: the earlier phases
+// move down by one. False where all seven last.
+bool free_first_phase(Profile& p) noexcept {
+  if (p.t[0] == 0.0) return true;
+  std::size_t empty = kPhases;
+  while (empty > 0 && p.t[empty - 1] != 0.0) --empty;
+  if (empty == 0) return false;
+  for (std::size_t k = empty - 1; k > 0; --k) {
+    p.t[k] = p.t[k - 1];
+    p.j[k] = p.j[k - 1];
+    p.boundary[k] = p.boundary[k - 1];  // the start of the phase that moved down
+  }
+  p.t[0] = 0.0;
+  p.j[0] = 0.0;
+  p.boundary[1] = p.boundary[0];
+  return true;
+}
+
+// The last resort for a start at rest: the axis holds its start until its own optimum, moved to
+// the end of `duration`, departs (in its first phase, freed where the optimum uses it). Beside
+// velocity limits 10^6 apart the shapes can miss a duration just past the axis' own minimum (a
+// creep at vmax = 2.6e-5 for 2.6e5 s behind a target moving at -43 m/s, asked to last 8% longer).
+// Only after every search failed, so no profile they find changes.
+bool wait_then_depart(const AxisProblem& problem, double duration, const Profile* own_optimum,
+                      Profile& out) noexcept {
+  const bool at_rest = problem.start.v == 0.0 && problem.start.a == 0.0;
+  if (!at_rest || own_optimum == nullptr || !(own_optimum->duration <= duration) ||
+      own_optimum->brake_duration() != 0.0) {
+    return false;
+  }
+  Profile departure = *own_optimum;
+  if (!free_first_phase(departure)) return false;
+  out = departure;
+  out.t[0] = duration - own_optimum->duration;
+  out.duration = duration;
+  out.slot = static_cast<std::uint8_t>(2 * generated::kPositionStep2CaseCount + own_optimum->slot);
+  return true;
+}
+
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
@@ -412,7 +451,8 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
              search(problem, duration, out, first, preferred_slot, order, tried)) ||
             braked_search(problem, duration, out, first, preferred_slot, order, tried);
   }
-  return found || arrive_and_wait(problem, duration, own_optimum, out)
+  return found || arrive_and_wait(problem, duration, own_optimum, out) ||
+                 wait_then_depart(problem, duration, own_optimum, out)
              ? Result::Working
              : Result::ErrorSynchronization;
 }

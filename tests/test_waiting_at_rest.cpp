@@ -1,11 +1,15 @@
-// An axis whose motion lies below its positions' resolution, synchronized to a slower one: a
-// stop of 1e-8 m at p = -4.4e8 (whose ulp is 6e-8). Step 1's optimum ends within that
-// resolution of the target; the shapes solve for the position exactly and meet it only at
-// durations far longer (Ruckig 0.17.3's own minimum of the first problem's axis is 0.0675 s
-// against otgen's 0.000626 s), so Step 2 had no profile of the synchronization time and the
-// problem ended in ErrorSynchronization. A target at rest is now reached on the axis' own
-// optimum and held until the synchronization time (fixed_duration.cpp, arrive_and_wait).
-// Found by NumericRange.RandomSynchronizedAxesSolveAndVerify's long run (6 of 2·10^6).
+// Step 2's last resorts for an axis at rest at one end (fixed_duration.cpp): where no shape has a
+// profile of the synchronization time, an axis whose target is at rest arrives on its own
+// optimum and holds the target (arrive_and_wait), and one that starts at rest holds its start
+// until its own optimum departs to end at that time (wait_then_depart). Found by
+// NumericRange.RandomSynchronizedAxesSolveAndVerify's long run, where 12 of 2·10^6 problems ended
+// in ErrorSynchronization: 6 now arrive and wait, 3 wait and depart (the other 3 have an axis
+// moving at both ends; see the README).
+//
+// Arriving: an axis whose motion lies below its positions' resolution, a stop of 1e-8 m at
+// p = -4.4e8 (whose ulp is 6e-8). Step 1's optimum ends within that resolution of the target;
+// the shapes solve for the position exactly and meet it only at durations far longer (Ruckig
+// 0.17.3's own minimum of the first problem's axis is 0.0675 s against otgen's 0.000626 s).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -84,6 +88,43 @@ TEST(ArriveAndWait, StopBelowThePositionResolutionAmongFourAxes) {
   ASSERT_EQ(minima.size(), 4u);
   EXPECT_EQ(T, minima[3]);
   expect_waits_at_target(axes[1], T);
+}
+
+// Departing: beside velocity limits 10^9 apart (vmax = 2.6e-5, vmin = -20424) the third axis
+// creeps at vmax for 2.6e5 s to get behind its target, which passes at -43 m/s; asked to last 8%
+// longer (the fourth axis' minimum), the shapes find no profile. It now waits 20,278 s first.
+TEST(WaitThenDepart, CreepBesideAVelocityLimitTenToTheNineTimesLarger) {
+  const std::vector<AxisProblem> axes{
+      position_axis({176.55715468255019, 2.4119038280525564, 0.00042086023163464056},
+                    {35376.351720000304, 0.075862475215000003, 5.3577328015605826e-05},
+                    {2.4125029228025756, -0.7920629405714712, 0.00048970712473255418,
+                     -0.00019149439961244798, 8.1123726089428399e-05}),
+      position_axis({5265.9603501135452, -1045.4149950050926, 0},
+                    {5265.9603501135452, -134.00733668078328, -3.70853581190811},
+                    {2380.3160803839255, -1045.4149950050926, 11.827946278448199,
+                     -23.210721811609965, 0.030085525499058158}),
+      position_axis({0, 0, 0}, {-6.0711471358576491e-08, -43.372277465350045, -187.31855365747637},
+                    {2.5848571487674462e-05, -20423.675888702808, 56.887494064623148,
+                     -240.06722853118765, 404.50054370373175}),
+      position_axis({-6.1964326435094837e-12, -4.2575420714703371, 4.0141299530353036},
+                    {-6.1964326435094837e-12, -6.7737034277198118, 4.777669301058542},
+                    {5.1662913681524117e-05, -6.7743035495791579, 5.7141933583581324,
+                     -1.7869800808277663, 19017.907442294716})};
+  std::vector<double> minima;
+  const double T = synchronized(axes, &minima);
+  ASSERT_EQ(minima.size(), 4u);
+  EXPECT_EQ(T, minima[3]);
+  AxisSolution own;
+  ASSERT_EQ(solve_axis(axes[2], own), Result::Working);
+  Profile p;
+  ASSERT_EQ(solve_fixed_duration(axes[2], T, p, own.optimal.direction, -1, nullptr, &own.optimal),
+            Result::Working);
+  EXPECT_EQ(p.duration, T);
+  EXPECT_EQ(p.j[0], 0.0);
+  EXPECT_NEAR(p.t[0], T - own.optimal.duration, 1e-12 * T);
+  EXPECT_EQ(p.boundary[1].p, axes[2].start.p);
+  EXPECT_EQ(p.boundary[1].v, 0.0);
+  expect_verified(axes[2], p);
 }
 
 }  // namespace
