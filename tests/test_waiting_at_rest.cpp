@@ -2,8 +2,8 @@
 // profile of the synchronization time, an axis whose target is at rest arrives on its own
 // optimum and holds the target (arrive_and_wait), and one that starts at rest holds its start
 // until its own optimum departs to end at that time (wait_then_depart). Found by
-// NumericRange.RandomSynchronizedAxesSolveAndVerify's long run, where 12 of 2·10^6 problems ended
-// in ErrorSynchronization: 6 now arrive and wait, 3 wait and depart (the other 3 have an axis
+// NumericRange.RandomSynchronizedAxesSolveAndVerify's long run, where 14 of 2·10^6 problems ended
+// in ErrorSynchronization: 8 now arrive and wait, 3 wait and depart (the other 3 have an axis
 // moving at both ends; see the README).
 //
 // Arriving: an axis whose motion lies below its positions' resolution, a stop of 1e-8 m at

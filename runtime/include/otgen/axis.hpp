@@ -79,12 +79,14 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
 // tried (the work done, for benchmarks). `own_optimum`, the axis' Step-1 optimum when given,
 // orders the position cases: the shapes that usually give its slower profiles first (which
 // of several valid profiles of the duration is found may depend on it, never whether one
-// is). At most 6 * 84 tries per search (position; 6 * 42 velocity), two searches where the
-// start is outside the limits (before and after the brake): docs/performance.md. Where no
-// shape has one from a start inside the limits, a Step-1 final piece (the remainder of a
-// profile replanned inside its last phases) whose duration is `duration` to the
-// synchronization's rounding (1e-10 of max(1 s, duration)) is taken, with its own duration;
-// for a target at rest also a shorter one, which then holds the target until `duration`.
+// is). At most 6 * 84 tries per search (position; 6 * 42 velocity), three searches where the
+// start is outside the limits (before and after the brake, and after settling the
+// acceleration): docs/performance.md. Where no shape has one from a start inside the limits, a
+// Step-1 final piece (the remainder of a profile replanned inside its last phases) whose
+// duration is `duration` to the synchronization's rounding (1e-10 of max(1 s, duration)) is
+// taken, with its own duration; for a target at rest also a shorter one, which then holds the
+// target until `duration`. Last, with `own_optimum`: for a target at rest that optimum, then a
+// hold of the target; for a start at rest a hold of the start, then that optimum.
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
                             Direction first = Direction::Up, int preferred_slot = -1,
                             std::size_t* shapes_tried = nullptr,
