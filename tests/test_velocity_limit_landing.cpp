@@ -1,11 +1,19 @@
-// A ramp from a hold onto a velocity limit 10^4 times smaller than the velocity swing before it:
-// the segments (t, j), each rounded in physical units, reached the limit only to a few ulps of
-// that swing, 1e-12 to 1.4e-11 of the limit beyond it, which the independent verifier rejects
-// (its allowance is the limit's own rounding plus the drift of a plateau's rounding). The hold
-// before the ramp is now shortened by the excess the segments integrate to
-// (profile_builder.cpp, land_on_velocity_limits). Found by
-// NumericRange.RandomSynchronizedAxesSolveAndVerify's long run (5 of its 9 limit excesses in
-// 2·10^6 problems; the other 4 reach the limit without a hold before it, see the README).
+// Velocity limits far smaller than the velocity swing, in the segments (t, j) a user or the
+// independent verifier integrates. Found by NumericRange.RandomSynchronizedAxesSolveAndVerify's
+// long run: 9 of its 2·10^6 problems had a velocity 1e-12 to 1.4e-11 of a limit beyond it.
+//
+// Landing (5 of them): a ramp from a hold onto a limit 10^4 times smaller than the swing before
+// it reached the limit only to a few ulps of that swing, beyond the limit's own rounding plus
+// the drift of a plateau's rounding, which is what the verifier allows. The hold before the
+// ramp is now shortened by the excess the segments integrate to (profile_builder.cpp,
+// land_on_velocity_limits).
+//
+// Validation (2 of them): the validation allowed a velocity beyond a limit the rounding of the
+// largest acceleration times the time elapsed, and counted the target's acceleration among
+// them, not only the accelerations reached so far as the verifier does (candidate.cpp).
+//
+// The other 2 reach the limit by ramps without a hold before it, where the segments' rounding
+// is the ramps' own (see the README).
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -76,6 +84,29 @@ TEST(VelocityLimitLanding, TargetOnATinyVmaxAfterAHold) {
                     {0.0085166707938047915, -96.644623979261212, 0.0011565141492312547,
                      -2.6567386851537305, 3.9959581853506629e-06})};
   EXPECT_GT(synchronized(axes), 10789.0);
+}
+
+// The fourth axis dips onto vmin = -161 at a ramp's interior extremum on its way to a target at
+// 8,931 m/s and 2,208 m/s^2: 3.5e-10 m/s beyond it (2.2e-12 of the limit), allowed as the
+// rounding of 2,208 m/s^2 over 623 s although the acceleration so far had reached 182 only.
+// The neighbour shape ends on the limit.
+TEST(VelocityLimitValidation, ExcessAllowedOnlyForTheAccelerationsReached) {
+  const std::vector<AxisProblem> axes{
+      position_axis({53357925.940722734, 0, 0}, {53357701.429276221, 0, 0},
+                    {607.01028410683421, -2591.6787918064865, 0.0011320087096629422,
+                     -0.25214156957477468, 1666.4344664405021}),
+      position_axis({-448.50959269906542, -5.1689790153250807e-318, 0}, {-448.50959269906542, 0, 0},
+                    {1.7214084041875816e-05, -2.3347499519197665e-05, 1.9977787879666322,
+                     -0.0060545564447413228, 0.012574889704432381}),
+      position_axis({-114473146.43216226, 0.0069171645372675533, 0.0063447757184410128},
+                    {-114473147.30933355, -0.001582424164751531, -0.0016047574392178635},
+                    {0.0069171659756990262, -0.0026208687118290906, 0.010774536598090146,
+                     -0.0022771928717603002, 2274.1974219909171}),
+      position_axis({-0.013439669353905656, 0, 0},
+                    {0.44433516190877526, 8930.7124225670868, 2208.1815234595601},
+                    {230753.61481536337, -161.15359772558469, 2986.8809795100879,
+                     -26914.357574134967, 268.155383595898})};
+  EXPECT_GT(synchronized(axes), 631.0);
 }
 
 }  // namespace

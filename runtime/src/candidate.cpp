@@ -61,6 +61,7 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
   double path = std::abs(in.dp), v_swing = std::max(std::abs(in.v0), std::abs(in.vf));
   double a_swing = std::max(std::abs(in.a0), std::abs(in.af));
   double v_peak = v_swing, a_peak = a_swing;
+  double a_reached = std::abs(in.a0);  // the largest acceleration so far (not the target's)
   double v_changes = std::abs(in.v0);  // the start velocity and the changes summed since
   double hold_rounding = 0.0;          // see below
   out.duration = 0.0;
@@ -78,10 +79,12 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     // Beyond a limit, though, only what is rounding by both measures: of the velocity's
     // magnitudes above, and of the velocity reached so far, not of the target's. The latter is
     // the segments' own rounding (their velocity is a sum of products a t, known to a few ulps
-    // of the largest acceleration times the time elapsed, which the independent verifier allows
-    // as well) and that of this integration (a few ulps of the velocity changes summed). A
-    // candidate beyond by more (a ramp onto vmin = -2.8e-5 that misses it by 30 ulps of a target
-    // velocity of 0.2) does not keep the limit; its neighbour shape ends on it.
+    // of the largest acceleration reached so far times the time elapsed, which the independent
+    // verifier allows as well; not the target's acceleration, which is reached later) and that
+    // of this integration (a few ulps of the velocity changes summed). A candidate beyond by
+    // more (a ramp onto vmin = -2.8e-5 that misses it by 30 ulps of a target velocity of 0.2; a
+    // dip onto vmin = -161 that passes it by 2.2e-12 of it on the way to af = 2208) does not
+    // keep the limit; its neighbour shape ends on it.
     const auto beyond = [&](double a_max, double elapsed, double changes) {
       return std::min(v_rounding, tolerance::kSegmentRoundingUlps * tolerance::kEpsilon *
                                       (a_max * elapsed + changes));
@@ -90,7 +93,7 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     if (j != 0.0 && s.a * (s.a + j * h) < 0.0) {
       const double tau = -s.a / j;
       const double v_ext = s.v - s.a * s.a / (2 * j);
-      const double excess = beyond(std::max(a_peak, std::abs(s.a)), out.duration + tau,
+      const double excess = beyond(std::max(a_reached, std::abs(s.a)), out.duration + tau,
                                    v_changes + tau * std::abs(s.a));
       if (v_ext > v_up + excess || v_ext < v_down - excess) return false;
     }
@@ -101,7 +104,7 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     // A ramp onto a cruise at a velocity limit ends on it exactly (the cruise then does not
     // integrate the rounding over its length).
     if (position && s.a == 0.0 && j != 0.0) {
-      const double excess = beyond(std::max(a_peak, a_end), out.duration, v_changes + h * a_end);
+      const double excess = beyond(std::max(a_reached, a_end), out.duration, v_changes + h * a_end);
       if (s.v <= v_hi + excess && in.vMax - s.v <= v_rounding) s.v = in.vMax;
       if (s.v >= v_lo - excess && s.v - in.vMin <= v_rounding) s.v = in.vMin;
     }
@@ -117,6 +120,7 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     v_changes += h * std::max(std::abs(a_start), std::abs(s.a));
     v_peak = std::max(v_peak, std::abs(s.v));
     a_peak = std::max(a_peak, std::abs(s.a));
+    a_reached = std::max(a_reached, std::abs(s.a));
     // A hold at an acceleration ends where its velocity is reached: its duration is a
     // difference of velocities over that acceleration, known to their rounding, and the axis
     // moves at its velocity meanwhile. Not by more than the hold itself lasts, though: a hold
