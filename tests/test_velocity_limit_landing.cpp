@@ -2,18 +2,19 @@
 // independent verifier integrates. Found by NumericRange.RandomSynchronizedAxesSolveAndVerify's
 // long run: 9 of its 2·10^6 problems had a velocity 1e-12 to 1.4e-11 of a limit beyond it.
 //
-// Landing (5 of them): a ramp from a hold onto a limit 10^4 times smaller than the swing before
-// it reached the limit only to a few ulps of that swing, beyond the limit's own rounding plus
-// the drift of a plateau's rounding, which is what the verifier allows. The hold before the
-// ramp is now shortened by the excess the segments integrate to (profile_builder.cpp,
+// Landing after a hold (5 of them): a ramp from a hold onto a limit 10^4 times smaller than the
+// swing before it reached the limit only to a few ulps of that swing, beyond the limit's own
+// rounding plus the drift of a plateau's rounding, which is what the verifier allows. The hold
+// before the ramp is now shortened by the excess the segments integrate to (profile_builder.cpp,
 // land_on_velocity_limits).
 //
 // Validation (2 of them): the validation allowed a velocity beyond a limit the rounding of the
 // largest acceleration times the time elapsed, and counted the target's acceleration among
 // them, not only the accelerations reached so far as the verifier does (candidate.cpp).
 //
-// The other 2 reach the limit by ramps without a hold before it, where the segments' rounding
-// is the ramps' own (see the README).
+// Landing after a ramp (the other 2): three ramps onto a limit 10^4 times smaller than the swing,
+// without a hold; the ramp of opposite jerk before the last one and the last one are now
+// shortened alike.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -84,6 +85,25 @@ TEST(VelocityLimitLanding, TargetOnATinyVmaxAfterAHold) {
                     {0.0085166707938047915, -96.644623979261212, 0.0011565141492312547,
                      -2.6567386851537305, 3.9959581853506629e-06})};
   EXPECT_GT(synchronized(axes), 10789.0);
+}
+
+// The first axis ramps from -70.8 m/s through -14.1 onto vmax = vf = 0.0040 in three ramps and
+// cruises there for 11,041 s; its segments ended 3.7e-13 m/s beyond (4.7e-12 of the limit past
+// the verifier's allowance).
+TEST(VelocityLimitLanding, ThreeRampsOntoATinyVmax) {
+  const std::vector<AxisProblem> axes{
+      position_axis({-41914.615008744426, -70.836444554960423, 157.95105626242292},
+                    {-41914.615449439894, 0.0039711720473713059, 0},
+                    {0.0039711720473713059, -120845.04658121751, 937.20754348378557,
+                     -309.61532794938006, 176.08970753755403}),
+      position_axis({0, -2380.8957385063113, 0}, {-219.28634657504531, 0, 0},
+                    {8569.3082156267792, -16508.231554145579, 265650.44857230346,
+                     -891014.1634378077, 221.05223360022885}),
+      position_axis({-1.9820872513193776e-09, -0.0076568184829146719, -0.0045113347755408916},
+                    {141904.05205797561, 7.8129638011004756, -1.3022876185989916},
+                    {12.877577822794509, -1.9050179874935569, 0.27221439840045925,
+                     -1.6700329342247426, 4835.8778678003337})};
+  EXPECT_GT(synchronized(axes), 11043.0);
 }
 
 // The fourth axis dips onto vmin = -161 at a ramp's interior extremum on its way to a target at

@@ -130,16 +130,20 @@ void level_end(const AxisProblem& problem, Profile& p) noexcept {
   p.t[ramp] += shift;
 }
 
-// A ramp from a hold onto a velocity limit ends on the limit in the segments too. The velocity
-// the segments (t, j) reach there is v0 plus the phases' a t + j t^2 / 2, each rounded in
-// physical units: a few ulps of the velocity swing off the limit the validation snapped the
-// cruise onto, which beside a limit 10^4 times smaller than the swing is beyond it by more than
-// its own rounding (8e-16 beyond vmax = 2.9e-5 after a swing of 0.46: 1.4e-11 of the limit,
-// which the independent verifier rejects). Where the segments' velocity is beyond by at most
-// the snap's tolerance (kSnapVelocity of the swing), the hold is shortened by that excess over
-// its acceleration, and the cruise after the ramp lengthened by as much (without one, at the
-// profile's end, the duration changes by that much); the states move by the excess, the
-// rounding of their own magnitudes. Bounded: one pass over the phases.
+// A ramp onto a velocity limit far smaller than the velocity swing ends on the limit in the
+// segments too. The velocity the segments (t, j) reach there is v0 plus the phases'
+// a t + j t^2 / 2, each rounded in physical units: a few ulps of the velocity swing off the
+// limit the validation snapped the cruise onto, which beside a limit 10^4 times smaller than the
+// swing is beyond it by more than its own rounding (8e-16 beyond vmax = 2.9e-5 after a swing of
+// 0.46: 1.4e-11 of the limit, which the independent verifier rejects). Where the segments'
+// velocity is beyond by at most the snap's tolerance (kSnapVelocity of the swing), the excess is
+// taken back before the ramp: from the hold before it (shortened by the excess over its
+// acceleration), or from the ramp of opposite jerk before it (both ramps shortened by the
+// excess over twice the acceleration between them, which keeps the end acceleration; by a
+// multiple of the longer one's ulp, so that both move by exactly as much). The cruise after the
+// ramp is lengthened by the time taken (without one, at the profile's end, the duration changes
+// by that much); the states move by the excess, the rounding of their own magnitudes. Bounded:
+// one pass over the phases.
 void land_on_velocity_limits(const AxisProblem& problem, Profile& p) noexcept {
   if (problem.interface != Interface::Position) return;
   // Only beside a limit over 10^3 times smaller than the swing can a few ulps of the swing exceed
@@ -152,7 +156,7 @@ void land_on_velocity_limits(const AxisProblem& problem, Profile& p) noexcept {
   a.add(problem.start.a);
   v.add(problem.start.v);
   double swing = std::abs(problem.start.v);
-  std::size_t hold = kPhases;  // the hold at an acceleration just before, if any
+  std::size_t before = kPhases;  // the phase before, of a positive duration
   for (std::size_t k = 0; k < kPhases; ++k) {
     const double h = p.t[k], j = p.j[k];
     if (!(h > 0.0)) continue;
@@ -168,29 +172,42 @@ void land_on_velocity_limits(const AxisProblem& problem, Profile& p) noexcept {
     // (The state's velocity is the limit to the rounding of its scaling from the normalized
     // units the validation snapped it in.)
     const double near = tolerance::kSnapVelocity * swing;
-    const double vmax = problem.limits.vmax, vmin = problem.limits.vmin;
-    const bool onto_vmax = std::abs(end.v - vmax) <= near,
-               onto_vmin = std::abs(end.v - vmin) <= near;
-    if (j != 0.0 && end.a == 0.0 && (onto_vmax || onto_vmin) && hold != kPhases) {
-      const double excess = v.minus(onto_vmax ? vmax : vmin);
-      const bool beyond = onto_vmax ? excess > 0.0 : excess < 0.0;
-      const double level = p.boundary[hold].a;
+    const bool onto_vmax = std::abs(end.v - l.vmax) <= near;
+    const bool onto_vmin = std::abs(end.v - l.vmin) <= near;
+    const std::size_t previous = before;
+    before = k;
+    if (j == 0.0 || end.a != 0.0 || !(onto_vmax || onto_vmin) || previous == kPhases) continue;
+    const double excess = v.minus(onto_vmax ? l.vmax : l.vmin);
+    const bool beyond = onto_vmax ? excess > 0.0 : excess < 0.0;
+    if (!beyond || !(std::abs(excess) <= near)) continue;
+    double taken = 0.0;  // the time taken from the phases before the cruise
+    if (p.j[previous] == 0.0 && p.boundary[previous].a != 0.0) {
+      const double level = p.boundary[previous].a;
       const double shift = excess / level;  // the hold's velocity change: level * shift
-      if (beyond && std::abs(excess) <= tolerance::kSnapVelocity * swing && shift > 0.0 &&
-          p.t[hold] - shift > 0.0) {
-        const double before = p.t[hold];
-        p.t[hold] = before - shift;
-        const double cut = before - p.t[hold];  // (exact: the shift as the hold's ulps round it)
-        v.add_product(level, -cut);
-        const bool cruise = k + 1 < kPhases && p.j[k + 1] == 0.0 && p.t[k + 1] > 0.0;
-        if (cruise) {
-          p.t[k + 1] += cut;
-        } else {
-          p.duration -= cut;
-        }
-      }
+      if (!(shift > 0.0 && p.t[previous] - shift > 0.0)) continue;
+      const double held = p.t[previous];
+      p.t[previous] = held - shift;
+      taken = held - p.t[previous];  // (exact: the shift as the hold's ulps round it)
+      v.add_product(level, -taken);
+    } else if (p.j[previous] == -j) {
+      const double between = p.boundary[k].a;  // the acceleration the ramp starts from
+      const double ulp = std::max(std::nextafter(p.t[previous], INFINITY) - p.t[previous],
+                                  std::nextafter(h, INFINITY) - h);
+      const double shift = std::ceil(excess / (2 * between) / ulp) * ulp;
+      if (!(shift > 0.0 && p.t[previous] - shift > 0.0 && h - shift > 0.0)) continue;
+      p.t[previous] -= shift;  // (exact: multiples of both ramps' ulps)
+      p.t[k] -= shift;
+      taken = 2 * shift;
+      v.add_product(2 * between, -shift);
+    } else {
+      continue;
     }
-    hold = j == 0.0 && p.boundary[k].a != 0.0 ? k : kPhases;
+    const bool cruise = k + 1 < kPhases && p.j[k + 1] == 0.0 && p.t[k + 1] > 0.0;
+    if (cruise) {
+      p.t[k + 1] += taken;
+    } else {
+      p.duration -= taken;
+    }
   }
 }
 
