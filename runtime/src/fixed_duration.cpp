@@ -425,6 +425,86 @@ bool wait_then_depart(const AxisProblem& problem, double duration, const Profile
   return true;
 }
 
+// Every search of the shapes for `duration` (the first profile found): from a start inside the
+// limits the shapes, Step 1's final pieces and the shapes after settling the acceleration; from
+// one outside, the shapes directly (outside by the envelope only: met before the velocity
+// crosses its limit) and braked.
+bool search_shapes(const AxisProblem& problem, double duration, Profile& out, Direction first,
+                   int preferred_slot, const detail::PositionShapeOrder& order,
+                   std::size_t& tried) noexcept {
+  if (!detail::start_outside_limits(problem)) {
+    return search(problem, duration, out, first, preferred_slot, order, tried) ||
+           final_piece(problem, duration, out, tried) ||
+           settle_then_search(problem, duration, out, first, preferred_slot, order, tried);
+  }
+  return (!detail::start_beyond_limits(problem) &&
+          search(problem, duration, out, first, preferred_slot, order, tried)) ||
+         braked_search(problem, duration, out, first, preferred_slot, order, tried);
+}
+
+// The slot of a profile that ends with the target's last ramp split off: past the final pieces'.
+constexpr int kSplitFinalRampSlot = 2 * generated::kPositionStep2CaseCount + 2 * kFinalPieceSlots;
+static_assert(kSplitFinalRampSlot < 256);
+
+// The last resort for a target that accelerates: its last ramp (from zero acceleration at the
+// target's jerk) is split off, the shapes are searched to that ramp's start in the rest of the
+// duration, and the ramp is appended, continuing the profile's last ramp where that has the same
+// jerk, else in an unused last phase. A target whose ramp starts on a velocity limit (on the
+// edge of its envelope: vf + af |af| / (2 jmax) = vmax) is reached only through a cruise on that
+// limit; beside a limit 10^3 to 10^5 times smaller than the other the shapes lose that cruise's
+// start, asked to last 5 to 435 times the axis' minimum, while the ramp's start at zero
+// acceleration is their best-conditioned target. The ramp keeps the velocity between the two
+// ends' and the acceleration between zero and af, so the profile keeps the limits.
+bool split_final_ramp(const AxisProblem& problem, double duration, Profile& out, Direction first,
+                      std::size_t& tried) noexcept {
+  const State& f = problem.target;
+  if (problem.interface != Interface::Position || problem.free.any() || f.a == 0.0) return false;
+  const double jerk = f.a > 0.0 ? problem.limits.jmax : -problem.limits.jmax;
+  const double ramp = f.a / jerk;
+  AxisProblem rest = problem;
+  rest.target = {f.p - ramp * (f.v - ramp * (f.a / 2 - ramp * jerk / 6)),
+                 f.v - ramp * (f.a - ramp * jerk / 2), 0.0};
+  // A start on the envelope's edge is on the limit to the rounding of the ramp's velocity change.
+  double& apex = rest.target.v;
+  const double rounding = tolerance::kSnapVelocity * std::max(std::abs(f.v), std::abs(f.a * ramp));
+  if (apex > problem.limits.vmax && apex - problem.limits.vmax <= rounding) {
+    apex = problem.limits.vmax;
+  }
+  if (apex < problem.limits.vmin && problem.limits.vmin - apex <= rounding) {
+    apex = problem.limits.vmin;
+  }
+  const double remaining = duration - ramp;
+  if (!(remaining > 0.0) || !(apex <= problem.limits.vmax) || !(apex >= problem.limits.vmin) ||
+      !std::isfinite(rest.target.p)) {
+    return false;
+  }
+  Profile before;
+  if (!search_shapes(rest, remaining, before, first, -1, detail::kPositionIndexOrder, tried)) {
+    return false;
+  }
+  std::size_t last = kPhases;  // the last phase of a positive duration
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    if (before.t[k] > 0.0) last = k;
+  }
+  std::size_t slot = last == kPhases ? 0 : last;
+  if (last != kPhases && before.j[last] != jerk) {
+    if (last + 1 == kPhases) return false;
+    slot = last + 1;
+  }
+  out = before;
+  if (slot != last) {
+    out.t[slot] = 0.0;
+    out.j[slot] = jerk;
+    out.boundary[slot] = before.boundary[kPhases];  // the ramp's start
+  }
+  out.t[slot] += ramp;
+  for (std::size_t k = slot + 1; k <= kPhases; ++k) out.boundary[k] = f;
+  for (std::size_t k = slot + 1; k < kPhases; ++k) out.j[k] = 0.0;
+  out.duration = duration;
+  out.slot = static_cast<std::uint8_t>(kSplitFinalRampSlot);
+  return true;
+}
+
 }  // namespace
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
@@ -440,19 +520,10 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
           : detail::kPositionIndexOrder;
   std::size_t unused = 0;
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
-  bool found = false;
-  if (!detail::start_outside_limits(problem)) {
-    found = search(problem, duration, out, first, preferred_slot, order, tried) ||
-            final_piece(problem, duration, out, tried) ||
-            settle_then_search(problem, duration, out, first, preferred_slot, order, tried);
-  } else {
-    // Outside only by the envelope: met before the velocity crosses its limit, or braked.
-    found = (!detail::start_beyond_limits(problem) &&
-             search(problem, duration, out, first, preferred_slot, order, tried)) ||
-            braked_search(problem, duration, out, first, preferred_slot, order, tried);
-  }
-  return found || arrive_and_wait(problem, duration, own_optimum, out) ||
-                 wait_then_depart(problem, duration, own_optimum, out)
+  return search_shapes(problem, duration, out, first, preferred_slot, order, tried) ||
+                 arrive_and_wait(problem, duration, own_optimum, out) ||
+                 wait_then_depart(problem, duration, own_optimum, out) ||
+                 split_final_ramp(problem, duration, out, first, tried)
              ? Result::Working
              : Result::ErrorSynchronization;
 }

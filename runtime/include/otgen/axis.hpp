@@ -85,8 +85,9 @@ Result solve_axis(const AxisProblem& problem, AxisSolution& solution, CaseOrder*
 // Step-1 final piece (the remainder of a profile replanned inside its last phases) whose
 // duration is `duration` to the synchronization's rounding (1e-10 of max(1 s, duration)) is
 // taken, with its own duration; for a target at rest also a shorter one, which then holds the
-// target until `duration`. Last, with `own_optimum`: for a target at rest that optimum, then a
-// hold of the target; for a start at rest a hold of the start, then that optimum.
+// target until `duration`. Then, with `own_optimum`: for a target at rest that optimum, then a
+// hold of the target; for a start at rest a hold of the start, then that optimum. Last, for a
+// target that accelerates, the search to the start of its last ramp, and that ramp.
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
                             Direction first = Direction::Up, int preferred_slot = -1,
                             std::size_t* shapes_tried = nullptr,
