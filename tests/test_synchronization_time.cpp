@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "otgen/otgen.hpp"
 #include "otgen/synchronization.hpp"
 #include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
+#include "support/verified_synchronization.hpp"
 #include "verifier/verifier.hpp"
 
 using namespace otgen::verify;  // the independent verifier
@@ -129,6 +131,31 @@ TEST(SynchronizationTime, Pos7TimeMatchesReference) { check_set("pos7_time"); }
 // Including the problems the reference failed on (durations up to 1e6 s on one axis while
 // another's own minimum is 1e-2 s).
 TEST(SynchronizationTime, Edge3SucceedsEverywhere) { check_set("edge3"); }
+
+// The first axis starts 4.8e-8 m behind its target, both at vmax = 12.1 m/s: it arrives in
+// 3.9e-9 s, and otherwise only from 7318 s on (it must stand still on average while starting and
+// ending at 12.1 m/s, with accelerations of 0.0087). Its valid profiles are 3.9e-9 s and a
+// tangent root that rounding split in two, 1e-12 apart, so they read as an interval up to 7318 s
+// and the synchronization chose the slowest other axis' 3,033 s, where Step 2 has nothing:
+// ErrorSynchronization. It now moves on to the axis' next valid profile. Found by
+// NumericRange.RandomSynchronizedAxesSolveAndVerify's long run; Ruckig 0.17.3:
+// 7318.1077073209253 s.
+TEST(SynchronizationTime, MovesOnToTheNextValidProfileOfAnAxisWithoutOne) {
+  std::vector<AxisProblem> axes(3);
+  axes[0].start = {-6.6927479082920332e-10, 12.09647515354211, 0.0032380239037847164};
+  axes[0].target = {4.684892275307182e-08, 12.096475153542702, 0};
+  axes[0].limits = {12.096475153542702, -4.2194541064831599, 0.0085639225109378353,
+                    -0.0086792827182708698, 948669.08455092041};
+  axes[1].start = {0, 0.045179107797673909, -0.00016508487746169591};
+  axes[1].target = {-0.4252547918351855, 51.412538160199318, 2.9520879399822708};
+  axes[1].limits = {27087.749533943275, -730.24991687750492, 346.22154158394295,
+                    -925.26205949993812, 349.84978782147931};
+  axes[2].start = {-0.90695772162417587, 12474.51405845824, 0};
+  axes[2].target = {-0.90741484306394427, 4396.6751335123145, -1058.9719587171639};
+  axes[2].limits = {6992.26481125385, -26.54419205622019, 45537.514793580071, -49698.376912424676,
+                    617.71432731882351};
+  EXPECT_NEAR(synchronized(axes), 7318.1077073209253, 1e-9 * 7318.1);
+}
 
 }  // namespace
 }  // namespace otgen::testing

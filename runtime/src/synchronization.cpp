@@ -228,6 +228,31 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
       return r;
     }
   }
+  // Step 1's valid profiles can misstate a reachable interval: a tangent root split by rounding
+  // into two valid profiles 1e-12 apart makes the one before them look like the start of an
+  // interval that reaches them, where no profile lies between (a start 4.8e-8 m behind its
+  // target, both at vmax: 3.9e-9 s, then only from 7318 s on). The synchronization then moves
+  // on to the next valid profile of the axis that had none, at most kSynchronizationJumps times.
+  t = duration;
+  for (int jump = 0; jump < tolerance::kSynchronizationJumps; ++jump) {
+    const AxisSolution& s = solutions[failed];
+    double next = -1.0;
+    for (std::size_t i = 0; i < s.valid_count && next < 0.0; ++i) {
+      if (s.valid[i].duration > t) next = s.valid[i].duration;
+    }
+    if (next < 0.0) break;
+    DurationRequest later = request;
+    later.minimum = next;
+    t = synchronization_time(all, later);
+    if (t < 0.0) break;
+    std::array<bool, kMaxSynchronizedAxes> first{};
+    first[failed] = true;
+    r = profiles_of_duration(axes, t, first, &failed);
+    if (!is_error(r)) {
+      duration = t;
+      return r;
+    }
+  }
   return r;
 }
 

@@ -108,6 +108,9 @@ inline constexpr double kOnLimitInside = 64.0;
 // Step-1 profile this close to the synchronization time is taken as it is (within the 1e-9
 // to which a synchronized profile must last the trajectory's duration).
 inline constexpr double kSynchronizationRounding = 1e-10;
+// Where an axis still has no profile of the synchronization time, the synchronization moves on to
+// that axis' next valid profile at most this many times (synchronize_time_solved).
+inline constexpr int kSynchronizationJumps = 2;
 // Where an axis' Step 2 has no profile of the synchronization time outside its inoperative
 // intervals (a numerical hole: from a remainder a few ulps off a synchronized trajectory, whose
 // short phases are 1e-5 of its long ramp, the generated polynomials' coefficients are rounding

@@ -93,7 +93,10 @@ struct SynchronizationAxes {
 // its long ramp), the duration is lengthened by kSynchronizationRetryFirst relative, then four
 // times as much, at most kSynchronizationRetries times (1e-9 to 4.1e-6 relative), each outside
 // every axis' inoperative intervals; with request.step the next multiples are tried instead.
-// Unless request.exact. The duration written is the one every profile lasts.
+// Where the axis still has none, the synchronization moves on to its next valid Step-1 profile
+// (and the first duration from there outside every inoperative interval), at most
+// kSynchronizationJumps times. Unless request.exact. The duration written is the one every
+// profile lasts.
 Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& request,
                         double& duration) noexcept;
 
