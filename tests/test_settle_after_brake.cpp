@@ -21,14 +21,6 @@
 namespace otgen::testing {
 namespace {
 
-AxisProblem position_axis(State start, State target, Limits limits) {
-  AxisProblem p;
-  p.start = start;
-  p.target = target;
-  p.limits = limits;
-  return p;
-}
-
 // The third axis' start (a0 = 19 against amin = -0.011) swings to 32 m/s and 46 km past its
 // target, then cruises back for 1.04e6 s; the first axis (own minimum 384 s) is braked from
 // a0 = -29.6 by one ramp, so the settling ramp is the brake's second piece.
@@ -52,15 +44,9 @@ TEST(SettleAfterBrake, OneRampBrakeSettlesInItsSecondPiece) {
   EXPECT_NEAR(T, minima[2], 1e-12 * minima[2]);  // the slowest minimum, no retry past it
   EXPECT_GT(T / minima[0], 2000.0);
   // (The settled profile itself: its brake ramp, then the settling ramp of opposite jerk.)
-  AxisSolution own;
-  ASSERT_EQ(solve_axis(axes[0], own), Result::Working);
-  Profile settled;
-  ASSERT_EQ(
-      solve_fixed_duration(axes[0], T, settled, own.optimal.direction, -1, nullptr, &own.optimal),
-      Result::Working);
+  const Profile settled = verified_fixed_duration(axes[0], T);
   EXPECT_GT(settled.brake_t[1], 0.0);
   EXPECT_EQ(settled.brake_j[1], -settled.brake_j[0]);
-  expect_verified(axes[0], settled);
 }
 
 // The second axis is braked by a ramp onto amax and a hold there (two pieces): the settling
@@ -87,16 +73,10 @@ TEST(SettleAfterBrake, RampAndHoldBrakeSettlesInTheFirstPhase) {
   const double T = synchronized(axes, &minima);
   ASSERT_EQ(minima.size(), 4u);
   EXPECT_NEAR(T, minima[2], 1e-12 * minima[2]);
-  AxisSolution own;
-  ASSERT_EQ(solve_axis(axes[1], own), Result::Working);
-  Profile settled;
-  ASSERT_EQ(
-      solve_fixed_duration(axes[1], T, settled, own.optimal.direction, -1, nullptr, &own.optimal),
-      Result::Working);
+  const Profile settled = verified_fixed_duration(axes[1], T);
   EXPECT_GT(settled.brake_t[1], 0.0);
   EXPECT_EQ(settled.brake_j[1], 0.0);  // the hold at amax
   EXPECT_EQ(settled.j[0], -settled.brake_j[0]);
-  expect_verified(axes[1], settled);
 }
 
 // Generator problems of the fingerprint's distribution (1 to 4 axes, limits 0.01 to 100 of any
@@ -117,16 +97,8 @@ TEST(SettleAfterBrake, FingerprintGeneratorProblemsSynchronize) {
   FingerprintRng rng(0x5e771e);
   std::size_t ok = 0, unreachable = 0, failed = 0, wrong = 0, braked = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform() * 4);
-    InputParameter<kDynamicDOFs> input(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      random_axis(rng, input.current[k], input.target[k], input.limits[k], input.interface[k]);
-    }
-    const double mode = rng.uniform();
-    input.synchronization = mode < 0.5    ? Synchronization::Time
-                            : mode < 0.75 ? Synchronization::Phase
-                                          : Synchronization::TimeIfNecessary;
-    input.minimum_duration = rng.chance(0.2) ? rng.uniform(0, 10) : 0.0;
+    const InputParameter<kDynamicDOFs> input = random_generator_input(rng);
+    const std::size_t n = input.size();
     Generator<kDynamicDOFs> generator(0.001);
     Trajectory<kDynamicDOFs> trajectory;
     const Result r = generator.calculate(input, trajectory);

@@ -16,24 +16,10 @@
 namespace otgen::testing {
 namespace {
 
-AxisProblem position_axis(State start, State target, Limits limits) {
-  AxisProblem p;
-  p.start = start;
-  p.target = target;
-  p.limits = limits;
-  return p;
-}
-
 // The axis' profile at `duration` ends with the target's last ramp: the target's jerk, from zero
 // acceleration.
 void expect_ends_with_the_ramp(const AxisProblem& axis, double duration) {
-  AxisSolution own;
-  ASSERT_EQ(solve_axis(axis, own), Result::Working);
-  Profile p;
-  ASSERT_EQ(
-      solve_fixed_duration(axis, duration, p, own.optimal.direction, -1, nullptr, &own.optimal),
-      Result::Working);
-  EXPECT_EQ(p.duration, duration);
+  const Profile p = verified_fixed_duration(axis, duration);
   std::size_t last = 0;
   for (std::size_t k = 0; k < kPhases; ++k) {
     if (p.t[k] > 0.0) last = k;
@@ -41,7 +27,6 @@ void expect_ends_with_the_ramp(const AxisProblem& axis, double duration) {
   const double jerk = axis.target.a > 0.0 ? axis.limits.jmax : -axis.limits.jmax;
   EXPECT_EQ(p.j[last], jerk);
   EXPECT_GE(p.t[last], axis.target.a / jerk);
-  expect_verified(axis, p);
 }
 
 // The fourth axis creeps at vmax = 3.1e-5 (vmin = -12.5) to arrive at -0.46 m/s and -55.6 m/s^2;

@@ -25,14 +25,6 @@
 namespace otgen::testing {
 namespace {
 
-AxisProblem position_axis(State start, State target, Limits limits) {
-  AxisProblem p;
-  p.start = start;
-  p.target = target;
-  p.limits = limits;
-  return p;
-}
-
 // The first axis swings from -0.456 m/s onto vmax = 2.9e-5 and cruises there for 9,743 s; its
 // segments ended 8e-16 m/s beyond (1.4e-11 of the limit).
 TEST(VelocityLimitLanding, CruiseOnATinyVmaxAfterAHold) {

@@ -20,29 +20,15 @@
 namespace otgen::testing {
 namespace {
 
-AxisProblem position_axis(State start, State target, Limits limits) {
-  AxisProblem p;
-  p.start = start;
-  p.target = target;
-  p.limits = limits;
-  return p;
-}
-
 // The axis' own optimum at `duration`, as the synchronization asks for it: ends with a hold
 // of its target at rest that lasts the rest of the duration.
 void expect_waits_at_target(const AxisProblem& axis, double duration) {
-  AxisSolution own;
-  ASSERT_EQ(solve_axis(axis, own), Result::Working);
-  Profile p;
-  ASSERT_EQ(
-      solve_fixed_duration(axis, duration, p, own.optimal.direction, -1, nullptr, &own.optimal),
-      Result::Working);
-  EXPECT_EQ(p.duration, duration);
+  Profile own;
+  const Profile p = verified_fixed_duration(axis, duration, &own);
   EXPECT_EQ(p.j[kPhases - 1], 0.0);
-  EXPECT_NEAR(p.t[kPhases - 1], duration - own.optimal.duration, 1e-12 * duration);
+  EXPECT_NEAR(p.t[kPhases - 1], duration - own.duration, 1e-12 * duration);
   EXPECT_EQ(p.boundary[kPhases - 1].v, 0.0);
   EXPECT_EQ(p.boundary[kPhases - 1].a, 0.0);
-  expect_verified(axis, p);
 }
 
 // A braked start (a0 = 0.135 beyond amax = 0.101) at p = -2.0e8 whose target is its start
@@ -114,17 +100,12 @@ TEST(WaitThenDepart, CreepBesideAVelocityLimitTenToTheNineTimesLarger) {
   const double T = synchronized(axes, &minima);
   ASSERT_EQ(minima.size(), 4u);
   EXPECT_EQ(T, minima[3]);
-  AxisSolution own;
-  ASSERT_EQ(solve_axis(axes[2], own), Result::Working);
-  Profile p;
-  ASSERT_EQ(solve_fixed_duration(axes[2], T, p, own.optimal.direction, -1, nullptr, &own.optimal),
-            Result::Working);
-  EXPECT_EQ(p.duration, T);
+  Profile own;
+  const Profile p = verified_fixed_duration(axes[2], T, &own);
   EXPECT_EQ(p.j[0], 0.0);
-  EXPECT_NEAR(p.t[0], T - own.optimal.duration, 1e-12 * T);
+  EXPECT_NEAR(p.t[0], T - own.duration, 1e-12 * T);
   EXPECT_EQ(p.boundary[1].p, axes[2].start.p);
   EXPECT_EQ(p.boundary[1].v, 0.0);
-  expect_verified(axes[2], p);
 }
 
 }  // namespace

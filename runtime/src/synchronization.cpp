@@ -209,6 +209,14 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
   // A numerical hole of an axis' Step 2 (synchronization.hpp): slightly longer durations, the
   // axis that had none first.
   const std::span<const AxisDurations> all{reachable.data(), active};
+  // Every profile of another duration, the axis that had none first (and `failed` the next one).
+  const auto profiles_of = [&](double t) {
+    std::array<bool, kMaxSynchronizedAxes> first{};
+    first[failed] = true;
+    r = profiles_of_duration(axes, t, first, &failed);
+    if (!is_error(r)) duration = t;
+    return !is_error(r);
+  };
   double stretch = tolerance::kSynchronizationRetryFirst;
   double t = duration;
   for (int retry = 0; retry < tolerance::kSynchronizationRetries; ++retry) {
@@ -220,13 +228,7 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
       stretch *= tolerance::kSynchronizationRetryGrowth;
     }
     if (blocking(t, all)) break;
-    std::array<bool, kMaxSynchronizedAxes> first{};
-    first[failed] = true;
-    r = profiles_of_duration(axes, t, first, &failed);
-    if (!is_error(r)) {
-      duration = t;
-      return r;
-    }
+    if (profiles_of(t)) return r;
   }
   // Step 1's valid profiles can misstate a reachable interval: a tangent root split by rounding
   // into two valid profiles 1e-12 apart makes the one before them look like the start of an
@@ -245,13 +247,7 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     later.minimum = next;
     t = synchronization_time(all, later);
     if (t < 0.0) break;
-    std::array<bool, kMaxSynchronizedAxes> first{};
-    first[failed] = true;
-    r = profiles_of_duration(axes, t, first, &failed);
-    if (!is_error(r)) {
-      duration = t;
-      return r;
-    }
+    if (profiles_of(t)) return r;
   }
   return r;
 }

@@ -78,6 +78,22 @@ inline void random_axis(FingerprintRng& rng, State& start, State& target, Limits
             rng.chance(0.5) ? 0.0 : 0.5 * rng.uniform(l.amin, l.amax)};
 }
 
+// A Generator problem of 1 to 4 such axes: time, phase or time-if-necessary synchronization, a
+// fifth with a minimum duration.
+inline InputParameter<kDynamicDOFs> random_generator_input(FingerprintRng& rng) {
+  const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform() * 4);
+  InputParameter<kDynamicDOFs> input(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    random_axis(rng, input.current[k], input.target[k], input.limits[k], input.interface[k]);
+  }
+  const double mode = rng.uniform();
+  input.synchronization = mode < 0.5    ? Synchronization::Time
+                          : mode < 0.75 ? Synchronization::Phase
+                                        : Synchronization::TimeIfNecessary;
+  input.minimum_duration = rng.chance(0.2) ? rng.uniform(0, 10) : 0.0;
+  return input;
+}
+
 // `problems` single-axis solves and problems / 10 Generator calculations of 1 to 4 axes.
 inline std::uint64_t results_fingerprint(std::size_t problems) {
   Fingerprint f;
@@ -94,16 +110,8 @@ inline std::uint64_t results_fingerprint(std::size_t problems) {
     for (std::size_t k = 0; k < s.valid_count; ++k) f.add(s.valid[k].duration);
   }
   for (std::size_t i = 0; i < problems / 10; ++i) {
-    const std::size_t n = 1 + static_cast<std::size_t>(rng.uniform() * 4);
-    InputParameter<kDynamicDOFs> input(n);
-    for (std::size_t k = 0; k < n; ++k) {
-      random_axis(rng, input.current[k], input.target[k], input.limits[k], input.interface[k]);
-    }
-    const double mode = rng.uniform();
-    input.synchronization = mode < 0.5    ? Synchronization::Time
-                            : mode < 0.75 ? Synchronization::Phase
-                                          : Synchronization::TimeIfNecessary;
-    input.minimum_duration = rng.chance(0.2) ? rng.uniform(0, 10) : 0.0;
+    const InputParameter<kDynamicDOFs> input = random_generator_input(rng);
+    const std::size_t n = input.size();
     Generator<kDynamicDOFs> generator(0.001);
     Trajectory<kDynamicDOFs> trajectory;
     const Result r = generator.calculate(input, trajectory);

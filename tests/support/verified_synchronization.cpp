@@ -8,6 +8,27 @@
 
 namespace otgen::testing {
 
+AxisProblem position_axis(const State& start, const State& target, const Limits& limits) {
+  AxisProblem p;
+  p.start = start;
+  p.target = target;
+  p.limits = limits;
+  return p;
+}
+
+Profile verified_fixed_duration(const AxisProblem& axis, double duration, Profile* own) {
+  AxisSolution solution;
+  Profile p;
+  EXPECT_EQ(solve_axis(axis, solution), Result::Working);
+  if (own) *own = solution.optimal;
+  EXPECT_EQ(solve_fixed_duration(axis, duration, p, solution.optimal.direction, -1, nullptr,
+                                 &solution.optimal),
+            Result::Working);
+  EXPECT_EQ(p.duration, duration);
+  expect_verified(axis, p);
+  return p;
+}
+
 void expect_verified(const AxisProblem& problem, const Profile& profile) {
   const verify::VerifyReport report = verify::verify_profile(problem, profile);
   const verify::Tolerances tol = verify::tolerances_for(problem);

@@ -8,8 +8,16 @@
 
 namespace otgen::testing {
 
+// A position-interface axis from its start, target and limits.
+AxisProblem position_axis(const State& start, const State& target, const Limits& limits);
+
 // The verifier accepts the profile as a solution of the problem (a gtest failure otherwise).
 void expect_verified(const AxisProblem& problem, const Profile& profile);
+
+// The axis' Step-2 profile of `duration` as the synchronization asks for it (its own optimum
+// given): Working, of that duration and verified (gtest failures otherwise). `own`, when given,
+// gets the axis' own optimum.
+Profile verified_fixed_duration(const AxisProblem& axis, double duration, Profile* own = nullptr);
 
 // Time synchronization of `axes`: ok, every axis verified and of the trajectory's duration.
 // Returns that duration (-1 on an error); `minima`, when given, gets each axis' own minimum.
