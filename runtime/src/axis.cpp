@@ -177,11 +177,29 @@ static_assert(generated::kPositionStep1Cases[kFinalRampCase].jerk_signs[6] == 1)
 static_assert(kStep1Conditions[static_cast<int>(generated::PositionStep1Case::UdduNone)] ==
               Condition::None);
 
-bool may_be_valid(Condition condition, const generated::CaseInfo& info,
-                  const generated::CaseInput& in) noexcept {
+// The margins of the conditions, which depend on the direction's input alone: computed once per
+// direction, not per case.
+struct ConditionMargins {
+  double a_abs;        // the accelerations' magnitudes
+  double margin;       // of the velocity conditions
+  double peak_margin;  // of the peak and cruise conditions (see below)
+};
+
+ConditionMargins condition_margins(const generated::CaseInput& in) noexcept {
   const double a_abs = in.aMax - in.aMin + std::abs(in.a0) + std::abs(in.af);
   const double v_abs = std::abs(in.vMax) + std::abs(in.v0) + std::abs(in.vf);
   const double margin = tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs);
+  // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
+  // to the velocities over aMax times the accelerations: allowed for.)
+  const double peak_margin = margin +
+                             tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
+                             4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  return {a_abs, margin, peak_margin};
+}
+
+bool may_be_valid(Condition condition, const generated::CaseInfo& info,
+                  const generated::CaseInput& in, const ConditionMargins& margins) noexcept {
+  const double a_abs = margins.a_abs, margin = margins.margin;
   switch (condition) {
     case Condition::None:
       return true;
@@ -205,11 +223,7 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
     case Condition::UdduCruise:
       break;
   }
-  // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
-  // to the velocities over aMax times the accelerations: allowed for.)
-  const double peak_margin = margin +
-                             tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
-                             4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  const double peak_margin = margins.peak_margin;
   if (condition == Condition::UdduCruise) {
     const double up = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
     const double down = in.vf + in.aMin * in.aMin - in.af * in.af / 2;
@@ -249,6 +263,9 @@ struct Search {
   double position_resolution = 0.0;
   bool touching = false;        // roots are the polynomials' touching points (second pass)
   bool skip_impossible = true;  // Step1Cases::SkipImpossible (may_be_valid)
+  // The fixed-target search's normalized inputs (Up, Down) and their conditions' margins.
+  const generated::CaseInput* inputs = nullptr;
+  ConditionMargins margins[2]{};
   // The candidate under validation, one per search: its boundary states are zeroed on
   // construction (State's initializers), which is not worth doing for every slot. Nothing
   // reads it before a validation that integrated it (position_error finite) writes it whole.
@@ -568,11 +585,20 @@ struct Search {
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
   }
 
-  void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
+  void set_inputs(const generated::CaseInput (&both)[2]) noexcept {
+    inputs = both;
+    if (!skip_impossible) return;
+    for (int d = 0; d < 2; ++d) margins[d] = condition_margins(both[d]);
+  }
+
+  // A slot of the fixed-target search, in the direction `side` (0: Up, 1: Down; set_inputs).
+  void evaluate(std::uint8_t slot, int side) noexcept {
+    const generated::CaseInput& in = inputs[side];
     const int case_index = generated_case(slot);
     const auto& info = generated::kPositionStep1Cases[case_index];
     const Condition condition = kStep1Conditions[case_index];
-    if (condition != Condition::None && skip_impossible && !may_be_valid(condition, info, in)) {
+    if (condition != Condition::None && skip_impossible &&
+        !may_be_valid(condition, info, in, margins[side])) {
       return;
     }
     ++solution.cases_evaluated;
@@ -676,6 +702,8 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   Search search{problem, scale, solution};
   search.skip_impossible = cases == Step1Cases::SkipImpossible;
   search.position_resolution = detail::position_resolution(problem, scale);
+  const bool fixed_position = problem.interface == Interface::Position && !problem.free.any();
+  if (fixed_position) search.set_inputs(inputs);  // (the searches that call evaluate)
   static const CaseOrder kCold;
 
   if (problem.free.any()) {
@@ -697,13 +725,13 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     for (int pass = 0; pass < 2 && solution.valid_count == 0; ++pass) {
       for (std::uint8_t slot : used.order) {
         if ((slot < kStep1Cases) != (up_first == (pass == 0))) continue;
-        search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+        search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
         if (solution.valid_count > 0) break;
       }
     }
   } else {
     // Every slot is evaluated: the fixed order is as good as any and predicts better.
-    for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+    for (std::uint8_t slot : kCold.order) search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
   }
   if (problem.interface == Interface::Position && !problem.free.any()) {
     // The explicit UDUD templates: in Step 1 only degenerate profiles, but those include
@@ -714,13 +742,13 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // without them for targets at rest).
     for (std::uint8_t slot = kCaseSlots; slot < 2 * kCaseSlots; ++slot) {
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
-      search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
+      search.evaluate(slot, (slot - kCaseSlots) < kStep1Cases ? 0 : 1);
     }
     // The lone final ramp, hold and cruise, the ramp pair, the hold and ramp and the ramp, hold and
     // ramp: the remainders of profiles replanned inside their last phases, which the templates
     // reach only where they are ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {
-      search.evaluate(kFinalRampSlot + k, inputs[k % 2]);
+      search.evaluate(kFinalRampSlot + k, k % 2);
     }
   }
   if (solution.valid_count == 0 && problem.interface == Interface::Position &&
@@ -728,7 +756,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // On a case boundary rounding may have lifted the root off the axis: try the
     // polynomials' touching points (a second pass only where the first found nothing).
     search.touching = true;
-    for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+    for (std::uint8_t slot : kCold.order) search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
   }
   // A profile whose values overflowed is no answer (never an ok with a non-finite value).
   std::size_t finite = 0;
