@@ -126,6 +126,10 @@ static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFree
 //    v0 + (af^2 - a0^2) / (2 j) must be vf.
 //  - LoneHold (the final hold and cruise: one phase of zero jerk): the acceleration stays a0,
 //    which must be af.
+//  - VelocityPair (the pinned UDUD NONE template: the ramp pair from the velocity, its peak the
+//    square root of vf - v0 + (a0^2 + af^2) / 2, clamped at zero): with a0 = af = 0 and vf <= v0
+//    its durations are all zero, and so are the lone ramp's with af = a0 (LoneRamp). A profile
+//    of no duration has no position tolerance (validate_candidate): not on a target elsewhere.
 enum class Condition : std::uint8_t {
   None,
   Peak,
@@ -133,7 +137,8 @@ enum class Condition : std::uint8_t {
   UdudCruise,
   RampPair,
   LoneRamp,
-  LoneHold
+  LoneHold,
+  VelocityPair
 };
 
 constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
@@ -151,6 +156,9 @@ constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
       return Condition::LoneHold;
     default:
       return Condition::None;
+  }
+  if (info.signs == CaseSigns::UDUD && !info.limits.acc0 && !info.limits.acc1 && !info.limits.vel) {
+    return Condition::VelocityPair;
   }
   if (info.signs == CaseSigns::UDUD && info.limits.vel) return Condition::UdudCruise;
   if (info.limits.vel)
@@ -176,6 +184,7 @@ constexpr auto kStep1Conditions = conditions_of(generated::kPositionStep1Cases);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase].jerk_signs[6] == 1);
 static_assert(kStep1Conditions[static_cast<int>(generated::PositionStep1Case::UdduNone)] ==
               Condition::None);
+static_assert(kStep1Conditions[kRampPairFromVelocityCase] == Condition::VelocityPair);
 
 // The margins of the conditions, which depend on the direction's input alone: computed once per
 // direction, not per case.
@@ -210,7 +219,10 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
       const double most = std::max(lo * lo, hi * hi);
       return !(lo > hi + margin || square < least - margin || square > most + margin);
     }
+    case Condition::VelocityPair:
+      return !(in.a0 == 0.0 && in.af == 0.0 && in.vf <= in.v0 && in.dp != 0.0);
     case Condition::LoneRamp: {
+      if (in.af == in.a0 && in.dp != 0.0) return false;  // (empty)
       const double j = info.jerk_signs[6];
       return !(std::abs(in.vf - in.v0 - (in.af * in.af - in.a0 * in.a0) / (2 * j)) > margin);
     }
