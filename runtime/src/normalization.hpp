@@ -10,6 +10,7 @@
 
 #include "generated/case_types.hpp"
 #include "otgen/axis.hpp"
+#include "tolerances.hpp"
 
 namespace otgen::detail {
 
@@ -59,11 +60,24 @@ inline Scale scale_of(const AxisProblem& p) noexcept {
       std::min(std::max(l.amax, -l.amin) / l.jmax, std::sqrt(std::max(l.vmax, -l.vmin) / l.jmax));
   // (Roots taken before the division: a residual velocity of 1e-319 over a jerk of 1e5
   // underflows to zero, its square root over the jerk's does not.)
-  const double state_time =
-      std::max({std::cbrt(std::abs(p.target.p - p.start.p)) / std::cbrt(l.jmax),
-                std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v))) / std::sqrt(l.jmax),
-                std::max(std::abs(p.start.a), std::abs(p.target.a)) / l.jmax});
-  const double time = state_time > 0.0 ? std::min(limit_time, state_time) : limit_time;
+  double state_time =
+      std::max(std::sqrt(std::max(std::abs(p.start.v), std::abs(p.target.v))) / std::sqrt(l.jmax),
+               std::max(std::abs(p.start.a), std::abs(p.target.a)) / l.jmax);
+  // The displacement's time cbrt(|dp|) / cbrt(jmax) only where it can decide the unit: two cbrt
+  // calls cost more than the rest of the scale. Where |dp| / jmax exceeds the cube of the limits'
+  // time by far more than the roundings of both sides (a normal cube, not one that underflowed
+  // or overflowed), that time exceeds the limits' time, which is then the time unit (as min
+  // gives it): the same scale.
+  const double displacement = std::abs(p.target.p - p.start.p);
+  const double cube = limit_time * limit_time * limit_time;
+  const bool displacement_longer =
+      cube >= std::numeric_limits<double>::min() &&
+      displacement / l.jmax > cube * (1.0 + tolerance::kCubeRootSkipMargin);
+  if (state_time < limit_time && !displacement_longer) {
+    state_time = std::max(std::cbrt(displacement) / std::cbrt(l.jmax), state_time);
+  }
+  const double time =
+      state_time > 0.0 && !displacement_longer ? std::min(limit_time, state_time) : limit_time;
   // (A residual acceleration of a few denormals gives a time below the smallest normal.)
   return make_scale(std::max(time, std::numeric_limits<double>::min()), l.jmax);
 }

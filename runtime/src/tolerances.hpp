@@ -98,6 +98,10 @@ inline constexpr double kSameDuration = 1e-12;
 // the validation forgives (its clamped durations, limit and end-state tolerances, rounding), so
 // that a case that could give a valid profile is evaluated.
 inline constexpr double kNecessaryConditionMargin = 1e-6;
+// The time unit (normalization.hpp, scale_of) skips the displacement's cube root where |dp| / jmax
+// exceeds the cube of the limits' time by this, relative: far beyond the roundings of the cube,
+// the quotient and the cube roots (a few ulps), so that the root is certainly the longer time.
+inline constexpr double kCubeRootSkipMargin = 1e-9;
 // A free final velocity that ends on a velocity limit is also tried this many ulps of the
 // problem's velocity scale inside it, where the limit itself has no profile (its swing's
 // rounding; axis.cpp, evaluate_free).
