@@ -56,8 +56,11 @@ Result validate_axis_problem(const AxisProblem& given, const char** message) noe
   const char* unused = nullptr;
   const char*& msg = message ? *message : unused;
   const Limits& l = p.limits;
-  for (double x : {p.start.p, p.start.v, p.start.a, p.target.p, p.target.v, p.target.a, l.vmax,
-                   l.vmin, l.amax, l.amin, l.jmax}) {
+  // (The checks below in the order they name a failure; the tables are static, so a problem
+  // that passes, the usual one, builds none of them.)
+  const double values[] = {p.start.p, p.start.v, p.start.a, p.target.p, p.target.v, p.target.a,
+                           l.vmax,    l.vmin,    l.amax,    l.amin,     l.jmax};
+  for (double x : values) {
     if (!std::isfinite(x)) {
       msg = "a state or limit is NaN or infinite";
       return Result::ErrorNonFiniteInput;
@@ -65,31 +68,26 @@ Result validate_axis_problem(const AxisProblem& given, const char** message) noe
   }
   // Beyond the supported magnitudes, named (after the sign checks below would be too late
   // for a limit of 1e300, whose powers overflow).
-  struct Named {
-    double value;
-    const char* message;
-  };
-  const Named states[] = {{p.start.p, "p0 is beyond the supported magnitude 1e100"},
-                          {p.start.v, "v0 is beyond the supported magnitude 1e100"},
-                          {p.start.a, "a0 is beyond the supported magnitude 1e100"},
-                          {p.target.p, "pf is beyond the supported magnitude 1e100"},
-                          {p.target.v, "vf is beyond the supported magnitude 1e100"},
-                          {p.target.a, "af is beyond the supported magnitude 1e100"}};
-  for (const Named& x : states) {
-    if (std::abs(x.value) > kMaxMagnitude) {
-      msg = x.message;
+  static constexpr const char* kStateMessages[] = {
+      "p0 is beyond the supported magnitude 1e100", "v0 is beyond the supported magnitude 1e100",
+      "a0 is beyond the supported magnitude 1e100", "pf is beyond the supported magnitude 1e100",
+      "vf is beyond the supported magnitude 1e100", "af is beyond the supported magnitude 1e100"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (std::abs(values[i]) > kMaxMagnitude) {
+      msg = kStateMessages[i];
       return Result::ErrorOutOfRange;
     }
   }
-  const Named limits[] = {{l.vmax, "vmax is outside the supported magnitudes 1e-100..1e100"},
-                          {l.vmin, "vmin is outside the supported magnitudes 1e-100..1e100"},
-                          {l.amax, "amax is outside the supported magnitudes 1e-100..1e100"},
-                          {l.amin, "amin is outside the supported magnitudes 1e-100..1e100"},
-                          {l.jmax, "jmax is outside the supported magnitudes 1e-100..1e100"}};
-  for (const Named& x : limits) {
-    const double m = std::abs(x.value);
+  static constexpr const char* kLimitMessages[] = {
+      "vmax is outside the supported magnitudes 1e-100..1e100",
+      "vmin is outside the supported magnitudes 1e-100..1e100",
+      "amax is outside the supported magnitudes 1e-100..1e100",
+      "amin is outside the supported magnitudes 1e-100..1e100",
+      "jmax is outside the supported magnitudes 1e-100..1e100"};
+  for (std::size_t i = 0; i < 5; ++i) {
+    const double m = std::abs(values[6 + i]);
     if (m != 0.0 && (m > kMaxMagnitude || m < 1.0 / kMaxMagnitude)) {
-      msg = x.message;
+      msg = kLimitMessages[i];
       return Result::ErrorOutOfRange;
     }
   }
