@@ -206,6 +206,20 @@ ConditionMargins condition_margins(const generated::CaseInput& in) noexcept {
   return {a_abs, margin, peak_margin};
 }
 
+// The final ramp pair's position (Condition::RampPair, after its velocity): a valid pair's peak
+// am has its square within the margin of `square` (a peak below zero lies above a0, so |am| is at
+// most |a0|), so the pair (t1 = am - a0, t3 = am - af) lasts at most 2 |am| + |a0| + |af| and
+// moves at most that times its speed, at most |v0| + |vf| + that times |am|. Beyond 4 times that
+// the end position is far outside the validation's tolerance (a start and a target at rest: the
+// velocity leaves the pair empty, whatever the position's cubic gives).
+bool ramp_pair_reaches(const generated::CaseInput& in, double square, double margin) noexcept {
+  const double peak =
+      std::max({std::abs(in.a0), std::abs(in.af), std::sqrt(std::max(square + margin, 0.0))});
+  const double duration = 2 * peak + std::abs(in.a0) + std::abs(in.af);
+  const double speed = std::abs(in.v0) + std::abs(in.vf) + duration * peak;
+  return !(std::abs(in.dp) > 4 * duration * speed);
+}
+
 bool may_be_valid(Condition condition, const generated::CaseInfo& info,
                   const generated::CaseInput& in, const ConditionMargins& margins) noexcept {
   const double a_abs = margins.a_abs, margin = margins.margin;
@@ -217,7 +231,8 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
       const double square = in.vf - in.v0 + (in.a0 * in.a0 + in.af * in.af) / 2;
       const double least = lo > 0.0 ? lo * lo : hi < 0.0 ? hi * hi : 0.0;
       const double most = std::max(lo * lo, hi * hi);
-      return !(lo > hi + margin || square < least - margin || square > most + margin);
+      return !(lo > hi + margin || square < least - margin || square > most + margin) &&
+             ramp_pair_reaches(in, square, margin);
     }
     case Condition::VelocityPair:
       return !(in.a0 == 0.0 && in.af == 0.0 && in.vf <= in.v0 && in.dp != 0.0);
