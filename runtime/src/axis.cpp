@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "brake.hpp"
 #include "candidate.hpp"
@@ -220,8 +221,10 @@ bool ramp_pair_reaches(const generated::CaseInput& in, double square, double mar
   return !(std::abs(in.dp) > 4 * duration * speed);
 }
 
-bool may_be_valid(Condition condition, const generated::CaseInfo& info,
-                  const generated::CaseInput& in, const ConditionMargins& margins) noexcept {
+[[gnu::always_inline]] inline bool may_be_valid(Condition condition,
+                                                const generated::CaseInfo& info,
+                                                const generated::CaseInput& in,
+                                                const ConditionMargins& margins) noexcept {
   const double a_abs = margins.a_abs, margin = margins.margin;
   switch (condition) {
     case Condition::None:
@@ -276,6 +279,20 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
   return true;
 }
 
+// Bit i: case i may be valid (may_be_valid; always for a case without a condition), for every
+// case of a direction at once. The cases and their conditions are constants, so each check folds
+// to its own condition, and the terms the conditions share (the peaks, the cruise bounds) are
+// computed once: the same decisions, in fewer operations than case by case.
+template <std::size_t... I>
+std::uint32_t admissible_cases(const generated::CaseInput& in, const ConditionMargins& margins,
+                               std::index_sequence<I...>) noexcept {
+  return ((may_be_valid(kStep1Conditions[I], generated::kPositionStep1Cases[I], in, margins)
+               ? std::uint32_t{1} << I
+               : std::uint32_t{0}) |
+          ...);
+}
+static_assert(generated::kPositionStep1CaseCount <= 32);
+
 struct Search {
   const AxisProblem& problem;
   const detail::Scale& scale;
@@ -292,7 +309,7 @@ struct Search {
   bool skip_impossible = true;  // Step1Cases::SkipImpossible (may_be_valid)
   // The fixed-target search's normalized inputs (Up, Down) and their conditions' margins.
   const generated::CaseInput* inputs = nullptr;
-  ConditionMargins margins[2]{};
+  std::uint32_t admissible[2] = {~std::uint32_t{0}, ~std::uint32_t{0}};  // admissible_cases
   // The candidate under validation, one per search: its boundary states are zeroed on
   // construction (State's initializers), which is not worth doing for every slot. Nothing
   // reads it before a validation that integrated it (position_error finite) writes it whole.
@@ -615,7 +632,11 @@ struct Search {
   void set_inputs(const generated::CaseInput (&both)[2]) noexcept {
     inputs = both;
     if (!skip_impossible) return;
-    for (int d = 0; d < 2; ++d) margins[d] = condition_margins(both[d]);
+    for (int d = 0; d < 2; ++d) {
+      admissible[d] =
+          admissible_cases(both[d], condition_margins(both[d]),
+                           std::make_index_sequence<generated::kPositionStep1CaseCount>{});
+    }
   }
 
   // A slot of the fixed-target search, in the direction `side` (0: Up, 1: Down; set_inputs).
@@ -623,11 +644,7 @@ struct Search {
     const generated::CaseInput& in = inputs[side];
     const int case_index = generated_case(slot);
     const auto& info = generated::kPositionStep1Cases[case_index];
-    const Condition condition = kStep1Conditions[case_index];
-    if (condition != Condition::None && skip_impossible &&
-        !may_be_valid(condition, info, in, margins[side])) {
-      return;
-    }
+    if (!(admissible[side] >> case_index & 1)) return;
     ++solution.cases_evaluated;
     // The table's degree is the generated polynomial's (0: explicit durations), so an
     // explicit case builds no polynomial.
