@@ -640,11 +640,15 @@ struct Search {
   }
 
   // A slot of the fixed-target search, in the direction `side` (0: Up, 1: Down; set_inputs).
-  void evaluate(std::uint8_t slot, int side) noexcept {
-    const generated::CaseInput& in = inputs[side];
+  // (Inline: most slots end at their bit, without a call.)
+  [[gnu::always_inline]] void evaluate(std::uint8_t slot, int side) noexcept {
     const int case_index = generated_case(slot);
+    if (admissible[side] >> case_index & 1) evaluate_admitted(slot, side, case_index);
+  }
+
+  [[gnu::noinline]] void evaluate_admitted(std::uint8_t slot, int side, int case_index) noexcept {
+    const generated::CaseInput& in = inputs[side];
     const auto& info = generated::kPositionStep1Cases[case_index];
-    if (!(admissible[side] >> case_index & 1)) return;
     ++solution.cases_evaluated;
     // The table's degree is the generated polynomial's (0: explicit durations), so an
     // explicit case builds no polynomial.
