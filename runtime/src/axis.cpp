@@ -128,9 +128,10 @@ static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFree
 //  - LoneHold (the final hold and cruise: one phase of zero jerk): the acceleration stays a0,
 //    which must be af.
 //  - VelocityPair (the pinned UDUD NONE template: the ramp pair from the velocity, its peak the
-//    square root of vf - v0 + (a0^2 + af^2) / 2, clamped at zero): with a0 = af = 0 and vf <= v0
-//    its durations are all zero, and so are the lone ramp's with af = a0 (LoneRamp). A profile
-//    of no duration has no position tolerance (validate_candidate): not on a target elsewhere.
+//    square root of vf - v0 + (a0^2 + af^2) / 2, clamped at zero): the same phases as RampPair,
+//    so the same velocity condition. With a0 = af = 0 and vf <= v0 its durations are all zero,
+//    and so are the lone ramp's with af = a0 (LoneRamp): a profile of no duration has no
+//    position tolerance (validate_candidate), so it is not on a target elsewhere.
 enum class Condition : std::uint8_t {
   None,
   Peak,
@@ -229,16 +230,21 @@ bool ramp_pair_reaches(const generated::CaseInput& in, double square, double mar
   switch (condition) {
     case Condition::None:
       return true;
-    case Condition::RampPair: {
+    case Condition::RampPair:
+    case Condition::VelocityPair: {
+      if (condition == Condition::VelocityPair && in.a0 == 0.0 && in.af == 0.0 && in.vf <= in.v0 &&
+          in.dp != 0.0) {
+        return false;
+      }
       const double lo = std::max(in.a0, in.af), hi = in.aMax;
       const double square = in.vf - in.v0 + (in.a0 * in.a0 + in.af * in.af) / 2;
       const double least = lo > 0.0 ? lo * lo : hi < 0.0 ? hi * hi : 0.0;
       const double most = std::max(lo * lo, hi * hi);
-      return !(lo > hi + margin || square < least - margin || square > most + margin) &&
-             ramp_pair_reaches(in, square, margin);
+      if (lo > hi + margin || square < least - margin || square > most + margin) return false;
+      // (The pinned template's position has the positions' resolution, which the bound leaves
+      // out: its velocity only.)
+      return condition == Condition::VelocityPair || ramp_pair_reaches(in, square, margin);
     }
-    case Condition::VelocityPair:
-      return !(in.a0 == 0.0 && in.af == 0.0 && in.vf <= in.v0 && in.dp != 0.0);
     case Condition::LoneRamp: {
       if (in.af == in.a0 && in.dp != 0.0) return false;  // (empty)
       const double j = info.jerk_signs[6];
