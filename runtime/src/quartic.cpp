@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "low_degree_roots.hpp"
 #include "tolerances.hpp"
@@ -90,8 +91,21 @@ int quartic_roots_in_interval(const double* k, double lo, double hi, double* roo
   const double r = d - a4 * c + aa * b / 16 - 3 * aa * aa / 256;
   double y[4];
   int n = 0;
-  const double size = std::abs(p) + std::sqrt(std::abs(r)) + std::cbrt(std::abs(q));
-  if (std::abs(q) <= tolerance::kBiquadratic * size * size * size) {
+  // Biquadratic where |q| <= K size^3, size = |p| + sqrt|r| + cbrt|q|. The cube root (a libm
+  // call, most of this test's cost) only where the rest leaves the answer open: the size is at
+  // least its first two terms, so the test holds where it holds with those (rounding is
+  // monotonic); and where |q| is twice K times their cube (a normal one), or they are zero,
+  // cbrt|q| is at least 1.2e-4 of them, so K size^3 is at most half of |q|: the test fails by
+  // far more than its rounding. The same decision.
+  const double partial = std::abs(p) + std::sqrt(std::abs(r));
+  const double partial_bound = tolerance::kBiquadratic * partial * partial * partial;
+  bool biquadratic = std::abs(q) <= partial_bound;
+  if (!biquadratic && partial != 0.0 &&
+      !(partial_bound >= std::numeric_limits<double>::min() && std::abs(q) >= 2 * partial_bound)) {
+    const double size = partial + std::cbrt(std::abs(q));
+    biquadratic = std::abs(q) <= tolerance::kBiquadratic * size * size * size;
+  }
+  if (biquadratic) {
     // Biquadratic: y^2 = w for the roots w of w^2 + p w + r.
     double w[2];
     int m = 0;
