@@ -748,9 +748,8 @@ namespace {
 Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order,
                     Step1Cases cases) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
-  const generated::CaseInput inputs[2] = {
-      detail::normalized_input(problem, scale, Direction::Up),
-      detail::normalized_input(problem, scale, Direction::Down)};
+  const generated::CaseInput up = detail::normalized_input(problem, scale, Direction::Up);
+  const generated::CaseInput inputs[2] = {up, detail::mirrored(up)};
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};

@@ -153,11 +153,9 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   const int cases = family.count;
   // The normalized problem in each direction, with the duration (once, not per case).
   generated::CaseInput inputs[2];
-  for (const Direction d : {Direction::Up, Direction::Down}) {
-    generated::CaseInput& in = inputs[d == Direction::Up ? 0 : 1];
-    in = detail::normalized_input(problem, scale, d);
-    in.tf = duration / scale.time;
-  }
+  inputs[0] = detail::normalized_input(problem, scale, Direction::Up);
+  inputs[1] = detail::mirrored(inputs[0]);
+  for (generated::CaseInput& in : inputs) in.tf = duration / scale.time;
   const auto side = [](Direction d) { return d == Direction::Up ? 0 : 1; };
   // Per direction and case: a plausible candidate missed in the plain pass (try_case).
   bool refinable[2][generated::kPositionStep2CaseCount] = {};

@@ -98,6 +98,12 @@ inline double capped(double limit) noexcept {
   return std::clamp(limit, -kNormalizedLimitCap, kNormalizedLimitCap);
 }
 
+// The mirror image of a normalized input (direction Down from Up): negated states, swapped
+// limits. (From the Up input: the same values as normalizing again, without the divisions.)
+inline generated::CaseInput mirrored(const generated::CaseInput& in) noexcept {
+  return {-in.dp, -in.v0, -in.a0, -in.vf, -in.af, -in.vMin, -in.vMax, -in.aMin, -in.aMax};
+}
+
 inline generated::CaseInput normalized_input(const AxisProblem& p, const Scale& s,
                                              Direction d) noexcept {
   generated::CaseInput in{s.per_unit(displacement(p), 3),
@@ -109,10 +115,7 @@ inline generated::CaseInput normalized_input(const AxisProblem& p, const Scale& 
                           capped(s.per_unit(p.limits.vmin, 2)),
                           capped(s.per_unit(p.limits.amax, 1)),
                           capped(s.per_unit(p.limits.amin, 1))};
-  if (d == Direction::Down) {
-    in = {-in.dp, -in.v0, -in.a0, -in.vf, -in.af, -in.vMin, -in.vMax, -in.aMin, -in.aMax};
-  }
-  return in;
+  return d == Direction::Down ? mirrored(in) : in;
 }
 
 }  // namespace otgen::detail
