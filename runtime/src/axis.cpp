@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "brake.hpp"
 #include "candidate.hpp"
@@ -126,6 +127,11 @@ static_assert(kFreeOnLimitSlot + 2 * generated::kPositionStep1CaseCount <= kFree
 //    v0 + (af^2 - a0^2) / (2 j) must be vf.
 //  - LoneHold (the final hold and cruise: one phase of zero jerk): the acceleration stays a0,
 //    which must be af.
+//  - VelocityPair (the pinned UDUD NONE template: the ramp pair from the velocity, its peak the
+//    square root of vf - v0 + (a0^2 + af^2) / 2, clamped at zero): the same phases as RampPair,
+//    so the same velocity condition. With a0 = af = 0 and vf <= v0 its durations are all zero,
+//    and so are the lone ramp's with af = a0 (LoneRamp): a profile of no duration has no
+//    position tolerance (validate_candidate), so it is not on a target elsewhere.
 enum class Condition : std::uint8_t {
   None,
   Peak,
@@ -133,7 +139,8 @@ enum class Condition : std::uint8_t {
   UdudCruise,
   RampPair,
   LoneRamp,
-  LoneHold
+  LoneHold,
+  VelocityPair
 };
 
 constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
@@ -151,6 +158,9 @@ constexpr Condition condition_of(const generated::CaseInfo& info) noexcept {
       return Condition::LoneHold;
     default:
       return Condition::None;
+  }
+  if (info.signs == CaseSigns::UDUD && !info.limits.acc0 && !info.limits.acc1 && !info.limits.vel) {
+    return Condition::VelocityPair;
   }
   if (info.signs == CaseSigns::UDUD && info.limits.vel) return Condition::UdudCruise;
   if (info.limits.vel)
@@ -176,23 +186,67 @@ constexpr auto kStep1Conditions = conditions_of(generated::kPositionStep1Cases);
 static_assert(generated::kPositionStep1Cases[kFinalRampCase].jerk_signs[6] == 1);
 static_assert(kStep1Conditions[static_cast<int>(generated::PositionStep1Case::UdduNone)] ==
               Condition::None);
+static_assert(kStep1Conditions[kRampPairFromVelocityCase] == Condition::VelocityPair);
 
-bool may_be_valid(Condition condition, const generated::CaseInfo& info,
-                  const generated::CaseInput& in) noexcept {
+// The margins of the conditions, which depend on the direction's input alone: computed once per
+// direction, not per case.
+struct ConditionMargins {
+  double a_abs;        // the accelerations' magnitudes
+  double margin;       // of the velocity conditions
+  double peak_margin;  // of the peak and cruise conditions (see below)
+};
+
+ConditionMargins condition_margins(const generated::CaseInput& in) noexcept {
   const double a_abs = in.aMax - in.aMin + std::abs(in.a0) + std::abs(in.af);
   const double v_abs = std::abs(in.vMax) + std::abs(in.v0) + std::abs(in.vf);
   const double margin = tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs);
+  // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
+  // to the velocities over aMax times the accelerations: allowed for.)
+  const double peak_margin = margin +
+                             tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
+                             4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  return {a_abs, margin, peak_margin};
+}
+
+// The final ramp pair's position (Condition::RampPair, after its velocity): a valid pair's peak
+// am has its square within the margin of `square` (a peak below zero lies above a0, so |am| is at
+// most |a0|), so the pair (t1 = am - a0, t3 = am - af) lasts at most 2 |am| + |a0| + |af| and
+// moves at most that times its speed, at most |v0| + |vf| + that times |am|. Beyond 4 times that
+// the end position is far outside the validation's tolerance (a start and a target at rest: the
+// velocity leaves the pair empty, whatever the position's cubic gives).
+bool ramp_pair_reaches(const generated::CaseInput& in, double square, double margin) noexcept {
+  const double peak =
+      std::max({std::abs(in.a0), std::abs(in.af), std::sqrt(std::max(square + margin, 0.0))});
+  const double duration = 2 * peak + std::abs(in.a0) + std::abs(in.af);
+  const double speed = std::abs(in.v0) + std::abs(in.vf) + duration * peak;
+  return !(std::abs(in.dp) > 4 * duration * speed);
+}
+
+[[gnu::always_inline]] inline bool may_be_valid(Condition condition,
+                                                const generated::CaseInfo& info,
+                                                const generated::CaseInput& in,
+                                                const ConditionMargins& margins) noexcept {
+  const double a_abs = margins.a_abs, margin = margins.margin;
   switch (condition) {
     case Condition::None:
       return true;
-    case Condition::RampPair: {
+    case Condition::RampPair:
+    case Condition::VelocityPair: {
+      if (condition == Condition::VelocityPair && in.a0 == 0.0 && in.af == 0.0 && in.vf <= in.v0 &&
+          in.dp != 0.0) {
+        return false;
+      }
       const double lo = std::max(in.a0, in.af), hi = in.aMax;
       const double square = in.vf - in.v0 + (in.a0 * in.a0 + in.af * in.af) / 2;
       const double least = lo > 0.0 ? lo * lo : hi < 0.0 ? hi * hi : 0.0;
       const double most = std::max(lo * lo, hi * hi);
-      return !(lo > hi + margin || square < least - margin || square > most + margin);
+      if (lo > hi + margin || square < least - margin || square > most + margin) return false;
+      // (The pinned template's position has the positions' resolution, which the bound leaves
+      // out: its velocity only.)
+      return condition == Condition::VelocityPair || ramp_pair_reaches(in, square, margin);
     }
     case Condition::LoneRamp: {
+      if (in.af == in.a0 && in.dp != 0.0) return false;  // (empty)
       const double j = info.jerk_signs[6];
       return !(std::abs(in.vf - in.v0 - (in.af * in.af - in.a0 * in.a0) / (2 * j)) > margin);
     }
@@ -205,11 +259,7 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
     case Condition::UdduCruise:
       break;
   }
-  // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
-  // to the velocities over aMax times the accelerations: allowed for.)
-  const double peak_margin = margin +
-                             tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
-                             4.0 * detail::envelope_edge_ramp(in) * a_abs;
+  const double peak_margin = margins.peak_margin;
   if (condition == Condition::UdduCruise) {
     const double up = in.v0 + in.aMax * in.aMax - in.a0 * in.a0 / 2;
     const double down = in.vf + in.aMin * in.aMin - in.af * in.af / 2;
@@ -235,6 +285,20 @@ bool may_be_valid(Condition condition, const generated::CaseInfo& info,
   return true;
 }
 
+// Bit i: case i may be valid (may_be_valid; always for a case without a condition), for every
+// case of a direction at once. The cases and their conditions are constants, so each check folds
+// to its own condition, and the terms the conditions share (the peaks, the cruise bounds) are
+// computed once: the same decisions, in fewer operations than case by case.
+template <std::size_t... I>
+std::uint32_t admissible_cases(const generated::CaseInput& in, const ConditionMargins& margins,
+                               std::index_sequence<I...>) noexcept {
+  return ((may_be_valid(kStep1Conditions[I], generated::kPositionStep1Cases[I], in, margins)
+               ? std::uint32_t{1} << I
+               : std::uint32_t{0}) |
+          ...);
+}
+static_assert(generated::kPositionStep1CaseCount <= 32);
+
 struct Search {
   const AxisProblem& problem;
   const detail::Scale& scale;
@@ -249,6 +313,9 @@ struct Search {
   double position_resolution = 0.0;
   bool touching = false;        // roots are the polynomials' touching points (second pass)
   bool skip_impossible = true;  // Step1Cases::SkipImpossible (may_be_valid)
+  // The fixed-target search's normalized inputs (Up, Down) and their conditions' margins.
+  const generated::CaseInput* inputs = nullptr;
+  std::uint32_t admissible[2] = {~std::uint32_t{0}, ~std::uint32_t{0}};  // admissible_cases
   // The candidate under validation, one per search: its boundary states are zeroed on
   // construction (State's initializers), which is not worth doing for every slot. Nothing
   // reads it before a validation that integrated it (position_error finite) writes it whole.
@@ -568,13 +635,26 @@ struct Search {
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
   }
 
-  void evaluate(std::uint8_t slot, const generated::CaseInput& in) noexcept {
-    const int case_index = generated_case(slot);
-    const auto& info = generated::kPositionStep1Cases[case_index];
-    const Condition condition = kStep1Conditions[case_index];
-    if (condition != Condition::None && skip_impossible && !may_be_valid(condition, info, in)) {
-      return;
+  void set_inputs(const generated::CaseInput (&both)[2]) noexcept {
+    inputs = both;
+    if (!skip_impossible) return;
+    for (int d = 0; d < 2; ++d) {
+      admissible[d] =
+          admissible_cases(both[d], condition_margins(both[d]),
+                           std::make_index_sequence<generated::kPositionStep1CaseCount>{});
     }
+  }
+
+  // A slot of the fixed-target search, in the direction `side` (0: Up, 1: Down; set_inputs).
+  // (Inline: most slots end at their bit, without a call.)
+  [[gnu::always_inline]] void evaluate(std::uint8_t slot, int side) noexcept {
+    const int case_index = generated_case(slot);
+    if (admissible[side] >> case_index & 1) evaluate_admitted(slot, side, case_index);
+  }
+
+  [[gnu::noinline]] void evaluate_admitted(std::uint8_t slot, int side, int case_index) noexcept {
+    const generated::CaseInput& in = inputs[side];
+    const auto& info = generated::kPositionStep1Cases[case_index];
     ++solution.cases_evaluated;
     // The table's degree is the generated polynomial's (0: explicit durations), so an
     // explicit case builds no polynomial.
@@ -668,14 +748,15 @@ namespace {
 Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrder* order,
                     Step1Cases cases) noexcept {
   const detail::Scale scale = detail::scale_of(problem);
-  const generated::CaseInput inputs[2] = {
-      detail::normalized_input(problem, scale, Direction::Up),
-      detail::normalized_input(problem, scale, Direction::Down)};
+  const generated::CaseInput up = detail::normalized_input(problem, scale, Direction::Up);
+  const generated::CaseInput inputs[2] = {up, detail::mirrored(up)};
   solution.valid_count = 0;
   solution.cases_evaluated = 0;
   Search search{problem, scale, solution};
   search.skip_impossible = cases == Step1Cases::SkipImpossible;
   search.position_resolution = detail::position_resolution(problem, scale);
+  const bool fixed_position = problem.interface == Interface::Position && !problem.free.any();
+  if (fixed_position) search.set_inputs(inputs);  // (the searches that call evaluate)
   static const CaseOrder kCold;
 
   if (problem.free.any()) {
@@ -697,13 +778,13 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     for (int pass = 0; pass < 2 && solution.valid_count == 0; ++pass) {
       for (std::uint8_t slot : used.order) {
         if ((slot < kStep1Cases) != (up_first == (pass == 0))) continue;
-        search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+        search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
         if (solution.valid_count > 0) break;
       }
     }
   } else {
     // Every slot is evaluated: the fixed order is as good as any and predicts better.
-    for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+    for (std::uint8_t slot : kCold.order) search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
   }
   if (problem.interface == Interface::Position && !problem.free.any()) {
     // The explicit UDUD templates: in Step 1 only degenerate profiles, but those include
@@ -714,13 +795,13 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // without them for targets at rest).
     for (std::uint8_t slot = kCaseSlots; slot < 2 * kCaseSlots; ++slot) {
       if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
-      search.evaluate(slot, inputs[(slot - kCaseSlots) < kStep1Cases ? 0 : 1]);
+      search.evaluate(slot, (slot - kCaseSlots) < kStep1Cases ? 0 : 1);
     }
     // The lone final ramp, hold and cruise, the ramp pair, the hold and ramp and the ramp, hold and
     // ramp: the remainders of profiles replanned inside their last phases, which the templates
     // reach only where they are ill-conditioned (see derive/).
     for (std::uint8_t k = 0; k < 2 * kFinalCases; ++k) {
-      search.evaluate(kFinalRampSlot + k, inputs[k % 2]);
+      search.evaluate(kFinalRampSlot + k, k % 2);
     }
   }
   if (solution.valid_count == 0 && problem.interface == Interface::Position &&
@@ -728,7 +809,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // On a case boundary rounding may have lifted the root off the axis: try the
     // polynomials' touching points (a second pass only where the first found nothing).
     search.touching = true;
-    for (std::uint8_t slot : kCold.order) search.evaluate(slot, inputs[slot < kStep1Cases ? 0 : 1]);
+    for (std::uint8_t slot : kCold.order) search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
   }
   // A profile whose values overflowed is no answer (never an ok with a non-finite value).
   std::size_t finite = 0;
