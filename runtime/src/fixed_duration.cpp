@@ -1,4 +1,6 @@
 // Step 2 of one axis: a profile of a given duration from the fixed-duration cases.
+#include "fixed_duration.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -505,25 +507,37 @@ bool split_final_ramp(const AxisProblem& problem, double duration, Profile& out,
 
 }  // namespace
 
+namespace detail {
+
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
                             Direction first, int preferred_slot, std::size_t* shapes_tried,
-                            const Profile* own_optimum) noexcept {
+                            const Profile* own_optimum, Step2Resorts resorts) noexcept {
   const Result valid = validate_axis_problem(problem, nullptr);
   if (is_error(valid)) return valid;
   // The velocity interface's cases are the first indices of the index order.
   const auto limits = own_optimum ? static_cast<std::size_t>(own_optimum->limits) : 0;
-  const detail::PositionShapeOrder& order =
-      own_optimum && problem.interface == Interface::Position && limits < detail::kReachedLimitCases
-          ? detail::kPositionShapeOrders[limits]
-          : detail::kPositionIndexOrder;
+  const PositionShapeOrder& order =
+      own_optimum && problem.interface == Interface::Position && limits < kReachedLimitCases
+          ? kPositionShapeOrders[limits]
+          : kPositionIndexOrder;
   std::size_t unused = 0;
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
   return search_shapes(problem, duration, out, first, preferred_slot, order, tried) ||
                  arrive_and_wait(problem, duration, own_optimum, out) ||
                  wait_then_depart(problem, duration, own_optimum, out) ||
-                 split_final_ramp(problem, duration, out, first, tried)
+                 (resorts == Step2Resorts::All &&
+                  split_final_ramp(problem, duration, out, first, tried))
              ? Result::Working
              : Result::ErrorSynchronization;
+}
+
+}  // namespace detail
+
+Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
+                            Direction first, int preferred_slot, std::size_t* shapes_tried,
+                            const Profile* own_optimum) noexcept {
+  return detail::solve_fixed_duration(problem, duration, out, first, preferred_slot, shapes_tried,
+                                      own_optimum, detail::Step2Resorts::All);
 }
 
 }  // namespace otgen

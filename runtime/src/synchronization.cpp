@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "fixed_duration.hpp"
 #include "tolerances.hpp"
 
 namespace otgen {
@@ -113,8 +114,8 @@ namespace {
 
 // One enabled axis' profile of exactly `duration`: a valid Step-1 profile of that duration
 // as it is, otherwise Step 2.
-Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k,
-                           double duration) noexcept {
+Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, double duration,
+                           detail::Step2Resorts resorts) noexcept {
   // A valid Step-1 profile of the synchronization time (the slowest axis' optimum, or the
   // end of an inoperative interval) is taken as it is; otherwise Step 2.
   Profile& p = axes.profiles[k];
@@ -132,8 +133,9 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k,
   // found again: no switching between shapes of the same duration).
   int unused_slot = -1;
   int& last = axes.orders.empty() ? unused_slot : axes.orders[k].fixed_duration_slot;
-  const Result r = solve_fixed_duration(axes.problems[k], duration, p, s.optimal.direction, last,
-                                        &axes.solutions[k].shapes_evaluated, &s.optimal);
+  const Result r =
+      detail::solve_fixed_duration(axes.problems[k], duration, p, s.optimal.direction, last,
+                                   &axes.solutions[k].shapes_evaluated, &s.optimal, resorts);
   if (is_error(r)) return r;
   last = p.slot;
   return Result::Working;
@@ -141,10 +143,12 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k,
 
 // Every enabled axis' profile of exactly `duration`. The axes marked in `first` are solved
 // before the others: where one of them has no profile, the others' work is saved. `failed`,
-// when given, is set to the axis that had none.
+// when given, is set to the axis that had none. `resorts`: how far Step 2 goes
+// (fixed_duration.hpp).
 Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
                             const std::array<bool, kMaxSynchronizedAxes>& first = {},
-                            std::size_t* failed = nullptr) noexcept {
+                            std::size_t* failed = nullptr,
+                            detail::Step2Resorts resorts = detail::Step2Resorts::All) noexcept {
   const std::span<const AxisProblem> problems = axes.problems;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     if (axes.enabled[k]) continue;
@@ -156,7 +160,7 @@ Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
   for (const bool marked : {true, false}) {
     for (std::size_t k = 0; k < problems.size(); ++k) {
       if (!axes.enabled[k] || first[k] != marked) continue;
-      const Result r = profile_of_duration(axes, k, duration);
+      const Result r = profile_of_duration(axes, k, duration, resorts);
       if (is_error(r)) {
         if (failed) *failed = k;
         return r;
@@ -197,7 +201,9 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     for (std::size_t i = 0; i < active; ++i) {
       blocked[axis_of[i]] = blocking(slowest, {&reachable[i], 1}) != nullptr;
     }
-    if (!is_error(profiles_of_duration(axes, slowest, blocked))) {
+    // (On the chance that it works: without Step 2's extra search, fixed_duration.hpp.)
+    if (!is_error(profiles_of_duration(axes, slowest, blocked, nullptr,
+                                       detail::Step2Resorts::WithoutExtraSearch))) {
       duration = slowest;
       return Result::Working;
     }

@@ -1,0 +1,22 @@
+// Step 2 inside the runtime: solve_fixed_duration (otgen/axis.hpp) with a choice of how far it
+// goes where the shapes find nothing.
+#pragma once
+
+#include <cstddef>
+
+#include "otgen/axis.hpp"
+
+namespace otgen::detail {
+
+// All: every last resort (otgen/axis.hpp). WithoutExtraSearch: not the one that searches the
+// shapes once more (to the start of the target's last ramp), for a duration tried on the chance
+// that it works (the slowest axis' minimum that another axis' valid profiles put in an
+// inoperative interval: a search there usually fails, and the synchronization has a later
+// duration to go on to).
+enum class Step2Resorts : bool { All, WithoutExtraSearch };
+
+Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
+                            Direction first, int preferred_slot, std::size_t* shapes_tried,
+                            const Profile* own_optimum, Step2Resorts resorts) noexcept;
+
+}  // namespace otgen::detail
