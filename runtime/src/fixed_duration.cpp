@@ -430,12 +430,13 @@ bool wait_then_depart(const AxisProblem& problem, double duration, const Profile
 // one outside, the shapes directly (outside by the envelope only: met before the velocity
 // crosses its limit) and braked.
 bool search_shapes(const AxisProblem& problem, double duration, Profile& out, Direction first,
-                   int preferred_slot, const detail::PositionShapeOrder& order,
-                   std::size_t& tried) noexcept {
+                   int preferred_slot, const detail::PositionShapeOrder& order, std::size_t& tried,
+                   bool settle = true) noexcept {
   if (!detail::start_outside_limits(problem)) {
     return search(problem, duration, out, first, preferred_slot, order, tried) ||
            final_piece(problem, duration, out, tried) ||
-           settle_then_search(problem, duration, out, first, preferred_slot, order, tried);
+           (settle &&
+            settle_then_search(problem, duration, out, first, preferred_slot, order, tried));
   }
   return (!detail::start_beyond_limits(problem) &&
           search(problem, duration, out, first, preferred_slot, order, tried)) ||
@@ -522,7 +523,8 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
           : kPositionIndexOrder;
   std::size_t unused = 0;
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
-  return search_shapes(problem, duration, out, first, preferred_slot, order, tried) ||
+  return search_shapes(problem, duration, out, first, preferred_slot, order, tried,
+                       resorts == Step2Resorts::All) ||
                  arrive_and_wait(problem, duration, own_optimum, out) ||
                  wait_then_depart(problem, duration, own_optimum, out) ||
                  (resorts == Step2Resorts::All &&

@@ -8,12 +8,12 @@
 
 namespace otgen::detail {
 
-// All: every last resort (otgen/axis.hpp). WithoutExtraSearch: not the one that searches the
-// shapes once more (to the start of the target's last ramp), for a duration tried on the chance
-// that it works (the slowest axis' minimum that another axis' valid profiles put in an
-// inoperative interval: a search there usually fails, and the synchronization has a later
-// duration to go on to).
-enum class Step2Resorts : bool { All, WithoutExtraSearch };
+// All: every last resort (otgen/axis.hpp). WithoutSecondSearch: not those that search the shapes
+// a second time (after settling the acceleration of a start inside the limits; to the start of
+// the target's last ramp), for a duration tried on the chance that it works (the slowest axis'
+// minimum that another axis' valid profiles put in an inoperative interval: a search there
+// usually fails, and the synchronization has a later duration to go on to).
+enum class Step2Resorts : bool { All, WithoutSecondSearch };
 
 Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile& out,
                             Direction first, int preferred_slot, std::size_t* shapes_tried,

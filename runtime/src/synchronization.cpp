@@ -201,9 +201,9 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     for (std::size_t i = 0; i < active; ++i) {
       blocked[axis_of[i]] = blocking(slowest, {&reachable[i], 1}) != nullptr;
     }
-    // (On the chance that it works: without Step 2's extra search, fixed_duration.hpp.)
+    // (On the chance that it works: without Step 2's second searches, fixed_duration.hpp.)
     if (!is_error(profiles_of_duration(axes, slowest, blocked, nullptr,
-                                       detail::Step2Resorts::WithoutExtraSearch))) {
+                                       detail::Step2Resorts::WithoutSecondSearch))) {
       duration = slowest;
       return Result::Working;
     }
