@@ -3,16 +3,31 @@
 #include <algorithm>
 #include <cmath>
 
+#include "profile_middle.hpp"
 #include "tolerances.hpp"
 
 namespace otgen::detail {
 
 namespace {
 
+// The velocity limit that phase k cruises on (a hold at zero acceleration that starts on it, in
+// the forward chain), or 0.
+double cruise_limit(const AxisProblem& problem, const Profile& p, std::size_t k) noexcept {
+  if (problem.interface != Interface::Position || p.j[k] != 0.0 || !(p.t[k] > 0.0)) return 0.0;
+  const State& s = p.boundary[k];
+  if (s.a != 0.0) return 0.0;
+  const Limits& l = problem.limits;
+  for (const double limit : {l.vmax, l.vmin}) {
+    if (std::abs(s.v - limit) <= tolerance::kInputOnLimit * std::abs(limit)) return limit;
+  }
+  return 0.0;
+}
+
 // The end on the target exactly, and the phases after the one holding the profile's middle
-// integrated back from it, so that every state sampled there (Profile::at_time takes a
-// phase from its nearer end) is consistent with the target to the rounding of its own
-// magnitudes, not of the whole profile's: replanning from a state near the end then finds
+// integrated back from it, so that every state sampled there (Profile::at_time takes it from
+// the phase's end, at a time measured back from the profile's end) is consistent with the
+// target to the rounding of its own magnitudes, not of the whole profile's: replanning from a
+// state near the end then finds
 // the remainder (Bellman), and an axis that has arrived holds its target without residual.
 // The forward and the backward chain meet in that middle phase, where they differ by what
 // the validation accepted of the end state. Accelerations keep their forward values: ramps
@@ -22,17 +37,21 @@ void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   if (problem.interface == Interface::Position) end.p = problem.target.p;
   if (!problem.free.velocity) end.v = problem.target.v;  // (a free one ends as integrated)
   if (!problem.free.acceleration) end.a = problem.target.a;
-  double half = 0.0;
-  for (double h : p.t) half += h / 2;
-  std::size_t middle = 0;
-  for (double begin = 0.0; middle + 1 < kPhases && begin + p.t[middle] < half; ++middle) {
-    begin += p.t[middle];
-  }
+  const std::size_t middle = phase_middle(p.t).phase;
   for (std::size_t k = kPhases - 1; k > middle; --k) {
     const double h = p.t[k];
     const State& next = p.boundary[k + 1];
     State& s = p.boundary[k];
-    s.v = next.v - h * (s.a + h * p.j[k] / 2);
+    const double change = h * (s.a + h * p.j[k] / 2);
+    const double cruise = cruise_limit(problem, p, k - 1);
+    // The end of a cruise on a velocity limit stays on it: integrated back through a ramp of a
+    // swing far larger than the limit it is a few ulps of that swing off (3.4e-14 beyond
+    // vmax = 1.6e-4 after a ramp from -193 m/s: 2.2e-10 of it), and a state sampled in the
+    // cruise's second half, replanned, would start beyond the limit and brake.
+    const bool on_limit = cruise != 0.0 && std::abs(next.v - change - cruise) <=
+                                               tolerance::kSnapVelocity *
+                                                   std::max(std::abs(next.v), std::abs(change));
+    s.v = on_limit ? cruise : next.v - change;
     s.p = next.p - h * (s.v + h * (s.a / 2 + h * p.j[k] / 6));
   }
 }

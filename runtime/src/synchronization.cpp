@@ -43,6 +43,40 @@ const char* synchronization_name(Synchronization s) noexcept {
 
 namespace {
 
+// How far the minimum duration of an axis moves when its start or target state moves by the
+// rounding the validation accepts of a final position (kPositionUlps of the positions'
+// magnitude) or a velocity as much of the velocities': the first over the axis' speed, the
+// slower of its start's and its target's or, at rest at both, its average one (a cruise of 1
+// ms at 0.004 m/s at 41,914 m: 3.7e-9 s; one at 1e-6 m/s at 2e8 m: 0.09 s), the second over
+// its acceleration, the larger of its start's and its target's (a hold at -0.068 m/s^2 at
+// -33,421 m/s: 2.2e-10 s). The velocity interface: only the second.
+double minimum_resolution(const AxisProblem& problem, double minimum) noexcept {
+  if (!(minimum > 0.0)) return 0.0;
+  const double ulps = tolerance::kPositionUlps * tolerance::kEpsilon;
+  const State& s = problem.start;
+  const State& f = problem.target;
+  double resolution = 0.0;
+  const double acceleration = std::max(std::abs(s.a), std::abs(f.a));
+  if (acceleration > 0.0) {
+    resolution = ulps * std::max(std::abs(s.v), std::abs(f.v)) / acceleration;
+  }
+  if (problem.interface == Interface::Position) {
+    // (The slower of start and target, where a cruise takes up a moved position; a denormal
+    // residual is no speed.)
+    const double residual =
+        tolerance::kResidualDenormals * std::numeric_limits<double>::denorm_min();
+    const double v0 = std::abs(s.v) > residual ? std::abs(s.v) : 0.0;
+    const double vf = std::abs(f.v) > residual ? std::abs(f.v) : 0.0;
+    const double speed = v0 > 0.0 && vf > 0.0 ? std::min(v0, vf)
+                         : v0 + vf > 0.0      ? v0 + vf
+                                              : std::abs(f.p - s.p) / minimum;
+    if (speed > 0.0) {
+      resolution = std::max(resolution, ulps * std::max(std::abs(s.p), std::abs(f.p)) / speed);
+    }
+  }
+  return resolution;
+}
+
 // The inoperative interval of any axis that holds t beyond the rounding of its ends, or null:
 // a duration that agrees with an end to that rounding is the end's own profile (two axes
 // whose minima agree but for their last bits, the slower one's minimum a few ulps past the
@@ -112,18 +146,77 @@ Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& 
 
 namespace {
 
-// One enabled axis' profile of exactly `duration`: a valid Step-1 profile of that duration
-// as it is, otherwise Step 2.
+// Whether `p`, ended `early` before the synchronization time and continued with its final
+// acceleration until then, is still on the target as the validation judges a final state: the
+// position within kFinalPosition of the distance travelled plus the rounding of the positions
+// (kPositionUlps of their magnitude), the velocity within kFinalVelocity of its swing (scales
+// as validate_candidate's). At a target at rest, always.
+bool stays_on_target(const AxisProblem& problem, const Profile& p, double early) noexcept {
+  const State& f = p.final_state();
+  double path = std::abs(problem.target.p - problem.start.p);
+  double swing = std::max(std::abs(problem.start.v), std::abs(problem.target.v));
+  State before = p.start;
+  double h = p.brake_duration();
+  for (std::size_t k = 0; k <= kPhases; ++k) {
+    const State& after = p.boundary[k];
+    path += h * std::max(std::abs(before.v), std::abs(after.v));
+    swing += h * std::max(std::abs(before.a), std::abs(after.a));
+    before = after;
+    h = k < kPhases ? p.t[k] : 0.0;
+  }
+  const double drift_v = std::abs(f.a) * early;
+  const double drift_p = early * (std::abs(f.v) + drift_v / 2);
+  const double rounding = tolerance::kPositionUlps * tolerance::kEpsilon *
+                          std::max(std::abs(problem.start.p), std::abs(problem.target.p));
+  return (problem.interface != Interface::Position ||
+          drift_p <= tolerance::kFinalPosition * path + rounding) &&
+         (problem.free.velocity || drift_v <= tolerance::kFinalVelocity * swing);
+}
+
+// Where an axis may arrive early, having no profile of the synchronization time.
+struct EarlyArrival {
+  bool allowed = false;
+  double unresolved = 0.0;  // by up to this much (what the duration itself resolves), anyway
+};
+
+// One enabled axis' profile of exactly `duration`.
+// - A valid Step-1 profile of it (the slowest axis' optimum, or the end of an inoperative
+//   interval) is taken as it is, and so is one that ends before it within the
+//   synchronization's rounding and is still on its target then (stays_on_target).
+// - Otherwise Step 2. A profile within that rounding that would arrive off the target is
+//   not taken first: 9e-4 s short of 9e6 s, on a target at 5.8e-6 m/s and 1.2e-7 m/s^2, it
+//   is 1.2e-10 m/s off it, and from its state a cycle before the end that axis has no profile
+//   of what remains.
+// - Where Step 2 has none, that profile after all; and where `early` allows, the nearest
+//   shorter valid profile that is at most early.unresolved or the axis' own
+//   minimum_resolution shorter or, at a moving target, still on it (at a target at rest,
+//   waiting is Step 2's): the axis arrives early and moves on with its target's motion.
 Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, double duration,
-                           detail::Step2Resorts resorts) noexcept {
-  // A valid Step-1 profile of the synchronization time (the slowest axis' optimum, or the
-  // end of an inoperative interval) is taken as it is; otherwise Step 2.
+                           detail::Step2Resorts resorts, EarlyArrival early = {}) noexcept {
   Profile& p = axes.profiles[k];
   const AxisSolution& s = axes.solutions[k];
+  const AxisProblem& problem = axes.problems[k];
+  const double rounding = tolerance::kSynchronizationRounding * std::max(1.0, duration);
+  const double same = tolerance::kSameDurationUlps * tolerance::kEpsilon * duration;
+  const Profile* within = nullptr;  // the nearest valid profile within the rounding
   for (std::size_t i = 0; i < s.valid_count; ++i) {
-    if (std::abs(s.valid[i].duration - duration) <=
-        tolerance::kSynchronizationRounding * std::max(1.0, duration)) {
-      p = s.valid[i];
+    const double by = duration - s.valid[i].duration;
+    if (std::abs(by) <= rounding &&
+        (!within || std::abs(by) < std::abs(duration - within->duration))) {
+      within = &s.valid[i];
+    }
+  }
+  if (within) {
+    const double by = duration - within->duration;
+    if (std::abs(by) <= same) {
+      // Of that duration, to its last ulps: so it says (its states sampled near the end, which
+      // Profile::at_time measures back from the duration, then agree with the other axes').
+      p = *within;
+      p.duration = duration;
+      return Result::Working;
+    }
+    if (by > 0.0 && stays_on_target(problem, *within, by)) {
+      p = *within;
       return Result::Working;
     }
   }
@@ -134,11 +227,28 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
   int unused_slot = -1;
   int& last = axes.orders.empty() ? unused_slot : axes.orders[k].fixed_duration_slot;
   const Result r =
-      detail::solve_fixed_duration(axes.problems[k], duration, p, s.optimal.direction, last,
+      detail::solve_fixed_duration(problem, duration, p, s.optimal.direction, last,
                                    &axes.solutions[k].shapes_evaluated, &s.optimal, resorts);
-  if (is_error(r)) return r;
-  last = p.slot;
-  return Result::Working;
+  if (!is_error(r)) {
+    last = p.slot;
+    return Result::Working;
+  }
+  if (within) {
+    p = *within;
+    return Result::Working;
+  }
+  if (!early.allowed) return r;
+  const bool moving = problem.target.v != 0.0 || problem.target.a != 0.0;
+  const double unresolved =
+      std::max(early.unresolved, minimum_resolution(problem, s.optimal.duration));
+  for (std::size_t i = s.valid_count; i-- > 0;) {
+    const double by = duration - s.valid[i].duration;
+    if (by > 0.0 && (by <= unresolved || (moving && stays_on_target(problem, s.valid[i], by)))) {
+      p = s.valid[i];
+      return Result::Working;
+    }
+  }
+  return r;
 }
 
 // Every enabled axis' profile of exactly `duration`. The axes marked in `first` are solved
@@ -148,7 +258,8 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
 Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
                             const std::array<bool, kMaxSynchronizedAxes>& first = {},
                             std::size_t* failed = nullptr,
-                            detail::Step2Resorts resorts = detail::Step2Resorts::All) noexcept {
+                            detail::Step2Resorts resorts = detail::Step2Resorts::All,
+                            EarlyArrival early = {}) noexcept {
   const std::span<const AxisProblem> problems = axes.problems;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     if (axes.enabled[k]) continue;
@@ -160,7 +271,7 @@ Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
   for (const bool marked : {true, false}) {
     for (std::size_t k = 0; k < problems.size(); ++k) {
       if (!axes.enabled[k] || first[k] != marked) continue;
-      const Result r = profile_of_duration(axes, k, duration, resorts);
+      const Result r = profile_of_duration(axes, k, duration, resorts, early);
       if (is_error(r)) {
         if (failed) *failed = k;
         return r;
@@ -181,14 +292,27 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
   std::array<std::size_t, kMaxSynchronizedAxes> axis_of{};  // reachable[i] is of axis_of[i]
   std::size_t active = 0;
   double slowest = request.minimum > 0.0 ? request.minimum : 0.0;
+  std::size_t slowest_axis = count;  // (count: the requested minimum)
   for (std::size_t k = 0; k < count; ++k) {
     if (!axes.enabled[k]) continue;
     axes.solutions[k].shapes_evaluated = 0;  // profiles_of_duration counts this call's
     axis_of[active] = k;
     reachable[active++] = reachable_durations(solutions[k]);
-    slowest = std::max(slowest, solutions[k].optimal.duration);
+    if (solutions[k].optimal.duration > slowest) {
+      slowest = solutions[k].optimal.duration;
+      slowest_axis = k;
+    }
   }
   duration = synchronization_time({reachable.data(), active}, request);
+  // An axis that has no profile of the slowest axis' minimum may arrive early by what the
+  // rounding of the slowest axis' positions leaves unresolved of it (minimum_resolution), or of
+  // its own, or where it stays on its moving target (stays_on_target): replanned a cycle before
+  // the end, a cruise's minimum came out 4.9e-10 s past another axis' own, whose interval
+  // begins there, and the next duration outside it was 106 s.
+  EarlyArrival early{!request.exact && !(request.step > 0.0)};
+  if (slowest_axis < count) {
+    early.unresolved = minimum_resolution(axes.problems[slowest_axis], slowest);
+  }
   if (!(request.step > 0.0) && (duration < 0.0 || duration > slowest)) {
     // The slowest axis' minimum lies in another axis' inoperative interval, or so its valid
     // profiles say: a tangent root (the remainder of a synchronized profile replanned near
@@ -203,14 +327,15 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     }
     // (On the chance that it works: without Step 2's second searches, fixed_duration.hpp.)
     if (!is_error(profiles_of_duration(axes, slowest, blocked, nullptr,
-                                       detail::Step2Resorts::WithoutSecondSearch))) {
+                                       detail::Step2Resorts::WithoutSecondSearch, early))) {
       duration = slowest;
       return Result::Working;
     }
   }
   if (duration < 0.0) return Result::ErrorSynchronization;
   std::size_t failed = 0;
-  Result r = profiles_of_duration(axes, duration, {}, &failed);
+  Result r = profiles_of_duration(axes, duration, {}, &failed, detail::Step2Resorts::All,
+                                  duration == slowest ? early : EarlyArrival{});
   if (!is_error(r) || request.exact) return r;
   // A numerical hole of an axis' Step 2 (synchronization.hpp): slightly longer durations, the
   // axis that had none first.

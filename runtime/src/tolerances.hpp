@@ -112,6 +112,9 @@ inline constexpr double kOnLimitInside = 64.0;
 // Step-1 profile this close to the synchronization time is taken as it is (within the 1e-9
 // to which a synchronized profile must last the trajectory's duration).
 inline constexpr double kSynchronizationRounding = 1e-10;
+// ... and a valid Step-1 profile within this many ulps of the synchronization time is of that
+// time (the slowest axis' minimum, an interval's end; a few operations apart).
+inline constexpr double kSameDurationUlps = 4.0;
 // Where an axis still has no profile of the synchronization time, the synchronization moves on to
 // that axis' next valid profile at most this many times (synchronize_time_solved).
 inline constexpr int kSynchronizationJumps = 2;

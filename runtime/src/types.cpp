@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "otgen/axis.hpp"
+#include "profile_middle.hpp"
 
 namespace otgen {
 
@@ -82,6 +83,14 @@ State Profile::at_time(double time, double* jerk) const noexcept {
     if (jerk) *jerk = brake_t[0] > 0.0 ? brake_j[0] : brake_t[1] > 0.0 ? brake_j[1] : j[0];
     return start;
   }
+  if (time > duration) {
+    // Past the end the axis continues with its final acceleration (zero jerk).
+    const State& f = boundary[kPhases];
+    const double dt = time - duration;
+    if (jerk) *jerk = 0.0;
+    return {f.p + dt * (f.v + dt * f.a / 2), f.v + dt * f.a, f.a};
+  }
+  const double left = duration - time;  // (exact in the second half of the profile)
   // Inside the brake pre-trajectory.
   State s = start;
   for (std::size_t k = 0; k < kBrakePhases; ++k) {
@@ -92,24 +101,35 @@ State Profile::at_time(double time, double* jerk) const noexcept {
     s = advance(s, brake_t[k], brake_j[k]);
     time -= brake_t[k];
   }
+  const detail::PhaseMiddle middle = detail::phase_middle(t);
+  if (time >= middle.half) {
+    // After the middle the time is measured back from the end and the state taken back from
+    // the phase's end, as the boundaries there were integrated back from the target: what
+    // remains is the duration less the time to the rounding of the remainder, not of the
+    // time elapsed (the axes of a trajectory of 1.6e6 s sampled in its last cycle agree on
+    // what is left to 1e-16 s, not to the 2.3e-10 s of that time's ulp, and replanned from
+    // there they are synchronized again).
+    double after = 0.0;  // the phases after k
+    for (std::size_t k = kPhases; k-- > 0;) {
+      if (k == middle.phase || (t[k] > 0.0 && left <= after + t[k])) {
+        if (jerk) *jerk = j[k];
+        return advance(boundary[k + 1], -std::min(left - after, t[k]), j[k]);
+      }
+      after += t[k];
+    }
+  }
+  // Before it, from the start; a phase before the middle one from its nearer end.
   double begin = 0.0;
-  for (std::size_t k = 0; k < kPhases; ++k) {
+  for (std::size_t k = 0;; ++k) {
     const double end = begin + t[k];
-    if (time < end || (k + 1 == kPhases && time <= duration - brake_duration())) {
+    if (time < end || k == middle.phase) {
       if (jerk) *jerk = j[k];
-      // From the phase's nearer end (the boundaries after the middle of a profile are
-      // integrated back from its target, see fill_profile).
-      const double into = std::min(time - begin, t[k]);
-      return into <= t[k] / 2 ? advance(boundary[k], into, j[k])
-                              : advance(boundary[k + 1], into - t[k], j[k]);
+      const double into = time - begin;
+      return k < middle.phase && into > t[k] / 2 ? advance(boundary[k + 1], into - t[k], j[k])
+                                                 : advance(boundary[k], into, j[k]);
     }
     begin = end;
   }
-  // Past the end the axis continues with its final acceleration (zero jerk).
-  const State& f = boundary[kPhases];
-  const double dt = time - (duration - brake_duration());
-  if (jerk) *jerk = 0.0;
-  return {f.p + dt * (f.v + dt * f.a / 2), f.v + dt * f.a, f.a};
 }
 
 bool Profile::finite() const noexcept {

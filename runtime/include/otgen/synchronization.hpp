@@ -96,7 +96,11 @@ struct SynchronizationAxes {
 // Where the axis still has none, the synchronization moves on to its next valid Step-1 profile
 // (and the first duration from there outside every inoperative interval), at most
 // kSynchronizationJumps times. Unless request.exact. The duration written is the one every
-// profile lasts.
+// profile lasts, but where the slowest axis' minimum lies inside another axis' inoperative
+// interval and that axis has no profile of it: a shorter valid profile of that axis whose end
+// state, continued with its final acceleration until the minimum, is still on its (moving)
+// target as the validation judges a final state, is taken as it is, and the axis arrives
+// early (a remainder replanned near the end, whose minima are rounded apart).
 Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& request,
                         double& duration) noexcept;
 

@@ -134,7 +134,9 @@ struct Profile {
   std::array<State, kPhases + 1> boundary{};
 
   // State at time `time`; before 0 the start state, after `duration` the final state
-  // continued with constant acceleration.
+  // continued with constant acceleration. Past the middle of the phases the time is measured
+  // back from `duration` (and the state taken back from the phase's end): what remains of a
+  // profile is then known to the rounding of the remainder, not of the time elapsed.
   State at_time(double time, double* jerk = nullptr) const noexcept;
   State final_state() const noexcept { return boundary[kPhases]; }
   // Every duration, jerk and boundary state finite (never true of a profile returned as ok
