@@ -60,6 +60,7 @@
 #include "otgen/axis.hpp"
 #include "otgen/otgen.hpp"
 #include "otgen/types.hpp"
+#include "support/bellman.hpp"
 #include "support/failure_log.hpp"
 #include "support/reference_sets.hpp"
 #include "support/splitmix_rng.hpp"
@@ -570,12 +571,27 @@ TEST(NumericRange, RandomDegeneratedStartsSolveVerifyAndAreInvariant) {
 // a degenerated start, whose own minima are within kMaxDuration. Every one must synchronize
 // (no ErrorSynchronization where each axis solves alone) with every axis verified at the
 // common duration (counted: how many took a duration past the slowest minimum, where an
-// inoperative interval of another axis holds it).
+// inoperative interval of another axis holds it), and replanned from its own states as a
+// control loop would, arriving when it does.
+//
+// Known defects (issue 8, open): the replans of these problems miss.
+// - 801, 1e-6 T before the end: the slowest axis cruises on vmin = -0.0066 and ends on a ramp
+//   pair to amax that reaches vf 4.4e-14 m/s off, which the validation accepts of a final
+//   velocity (vf is 2.6e-18 inside vmin; the true pair is 3.1e-10 s short). Its states in the
+//   cruise's second half, integrated back from the target, are beyond vmin, and replanned from
+//   there the axis brakes and loops (14,889 s).
+// - 6517, a cycle before the end of 1.29e6 s: an axis ramping onto -7.95 m/s^2 at -1773 m/s has
+//   a minimum 1.8e-10 s (0.8 ulp of the duration) past the others', which have none of it (626 s
+//   instead); not yet understood.
+// The test checks that they still miss, so that this list is kept true.
+constexpr std::size_t kKnownReplanDefects[] = {801, 6517};
+
 TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
   const std::size_t n = count(20000);
   Rng rng(0x5A1C7u);
   FailureLog log("time synchronization over the numeric range");
-  std::size_t solved = 0, braked = 0, later = 0;
+  std::size_t solved = 0, braked = 0, later = 0, replans = 0;
+  std::vector<std::size_t> known_missed;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t axes = 2 + static_cast<std::size_t>(rng.uniform() * 3);
     InputParameter<kDynamicDOFs> input(axes);
@@ -621,11 +637,43 @@ TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
       }
     }
     if (T > slowest * (1 + kRelative)) ++later;
+    // Replanned as a control loop would, from the trajectory's own states at a random time, at
+    // 1e-6 T before its end and a cycle before it: arriving when it does (bellman.hpp).
+    Rng replan_rng(0xBE11u + i);
+    bellman::SynchronizedReplan replan;
+    replan.input = input;
+    const double times[] = {replan_rng.uniform() * T, T * (1 - 1e-6), T - generator.cycle_time()};
+    const char* names[] = {"a random time", "1e-6 T before the end", "a cycle before the end"};
+    for (std::size_t kind = 0; kind < 3; ++kind) {
+      const double t = times[kind];
+      if (!(t > 0.0)) continue;
+      bellman::replan_synchronized_at(trajectory, t, generator, replan);
+      ++replans;
+      const bool missed = replan.error() || replan.off_remainder();
+      if (missed && std::find(std::begin(kKnownReplanDefects), std::end(kKnownReplanDefects), i) !=
+                        std::end(kKnownReplanDefects)) {
+        known_missed.push_back(i);
+      } else if (missed) {
+        log.add(where + "\n  replanned at " + names[kind] +
+                    format(", %.17g of T = %.17g:\n", t, T) +
+                    bellman::input_csv(replan.replan, "replan"),
+                replan.error()
+                    ? std::string("Generator::calculate returned ") + result_name(replan.result)
+                    : format("arrives in %.17g s, not %.17g", replan.duration, T - t));
+      }
+    }
   }
   std::printf(
       "[ synchronized numeric range ] %zu problems of 2 to 4 axes, %zu synchronized and "
-      "verified (%zu braked axes), %zu at a duration past the slowest minimum\n",
-      n, solved, braked, later);
+      "verified (%zu braked axes), %zu at a duration past the slowest minimum; %zu replans "
+      "from their states (%zu known defects)\n",
+      n, solved, braked, later, replans, known_missed.size());
+  for (const std::size_t i : kKnownReplanDefects) {
+    if (i < n) {
+      EXPECT_NE(std::find(known_missed.begin(), known_missed.end(), i), known_missed.end())
+          << "problem " << i << "'s replans arrive now: remove it from kKnownReplanDefects";
+    }
+  }
   log.report();
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "support/sync_property.hpp"
 
@@ -21,18 +22,35 @@ double duration_spread(AxisProblem problem) {
   const double step = resolution_ulp(problem);
   double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
   AxisSolution s;
-  for (double* moved_p : {&problem.target.p, &problem.start.p}) {
-    const double original = *moved_p;
+  // (A denormal velocity or acceleration is rounded to the smallest denormals' spacing: 1e-318
+  // has five digits. Where those steps move nothing, nothing is solved.)
+  const double denormals = kResolutionDenormals * std::numeric_limits<double>::denorm_min();
+  const std::pair<double*, double> moves[] = {{&problem.target.p, step},
+                                              {&problem.start.p, step},
+                                              {&problem.start.v, denormals},
+                                              {&problem.start.a, denormals}};
+  for (const auto& [moved, by] : moves) {
+    const double original = *moved;
     for (const double sign : {-1.0, 1.0}) {
-      *moved_p = original + sign * step;
-      if (!is_error(solve_axis(problem, s))) {
+      *moved = original + sign * by;
+      if (*moved != original && !is_error(solve_axis(problem, s))) {
         lowest = std::min(lowest, s.optimal.duration);
         highest = std::max(highest, s.optimal.duration);
       }
     }
-    *moved_p = original;
+    *moved = original;
   }
   return highest >= lowest ? highest - lowest : 0.0;
+}
+
+double position_rounding_time(const AxisProblem& problem) {
+  if (problem.interface != Interface::Position) return 0.0;
+  const double residual = kResolutionDenormals * std::numeric_limits<double>::denorm_min();
+  double speed = 0.0;  // the slower of start and target that moves
+  for (const double v : {std::abs(problem.start.v), std::abs(problem.target.v)}) {
+    if (v > residual) speed = speed > 0.0 ? std::min(speed, v) : v;
+  }
+  return speed > 0.0 ? resolution_ulp(problem) / speed : 0.0;
 }
 
 bool OneAxisReplan::off_remainder() const {
@@ -72,6 +90,31 @@ std::size_t synchronized_axes(std::size_t index) {
   return 2 + index % (sync_property::kMaxAxes - 1);
 }
 
+void replan_synchronized_at(const Trajectory<kDynamicDOFs>& first, double t,
+                            Generator<kDynamicDOFs>& generator, SynchronizedReplan& r) {
+  r.t = t;
+  r.T = first.duration();
+  r.replan = r.input;
+  first.at_time(t, r.replan.current);
+  Trajectory<kDynamicDOFs> again;
+  r.result = generator.calculate(r.replan, again);
+  r.duration = 0.0;
+  r.allowed = 0.0;
+  if (r.error()) return;
+  // The synchronization time is the largest of the axes' own minima (or a later one where
+  // some axis cannot take it): each axis' spread bounds how far its minimum may move, and so
+  // does the time its speed takes over its position's rounding (a remainder of a cruise
+  // shorter than that is no resolved motion: the solver does not see it).
+  double spread = 0.0;
+  for (std::size_t k = 0; k < r.replan.size(); ++k) {
+    const AxisProblem p{r.replan.current[k], r.replan.target[k], r.replan.limits[k],
+                        r.replan.interface[k]};
+    spread = std::max({spread, duration_spread(p), position_rounding_time(p)});
+  }
+  r.duration = again.duration();
+  r.allowed = kBellman * r.T + spread;
+}
+
 bool replan_synchronized(std::size_t index, Generator<kDynamicDOFs>& generator,
                          void (*visit)(const SynchronizedReplan&, void*), void* context) {
   const std::size_t axes = synchronized_axes(index);
@@ -88,31 +131,13 @@ bool replan_synchronized(std::size_t index, Generator<kDynamicDOFs>& generator,
     r.input.interface[k] = p.interface;
   }
   r.input.synchronization = Synchronization::Time;
-  Trajectory<kDynamicDOFs> first, again;
+  Trajectory<kDynamicDOFs> first;
   if (is_error(generator.calculate(r.input, first))) return false;
-  r.T = first.duration();
-  if (!(r.T > 0.0)) return false;
-  const auto times = replan_times(index, r.T);
+  if (!(first.duration() > 0.0)) return false;
+  const auto times = replan_times(index, first.duration());
   for (std::size_t kind = 0; kind < kReplanKinds; ++kind) {
     r.kind = kind;
-    r.t = times[kind];
-    r.replan = r.input;
-    first.at_time(r.t, r.replan.current);
-    r.result = generator.calculate(r.replan, again);
-    r.duration = 0.0;
-    r.allowed = 0.0;
-    if (!r.error()) {
-      // The synchronization time is the largest of the axes' own minima (or a later one where
-      // some axis cannot take it): each axis' spread bounds how far its minimum may move.
-      double spread = 0.0;
-      for (std::size_t k = 0; k < axes; ++k) {
-        const AxisProblem p{r.replan.current[k], r.replan.target[k], r.replan.limits[k],
-                            r.replan.interface[k]};
-        spread = std::max(spread, duration_spread(p));
-      }
-      r.duration = again.duration();
-      r.allowed = kBellman * r.T + spread;
-    }
+    replan_synchronized_at(first, times[kind], generator, r);
     visit(r, context);
   }
   return true;

@@ -17,16 +17,23 @@ namespace otgen::testing::bellman {
 constexpr std::uint64_t kSeed = 20261216;
 constexpr double kBellman = 1e-9;
 constexpr double kResolutionUlps = 2.0;
+constexpr double kResolutionDenormals = 4.0;
 
 // The replan times of a trajectory of duration T: a random one and two just before the end.
 constexpr std::size_t kReplanKinds = 3;
 constexpr const char* kReplanKindNames[kReplanKinds] = {"random t", "1e-4 T left", "1e-7 T left"};
 
 // How far the minimum duration from `problem` moves when its start or its target moves by
-// kResolutionUlps ulps of the positions (either way): the sampled state is rounded there.
+// kResolutionUlps ulps of the positions (either way), or its start's velocity or acceleration
+// by kResolutionDenormals of the smallest denormals: the sampled state is rounded there.
 // The spread of those four solves among themselves, so that a miss of the solve under test
 // does not widen its own allowance.
 double duration_spread(AxisProblem problem);
+
+// The time the slower of the start's and the target's velocities (denormal residuals aside)
+// takes over kResolutionUlps ulps of the positions: how far the rounding of a sampled state
+// leaves a cruise's remainder unresolved (0 where neither moves).
+double position_rounding_time(const AxisProblem& problem);
 
 // One replan of one axis.
 struct OneAxisReplan {
@@ -68,6 +75,11 @@ struct SynchronizedReplan {
   bool error() const { return is_error(result); }
   bool off_remainder() const;
 };
+
+// Replans r.input (time-synchronized; its first trajectory `first`) from the states of `first`
+// at t: sets r.t, r.T, r.replan, r.result, r.duration and r.allowed.
+void replan_synchronized_at(const Trajectory<kDynamicDOFs>& first, double t,
+                            Generator<kDynamicDOFs>& generator, SynchronizedReplan& r);
 
 // The axis count of synchronized problem `index`: 2 to kMaxAxes in turn.
 std::size_t synchronized_axes(std::size_t index);

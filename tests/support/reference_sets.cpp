@@ -173,6 +173,10 @@ std::string test_data_path(const std::string& file_name) {
   return test_data_dir() + "/" + file_name;
 }
 
+std::vector<ReferenceProblem> load_problem_set(const std::string& name) {
+  return load_problems(test_data_path(name + ".problems.csv"));
+}
+
 ReferenceSet load_reference_set(const std::string& name) {
   ReferenceSet set;
   set.name = name;

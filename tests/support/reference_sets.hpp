@@ -55,6 +55,9 @@ std::string test_data_path(const std::string& file_name);
 // line, or problems and results that do not pair up one to one in the same order.
 ReferenceSet load_reference_set(const std::string& name);
 
+// Loads NAME.problems.csv alone (a set of problems without Ruckig's results). Throws as above.
+std::vector<ReferenceProblem> load_problem_set(const std::string& name);
+
 // The same, loaded once per test binary.
 const ReferenceSet& reference_set(const std::string& name);
 
