@@ -67,9 +67,12 @@ TEST(NearEndRemainders, StepOneJustOffTheFinalRamp) {
 // 0, 1.7e-9 s before axis 1). Step 2's shapes lose the wait; the piece then holds the target
 // (fixed_duration.cpp, final_piece). Ruckig 0.17.3 finds only slower minima for those axes
 // (0.1236584 s and 0.0397312 s), whose synchronization is then slower.
-// Known defect (issue 8, open): the ramp pair's axis 0 ends 1.0e-12 m/s off its target (2.8e-10
-// of its swing, which the validation accepts), so replanned from its states at 0.1 and 0.37 of
-// the duration, where the lone ramp has to make up that velocity, it arrives 9.4e-7 s late.
+// Replanned from their states (verified_synchronization.hpp): the ramp pair's axis 0 ends 1.0e-12
+// m/s off its target in the segments (2.8e-10 of its swing, which the validation accepts); its
+// states at 0.1 and 0.37 of the duration, in its long ramp, the phase holding the middle, were
+// integrated forward from the start, and replanned from there the lone ramp had to make up that
+// velocity: 9.4e-7 s late. That phase is now integrated back from the target (types.cpp,
+// at_time; profile_builder.cpp, anchor_end_on_target).
 TEST(NearEndRemainders, PieceWaitsAtItsTarget) {
   std::vector<double> minima;
   const std::vector<AxisProblem> lone_ramp = {
@@ -90,7 +93,7 @@ TEST(NearEndRemainders, PieceWaitsAtItsTarget) {
       to_rest({0.00020008842196017618, -0.013664465665182313, 0.49763565090555412},
               {0.16719622858178751, -0.87762232340801982, 0.49763565090555412, -0.42325344028013906,
                20.28104795652461})};
-  const double after_ramp_pair = synchronized(ramp_pair, &minima, Bellman::KnownDefect);
+  const double after_ramp_pair = synchronized(ramp_pair, &minima);
   EXPECT_EQ(after_ramp_pair, slowest(minima));
 }
 

@@ -578,8 +578,8 @@ TEST(NumericRange, RandomDegeneratedStartsSolveVerifyAndAreInvariant) {
 // - 801, 1e-6 T before the end: the slowest axis cruises on vmin = -0.0066 and ends on a ramp
 //   pair to amax that reaches vf 4.4e-14 m/s off, which the validation accepts of a final
 //   velocity (vf is 2.6e-18 inside vmin; the true pair is 3.1e-10 s short). Its states in the
-//   cruise's second half, integrated back from the target, are beyond vmin, and replanned from
-//   there the axis brakes and loops (14,889 s).
+//   cruise, integrated back from the target, are beyond vmin, and replanned from there the axis
+//   brakes and loops (14,889 s).
 // - 6517, a cycle before the end of 1.29e6 s: an axis ramping onto -7.95 m/s^2 at -1773 m/s has
 //   a minimum 1.8e-10 s (0.8 ulp of the duration) past the others', which have none of it (626 s
 //   instead); not yet understood.

@@ -23,14 +23,16 @@ double cruise_limit(const AxisProblem& problem, const Profile& p, std::size_t k)
   return 0.0;
 }
 
-// The end on the target exactly, and the phases after the one holding the profile's middle
+// The end on the target exactly, and the phases from the one holding the profile's middle on
 // integrated back from it, so that every state sampled there (Profile::at_time takes it from
 // the phase's end, at a time measured back from the profile's end) is consistent with the
 // target to the rounding of its own magnitudes, not of the whole profile's: replanning from a
 // state near the end then finds
 // the remainder (Bellman), and an axis that has arrived holds its target without residual.
-// The forward and the backward chain meet in that middle phase, where they differ by what
-// the validation accepted of the end state. Accelerations keep their forward values: ramps
+// The forward and the backward chain meet where that middle phase begins, where they differ by
+// what the validation accepted of the end state (a state sampled in that phase, integrated
+// forward, would carry the difference to the remainder: a lone final ramp 1e-12 m/s off its
+// target, replanned, arrived 9.4e-7 s late). Accelerations keep their forward values: ramps
 // end on their plateau levels exactly.
 void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   State& end = p.boundary[kPhases];
@@ -38,12 +40,12 @@ void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   if (!problem.free.velocity) end.v = problem.target.v;  // (a free one ends as integrated)
   if (!problem.free.acceleration) end.a = problem.target.a;
   const std::size_t middle = phase_middle(p.t).phase;
-  for (std::size_t k = kPhases - 1; k > middle; --k) {
+  for (std::size_t k = kPhases; k-- > middle;) {
     const double h = p.t[k];
     const State& next = p.boundary[k + 1];
     State& s = p.boundary[k];
     const double change = h * (s.a + h * p.j[k] / 2);
-    const double cruise = cruise_limit(problem, p, k - 1);
+    const double cruise = k > 0 ? cruise_limit(problem, p, k - 1) : 0.0;
     // The end of a cruise on a velocity limit stays on it: integrated back through a ramp of a
     // swing far larger than the limit it is a few ulps of that swing off (3.4e-14 beyond
     // vmax = 1.6e-4 after a ramp from -193 m/s: 2.2e-10 of it), and a state sampled in the

@@ -102,9 +102,10 @@ State Profile::at_time(double time, double* jerk) const noexcept {
     time -= brake_t[k];
   }
   const detail::PhaseMiddle middle = detail::phase_middle(t);
-  if (time >= middle.half) {
-    // After the middle the time is measured back from the end and the state taken back from
-    // the phase's end, as the boundaries there were integrated back from the target: what
+  if (time >= middle.begin) {
+    // From the phase holding the middle on, the time is measured back from the end and the
+    // state taken back from the phase's end, as the boundaries there were integrated back from
+    // the target (profile_builder.cpp, anchor_end_on_target): what
     // remains is the duration less the time to the rounding of the remainder, not of the
     // time elapsed (the axes of a trajectory of 1.6e6 s sampled in its last cycle agree on
     // what is left to 1e-16 s, not to the 2.3e-10 s of that time's ulp, and replanned from
@@ -118,15 +119,16 @@ State Profile::at_time(double time, double* jerk) const noexcept {
       after += t[k];
     }
   }
-  // Before it, from the start; a phase before the middle one from its nearer end.
+  // Before it, from the start; a phase before the one ending where it begins from its nearer
+  // end.
   double begin = 0.0;
   for (std::size_t k = 0;; ++k) {
     const double end = begin + t[k];
     if (time < end || k == middle.phase) {
       if (jerk) *jerk = j[k];
       const double into = time - begin;
-      return k < middle.phase && into > t[k] / 2 ? advance(boundary[k + 1], into - t[k], j[k])
-                                                 : advance(boundary[k], into, j[k]);
+      return k + 1 < middle.phase && into > t[k] / 2 ? advance(boundary[k + 1], into - t[k], j[k])
+                                                     : advance(boundary[k], into, j[k]);
     }
     begin = end;
   }
