@@ -580,11 +580,8 @@ TEST(NumericRange, RandomDegeneratedStartsSolveVerifyAndAreInvariant) {
 //   velocity (vf is 2.6e-18 inside vmin; the true pair is 3.1e-10 s short). Its states in the
 //   cruise, integrated back from the target, are beyond vmin, and replanned from there the axis
 //   brakes and loops (14,889 s).
-// - 6517, a cycle before the end of 1.29e6 s: an axis ramping onto -7.95 m/s^2 at -1773 m/s has
-//   a minimum 1.8e-10 s (0.8 ulp of the duration) past the others', which have none of it (626 s
-//   instead); not yet understood.
 // The test checks that they still miss, so that this list is kept true.
-constexpr std::size_t kKnownReplanDefects[] = {801, 6517};
+constexpr std::size_t kKnownReplanDefects[] = {801};
 
 TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
   const std::size_t n = count(20000);

@@ -48,28 +48,31 @@ namespace {
 // magnitude) or a velocity as much of the velocities': the first over the axis' speed, the
 // slower of its start's and its target's or, at rest at both, its average one (a cruise of 1
 // ms at 0.004 m/s at 41,914 m: 3.7e-9 s; one at 1e-6 m/s at 2e8 m: 0.09 s), the second over
-// its acceleration, the larger of its start's and its target's (a hold at -0.068 m/s^2 at
-// -33,421 m/s: 2.2e-10 s). The velocity interface: only the second.
+// its acceleration, the smaller of its start's and its target's (a hold at -0.068 m/s^2 at
+// -33,421 m/s: 2.2e-10 s; one at -0.0027 m/s^2 at -1773 m/s before a ramp to -7.95 m/s^2:
+// 2.8e-10 s). The velocity interface: only the second.
 double minimum_resolution(const AxisProblem& problem, double minimum) noexcept {
   if (!(minimum > 0.0)) return 0.0;
   const double ulps = tolerance::kPositionUlps * tolerance::kEpsilon;
   const State& s = problem.start;
   const State& f = problem.target;
+  // The smaller of two magnitudes that are more than a denormal residual, or the one that is
+  // (a hold or a cruise at the smaller takes up a moved velocity or position), or 0.
+  const auto smaller = [](double x, double y) noexcept {
+    const double residual =
+        tolerance::kResidualDenormals * std::numeric_limits<double>::denorm_min();
+    x = std::abs(x) > residual ? std::abs(x) : 0.0;
+    y = std::abs(y) > residual ? std::abs(y) : 0.0;
+    return x > 0.0 && y > 0.0 ? std::min(x, y) : x + y;
+  };
   double resolution = 0.0;
-  const double acceleration = std::max(std::abs(s.a), std::abs(f.a));
+  const double acceleration = smaller(s.a, f.a);
   if (acceleration > 0.0) {
     resolution = ulps * std::max(std::abs(s.v), std::abs(f.v)) / acceleration;
   }
   if (problem.interface == Interface::Position) {
-    // (The slower of start and target, where a cruise takes up a moved position; a denormal
-    // residual is no speed.)
-    const double residual =
-        tolerance::kResidualDenormals * std::numeric_limits<double>::denorm_min();
-    const double v0 = std::abs(s.v) > residual ? std::abs(s.v) : 0.0;
-    const double vf = std::abs(f.v) > residual ? std::abs(f.v) : 0.0;
-    const double speed = v0 > 0.0 && vf > 0.0 ? std::min(v0, vf)
-                         : v0 + vf > 0.0      ? v0 + vf
-                                              : std::abs(f.p - s.p) / minimum;
+    double speed = smaller(s.v, f.v);
+    if (!(speed > 0.0)) speed = std::abs(f.p - s.p) / minimum;
     if (speed > 0.0) {
       resolution = std::max(resolution, ulps * std::max(std::abs(s.p), std::abs(f.p)) / speed);
     }
