@@ -574,13 +574,29 @@ TEST(NumericRange, RandomDegeneratedStartsSolveVerifyAndAreInvariant) {
 // inoperative interval of another axis holds it), and replanned from its own states as a
 // control loop would, arriving when it does.
 //
+// Whether `profile`, continued with its final acceleration from its end until `until`, is
+// verified against the problem's target and limits (an axis that arrives early).
+bool on_target_until(const Profile& profile, const AxisProblem& problem, double until,
+                     const Tolerances& tol) {
+  std::vector<Segment> segments;
+  for (std::size_t k = 0; k < kBrakePhases; ++k) {
+    segments.push_back({profile.brake_t[k], profile.brake_j[k]});
+  }
+  for (std::size_t k = 0; k < kPhases; ++k) segments.push_back({profile.t[k], profile.j[k]});
+  segments.push_back({until - profile.duration, 0.0});
+  const VerifyReport report = verify_segments(problem.start, problem.target, problem.limits,
+                                              segments.data(), segments.size());
+  return ok(report, tol);
+}
+
 // Known defects (issue 8, open): the replans of these problems miss.
 // - 801, 1e-6 T before the end: the slowest axis cruises on vmin = -0.0066 and ends on a ramp
 //   pair to amax that reaches vf 4.4e-14 m/s off, which the validation accepts of a final
 //   velocity (vf is 2.6e-18 inside vmin; the true pair is 3.1e-10 s short). Its states in the
 //   cruise, integrated back from the target, are beyond vmin, and replanned from there the axis
 //   brakes and loops (14,889 s).
-// The test checks that they still miss, so that this list is kept true.
+// The test checks that they still miss, so that this list is kept true. (The list is of the
+// default run: the long run draws its limits from a wider range too.)
 constexpr std::size_t kKnownReplanDefects[] = {801};
 
 TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
@@ -627,8 +643,11 @@ TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
                            verify::failures(report, tol));
       }
       // (An axis whose own profile is within the synchronization's rounding of T, 1e-10 of
-      // it or below one second 1e-10 s, keeps that profile: a denormal residual at its target.)
-      if (!(std::fabs(profile.duration - T) <= kRelative * std::max(1.0, T))) {
+      // it or below one second 1e-10 s, keeps that profile: a denormal residual at its target.
+      // One that arrives earlier, where the durations resolve no better, must still be on its
+      // target at T, continued with its final acceleration.)
+      if (!(std::fabs(profile.duration - T) <= kRelative * std::max(1.0, T)) &&
+          !(profile.duration < T && on_target_until(profile, problems[k], T, tol))) {
         log.add(where, format("axis %.0f lasts %.17g of the trajectory's %.17g",
                               static_cast<double>(k), profile.duration, T));
       }
@@ -647,8 +666,9 @@ TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
       bellman::replan_synchronized_at(trajectory, t, generator, replan);
       ++replans;
       const bool missed = replan.error() || replan.off_remainder();
-      if (missed && std::find(std::begin(kKnownReplanDefects), std::end(kKnownReplanDefects), i) !=
-                        std::end(kKnownReplanDefects)) {
+      if (missed && !long_tests() &&
+          std::find(std::begin(kKnownReplanDefects), std::end(kKnownReplanDefects), i) !=
+              std::end(kKnownReplanDefects)) {
         known_missed.push_back(i);
       } else if (missed) {
         log.add(where + "\n  replanned at " + names[kind] +
@@ -666,7 +686,7 @@ TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
       "from their states (%zu known defects)\n",
       n, solved, braked, later, replans, known_missed.size());
   for (const std::size_t i : kKnownReplanDefects) {
-    if (i < n) {
+    if (!long_tests()) {
       EXPECT_NE(std::find(known_missed.begin(), known_missed.end(), i), known_missed.end())
           << "problem " << i << "'s replans arrive now: remove it from kKnownReplanDefects";
     }
