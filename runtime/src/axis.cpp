@@ -321,22 +321,34 @@ struct Search {
   // reads it before a validation that integrated it (position_error finite) writes it whole.
   detail::Candidate candidate{};
 
-  // Adds a valid normalized profile, unless one of equal duration is there already: then
-  // the lower slot wins, so the kept profile does not depend on the order of the search.
+  // Where a valid normalized profile of `duration` goes: a new entry, or the one of equal
+  // duration it replaces, or nowhere (null). Of two profiles of equal duration to a fixed target
+  // the one of fewer phases wins, then the lower slot, so the kept profile does not depend on the
+  // order of the search. (Fewer phases: a case with a ramp pair more ties with its neighbour where
+  // the pair is spurious, a dip of one amin^2 / jmax = 4.3e-12 m/s from a cruise on vmax = 1.08e-5
+  // m/s, beside a start at -0.05 m/s, that the final velocity's tolerance of 1e-10 of that swing
+  // accepts; the states integrated back from the target then cruise above vmax.)
+  Profile* entry_for(const detail::Candidate& c, std::uint8_t slot, double duration) noexcept {
+    const auto phases = [](const auto& t) {
+      return std::count_if(t.begin(), t.end(), [](double h) { return h > 0.0; });
+    };
+    for (std::size_t i = 0; i < solution.valid_count; ++i) {
+      Profile& q = solution.valid[i];
+      if (!(std::abs(q.duration - duration) <= tolerance::kSameDuration * duration)) continue;
+      // (With free components profiles of equal duration can end in other states: by slot.)
+      const auto mine = problem.free.any() ? 0 : phases(c.t);
+      const auto theirs = problem.free.any() ? 0 : phases(q.t);
+      return mine < theirs || (mine == theirs && slot < q.slot) ? &q : nullptr;
+    }
+    if (solution.valid_count == kMaxValidProfiles) return nullptr;
+    return &solution.valid[solution.valid_count++];
+  }
+
+  // Adds a valid normalized profile (see entry_for).
   void add(const detail::Candidate& c, std::uint8_t slot) noexcept {
     const double duration = c.duration * scale.time;
-    Profile* target = nullptr;
-    for (std::size_t i = 0; i < solution.valid_count && !target; ++i) {
-      Profile& q = solution.valid[i];
-      if (std::abs(q.duration - duration) <= tolerance::kSameDuration * duration) {
-        if (slot > q.slot) return;
-        target = &q;
-      }
-    }
-    if (!target) {
-      if (solution.valid_count == kMaxValidProfiles) return;
-      target = &solution.valid[solution.valid_count++];
-    }
+    Profile* target = entry_for(c, slot, duration);
+    if (!target) return;
     const bool final_case = problem.interface == Interface::Position && slot >= kFinalRampSlot;
     const std::size_t base = slot % kCaseSlots;  // (UDUD slots follow the UDDU ones)
     const Direction direction =
@@ -362,18 +374,8 @@ struct Search {
                 std::uint8_t slot, const generated::CaseInput& in) noexcept {
     if (!excess_shrinks(in, info.jerk_signs, c)) return;
     const double duration = c.duration * scale.time;
-    Profile* target = nullptr;
-    for (std::size_t i = 0; i < solution.valid_count && !target; ++i) {
-      Profile& q = solution.valid[i];
-      if (std::abs(q.duration - duration) <= tolerance::kSameDuration * duration) {
-        if (slot > q.slot) return;
-        target = &q;
-      }
-    }
-    if (!target) {
-      if (solution.valid_count == kMaxValidProfiles) return;
-      target = &solution.valid[solution.valid_count++];
-    }
+    Profile* target = entry_for(c, slot, duration);
+    if (!target) return;
     store(c, info, direction, slot, duration, *target);
   }
 
@@ -713,29 +715,71 @@ struct Search {
   // A candidate that missed only its end position, with a hold at a small acceleration (amax
   // = 3.6e-5 beside amin = -3e5): the hold's duration follows from a velocity over that
   // acceleration, so an ulp of the root moves the position by more than its tolerance, and
-  // the polish cannot place it. The position is linear in the hold's duration, its velocity
-  // barely: one exact Newton step on that hold (the one moving the position most per end
-  // velocity), and the validation judges the velocity it moves. Bounded: one step.
+  // the polish cannot place it. The position is linear in the hold's duration: one exact
+  // Newton step on that hold (the one moving the position most per end velocity). The hold
+  // moves the end velocity too, by its acceleration times the step; where that is more than
+  // the validation accepts (a step of 1.5e-3 at amax = 3.1e-8 beside a target on vmin, all
+  // normalized: 4.7e-11 beyond it), the last ramp and the ramp of opposite jerk before it,
+  // with no hold between them, are lengthened alike, which leaves the end acceleration and
+  // takes the velocity back: one Newton step on both (a sampled state 0.022 s before a
+  // drop to vmin = -57 m/s, amax = 1.9e-4 beside amin = -42071, had no profile). Bounded:
+  // two validations.
   bool refine_hold(const generated::CaseInput& in, const detail::JerkSigns& jerk,
                    detail::Candidate& candidate) const noexcept {
+    // The end position's and velocity's derivatives by phase k's duration: a moment more of
+    // it adds its end state's velocity, acceleration and jerk, carried over the rest.
+    std::array<double, kPhases> rest{};
+    double after = 0.0;
+    for (std::size_t k = kPhases; k-- > 0;) {
+      rest[k] = after;
+      after += candidate.t[k];
+    }
+    const auto dp = [&](std::size_t k) {
+      const State& e = candidate.boundary[k + 1];
+      return e.v + rest[k] * (e.a + rest[k] * jerk[k] / 2);
+    };
+    const auto dv = [&](std::size_t k) { return candidate.boundary[k + 1].a + rest[k] * jerk[k]; };
     std::size_t hold = kPhases;
-    double slope = 0.0, best = 0.0, rest = candidate.duration;
+    double best = 0.0;
     for (std::size_t k = 0; k < kPhases; ++k) {
-      rest -= candidate.t[k];
       const double a = candidate.boundary[k].a;
       if (jerk[k] != 0 || !(candidate.t[k] > 0.0) || a == 0.0) continue;
-      // A longer hold moves every later phase too: d p / d t_k = v(end of k) + a_k * rest,
-      // and the end velocity by a_k: the hold moving the position most per velocity.
-      const double d = candidate.boundary[k + 1].v + a * rest;
-      if (std::abs(d / a) > best) {
-        best = std::abs(d / a);
-        slope = d;
+      if (std::abs(dp(k) / a) > best) {
+        best = std::abs(dp(k) / a);
         hold = k;
       }
     }
-    if (hold == kPhases || !std::isfinite(slope)) return false;
+    if (hold == kPhases || !std::isfinite(dp(hold))) return false;
+    const double position_error = candidate.position_error;
+    const double velocity_error = candidate.boundary[kPhases].v - in.vf;
     generated::Durations t = candidate.t;
-    t[hold] -= candidate.position_error / slope;
+    t[hold] -= position_error / dp(hold);
+    const detail::Candidate missed = candidate;
+    if (detail::validate_candidate(in, jerk, t, candidate)) return true;
+    // The pair: the last ramp, and before it the nearest ramp of opposite jerk.
+    std::size_t last = kPhases, first = kPhases;
+    for (std::size_t k = kPhases; k-- > 0 && first == kPhases;) {
+      if (!(missed.t[k] > 0.0)) continue;
+      if (jerk[k] == 0) {
+        if (last != kPhases) return false;  // a hold between them would change its level
+      } else if (last == kPhases) {
+        last = k;
+      } else if (jerk[k] == -jerk[last]) {
+        first = k;
+      }
+    }
+    if (first == kPhases) return false;
+    candidate = missed;
+    const double p_pair = dp(first) + dp(last), v_pair = dv(first) + dv(last);
+    const double p_hold = dp(hold), v_hold = dv(hold);
+    const double det = p_hold * v_pair - p_pair * v_hold;
+    if (!std::isfinite(det) || det == 0.0) return false;
+    const double step_hold = -(position_error * v_pair - p_pair * velocity_error) / det;
+    const double step_pair = -(p_hold * velocity_error - position_error * v_hold) / det;
+    t = missed.t;
+    t[hold] += step_hold;
+    t[first] += step_pair;
+    t[last] += step_pair;
     return detail::validate_candidate(in, jerk, t, candidate);
   }
 };
