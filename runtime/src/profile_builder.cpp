@@ -40,19 +40,27 @@ void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   if (!problem.free.velocity) end.v = problem.target.v;  // (a free one ends as integrated)
   if (!problem.free.acceleration) end.a = problem.target.a;
   const std::size_t middle = phase_middle(p.t).phase;
+  // The velocity's rounding scale: the durations come from the case's equations in units where
+  // the whole swing is O(1), so a phase's velocity change is known to a few ulps of that swing,
+  // not of its own (a final ramp pair of 1.9e-6 m/s after a swing of 37 m/s: 3.5e-15 off).
+  double swing = std::max(std::abs(problem.start.v), std::abs(problem.target.v));
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    swing += p.t[k] * std::max(std::abs(p.boundary[k].a), std::abs(p.boundary[k + 1].a));
+  }
   for (std::size_t k = kPhases; k-- > middle;) {
     const double h = p.t[k];
     const State& next = p.boundary[k + 1];
     State& s = p.boundary[k];
     const double change = h * (s.a + h * p.j[k] / 2);
     const double cruise = k > 0 ? cruise_limit(problem, p, k - 1) : 0.0;
-    // The end of a cruise on a velocity limit stays on it: integrated back through a ramp of a
-    // swing far larger than the limit it is a few ulps of that swing off (3.4e-14 beyond
-    // vmax = 1.6e-4 after a ramp from -193 m/s: 2.2e-10 of it), and a state sampled in the
-    // cruise's second half, replanned, would start beyond the limit and brake.
-    const bool on_limit = cruise != 0.0 && std::abs(next.v - change - cruise) <=
-                                               tolerance::kSnapVelocity *
-                                                   std::max(std::abs(next.v), std::abs(change));
+    // The end of a cruise on a velocity limit stays on it: integrated back through a ramp it is
+    // a few ulps of the swing off (3.4e-14 beyond vmax = 1.6e-4 after a ramp from -193 m/s:
+    // 2.2e-10 of it), and a state sampled in the cruise's second half, replanned, would start
+    // beyond the limit and brake, or, inside it (3.5e-15 inside vmin = -1.9e-6 after a swing of
+    // 37 m/s, before a final pair to rest), cruise slower than the profile does: over the
+    // 1.36e5 s that remained, 2.5e-4 s sooner.
+    const bool on_limit =
+        cruise != 0.0 && std::abs(next.v - change - cruise) <= tolerance::kSnapVelocity * swing;
     s.v = on_limit ? cruise : next.v - change;
     s.p = next.p - h * (s.v + h * (s.a / 2 + h * p.j[k] / 6));
   }
