@@ -43,14 +43,18 @@ const char* synchronization_name(Synchronization s) noexcept {
 
 namespace {
 
-// How far the minimum duration of an axis moves when its start or target state moves by the
-// rounding the validation accepts of a final position (kPositionUlps of the positions'
-// magnitude) or a velocity as much of the velocities': the first over the axis' speed, the
-// slower of its start's and its target's or, at rest at both, its average one (a cruise of 1
-// ms at 0.004 m/s at 41,914 m: 3.7e-9 s; one at 1e-6 m/s at 2e8 m: 0.09 s), the second over
-// its acceleration, the smaller of its start's and its target's (a hold at -0.068 m/s^2 at
-// -33,421 m/s: 2.2e-10 s; one at -0.0027 m/s^2 at -1773 m/s before a ramp to -7.95 m/s^2:
-// 2.8e-10 s). The velocity interface: only the second.
+// How far the minimum duration of an axis moves when its start or target state moves by its
+// rounding:
+// - a position by what the validation accepts of a final one (kPositionUlps of the positions'
+//   magnitude), over the axis' speed: the slower of its start's and its target's or, at rest
+//   at both, its average one (a cruise of 1 ms at 0.004 m/s at 41,914 m: 3.7e-9 s; one at
+//   1e-6 m/s at 2e8 m: 0.09 s);
+// - a velocity by what the validation allows a hold's timing (kVelocityUlpsInPosition of the
+//   velocities' magnitude), over the acceleration, the smaller of its start's and its target's
+//   (a hold at -0.068 m/s^2 at -33,421 m/s: 4.4e-10 s; one at -2.07 m/s^2 at -540,700 m/s,
+//   sampled a cycle before its end, came out 2.3 ulps of its velocity, 1.3e-10 s, longer than
+//   the other axes' remainders).
+// The velocity interface: only the second.
 double minimum_resolution(const AxisProblem& problem, double minimum) noexcept {
   if (!(minimum > 0.0)) return 0.0;
   const double ulps = tolerance::kPositionUlps * tolerance::kEpsilon;
@@ -68,7 +72,8 @@ double minimum_resolution(const AxisProblem& problem, double minimum) noexcept {
   double resolution = 0.0;
   const double acceleration = smaller(s.a, f.a);
   if (acceleration > 0.0) {
-    resolution = ulps * std::max(std::abs(s.v), std::abs(f.v)) / acceleration;
+    resolution = tolerance::kVelocityUlpsInPosition * tolerance::kEpsilon *
+                 std::max(std::abs(s.v), std::abs(f.v)) / acceleration;
   }
   if (problem.interface == Interface::Position) {
     double speed = smaller(s.v, f.v);
@@ -176,10 +181,67 @@ bool stays_on_target(const AxisProblem& problem, const Profile& p, double early)
          (problem.free.velocity || drift_v <= tolerance::kFinalVelocity * swing);
 }
 
-// Where an axis may arrive early, having no profile of the synchronization time.
-struct EarlyArrival {
-  bool allowed = false;
-  double unresolved = 0.0;  // by up to this much (what the duration itself resolves), anyway
+// How much shorter the minimum duration of an axis can be, measured: solved again from its
+// start moved by its rounding (the position by kPositionUlps of the positions' magnitude, the
+// velocity by kVelocityUlpsInPosition of the velocities'), each way. Near the end of a motion the
+// minimum is no linear function of the state (minimum_resolution's estimate): a position 6.1e-8 m
+// before a target at rest, reached by a final ramp pair at jmax = 84, moved by two ulps of its
+// 8.3 m, moves the minimum by 4.8e-7 s, not by the 3.3e-11 s of that distance at its speed.
+// Bounded: four solves.
+double measured_resolution(const AxisProblem& problem, double minimum) noexcept {
+  const State& s = problem.start;
+  const State& f = problem.target;
+  const double dp =
+      tolerance::kPositionUlps * tolerance::kEpsilon * std::max(std::abs(s.p), std::abs(f.p));
+  const double dv = tolerance::kVelocityUlpsInPosition * tolerance::kEpsilon *
+                    std::max(std::abs(s.v), std::abs(f.v));
+  const bool position = problem.interface == Interface::Position;
+  double resolution = 0.0;
+  AxisSolution moved;
+  for (const State& step :
+       {State{dp, 0.0, 0.0}, State{-dp, 0.0, 0.0}, State{0.0, dv, 0.0}, State{0.0, -dv, 0.0}}) {
+    if ((step.p != 0.0 && !position) || (step.p == 0.0 && step.v == 0.0)) continue;
+    AxisProblem q = problem;
+    q.start.p += step.p;
+    q.start.v += step.v;
+    if (is_error(solve_axis(q, moved))) continue;
+    resolution = std::max(resolution, minimum - moved.optimal.duration);
+  }
+  return resolution;
+}
+
+// Where an axis may arrive early, having no profile of the synchronization time: by up to what
+// the slowest axis' minimum resolves, anyway (minimum_resolution, or measured where that is
+// not enough; computed once, when first asked).
+class EarlyArrival {
+ public:
+  EarlyArrival() = default;
+  EarlyArrival(bool allowed, const AxisProblem* slowest, double minimum, double slack) noexcept
+      : allowed_(allowed), slowest_(slowest), minimum_(minimum), slack_(slack) {}
+  bool allowed() const noexcept { return allowed_; }
+  double slack() const noexcept { return slack_; }
+  // Whether arriving `by` early is within what the slowest axis' minimum resolves (it could be
+  // that much shorter).
+  bool unresolved(double by) const noexcept {
+    if (!slowest_) return false;
+    // (Each bound to the synchronization's rounding, to which profiles are of a duration, or
+    // kSynchronizationArrival: the moved minimum that meets the other axes' remainders meets
+    // them to that, as they met the slowest one's in the plans before, 3.3e-14 s apart after
+    // 183 cycles.)
+    const double rounding = std::max({tolerance::kSynchronizationRounding * minimum_,
+                                      tolerance::kSynchronizationArrival, slack_});
+    if (estimated_ < 0.0) estimated_ = minimum_resolution(*slowest_, minimum_);
+    if (by <= estimated_ + rounding) return true;
+    if (measured_ < 0.0) measured_ = measured_resolution(*slowest_, minimum_);
+    return by <= measured_ + rounding;
+  }
+
+ private:
+  bool allowed_ = false;
+  const AxisProblem* slowest_ = nullptr;
+  double minimum_ = 0.0;
+  double slack_ = 0.0;                                 // DurationRequest::arrival_slack
+  mutable double estimated_ = -1.0, measured_ = -1.0;  // (-1: not computed yet)
 };
 
 // One enabled axis' profile of exactly `duration`.
@@ -195,7 +257,8 @@ struct EarlyArrival {
 //   minimum_resolution shorter or, at a moving target, still on it (at a target at rest,
 //   waiting is Step 2's): the axis arrives early and moves on with its target's motion.
 Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, double duration,
-                           detail::Step2Resorts resorts, EarlyArrival early = {}) noexcept {
+                           detail::Step2Resorts resorts,
+                           const EarlyArrival& early = EarlyArrival{}) noexcept {
   Profile& p = axes.profiles[k];
   const AxisSolution& s = axes.solutions[k];
   const AxisProblem& problem = axes.problems[k];
@@ -240,14 +303,29 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
     p = *within;
     return Result::Working;
   }
-  if (!early.allowed) return r;
+  if (!early.allowed()) return r;
   const bool moving = problem.target.v != 0.0 || problem.target.a != 0.0;
-  const double unresolved =
-      std::max(early.unresolved, minimum_resolution(problem, s.optimal.duration));
+  const double own = minimum_resolution(problem, s.optimal.duration);
   for (std::size_t i = s.valid_count; i-- > 0;) {
     const double by = duration - s.valid[i].duration;
-    if (by > 0.0 && (by <= unresolved || (moving && stays_on_target(problem, s.valid[i], by)))) {
+    if (by > 0.0 && (by <= own || (moving && stays_on_target(problem, s.valid[i], by)) ||
+                     early.unresolved(by))) {
       p = s.valid[i];
+      return Result::Working;
+    }
+  }
+  // A replan in a loop (DurationRequest::arrival_slack): the remainder the axis followed can
+  // be the longest it can stretch to, which the measured state puts just short of the slowest
+  // axis' (a velocity axis whose Step 2 had profiles up to 0.13540 s, not of 0.13547 s): a
+  // profile shorter by 1/64, 1/8 or all of the slack (the least that works: what is left of
+  // the slack serves the next cycles).
+  const double slack = early.slack();
+  for (const double share : {1.0 / 64, 1.0 / 8, 1.0}) {
+    if (!(slack > 0.0 && duration > slack)) break;
+    if (!is_error(detail::solve_fixed_duration(
+            problem, duration - share * slack, p, s.optimal.direction, last,
+            &axes.solutions[k].shapes_evaluated, &s.optimal, resorts))) {
+      last = p.slot;
       return Result::Working;
     }
   }
@@ -262,7 +340,7 @@ Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
                             const std::array<bool, kMaxSynchronizedAxes>& first = {},
                             std::size_t* failed = nullptr,
                             detail::Step2Resorts resorts = detail::Step2Resorts::All,
-                            EarlyArrival early = {}) noexcept {
+                            const EarlyArrival& early = EarlyArrival{}) noexcept {
   const std::span<const AxisProblem> problems = axes.problems;
   for (std::size_t k = 0; k < problems.size(); ++k) {
     if (axes.enabled[k]) continue;
@@ -312,10 +390,9 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
   // its own, or where it stays on its moving target (stays_on_target): replanned a cycle before
   // the end, a cruise's minimum came out 4.9e-10 s past another axis' own, whose interval
   // begins there, and the next duration outside it was 106 s.
-  EarlyArrival early{!request.exact && !(request.step > 0.0)};
-  if (slowest_axis < count) {
-    early.unresolved = minimum_resolution(axes.problems[slowest_axis], slowest);
-  }
+  const EarlyArrival early(!request.exact && !(request.step > 0.0),
+                           slowest_axis < count ? &axes.problems[slowest_axis] : nullptr, slowest,
+                           request.arrival_slack);
   if (!(request.step > 0.0) && (duration < 0.0 || duration > slowest)) {
     // The slowest axis' minimum lies in another axis' inoperative interval, or so its valid
     // profiles say: a tangent root (the remainder of a synchronized profile replanned near

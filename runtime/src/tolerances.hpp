@@ -112,6 +112,13 @@ inline constexpr double kOnLimitInside = 64.0;
 // Step-1 profile this close to the synchronization time is taken as it is (within the 1e-9
 // to which a synchronized profile must last the trajectory's duration).
 inline constexpr double kSynchronizationRounding = 1e-10;
+// ... and an axis with no profile of the synchronization time arrives early by at least this
+// much, in seconds, where it has to (synchronization.cpp, EarlyArrival): a remainder near the
+// end of a motion is rigid, so a loop that plans every cycle from states read back a few ulps
+// off lets the axes' arrivals drift apart by what that leaves unresolved (1.2e-10 s after 172
+// cycles of seven axes), while the synchronization's relative rounding shrinks with the
+// remainder. A nanosecond is below any control cycle's resolution.
+inline constexpr double kSynchronizationArrival = 1e-9;
 // ... and a valid Step-1 profile within this many ulps of the synchronization time is of that
 // time (the slowest axis' minimum, an interval's end; a few operations apart).
 inline constexpr double kSameDurationUlps = 4.0;
