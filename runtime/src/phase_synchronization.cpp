@@ -288,7 +288,7 @@ Limits line_limits(const AxisProblem* problems, const bool* enabled, std::size_t
 }  // namespace
 
 Result synchronize_phase(const SynchronizationAxes& axes, PhaseMode mode, double& duration,
-                         PhaseOutcome& outcome) noexcept {
+                         PhaseOutcome& outcome, double arrival_slack) noexcept {
   outcome = PhaseOutcome{};
   duration = 0.0;
   if (!axes.consistent()) return Result::ErrorInvalidInput;
@@ -401,7 +401,9 @@ Result synchronize_phase(const SynchronizationAxes& axes, PhaseMode mode, double
   outcome.applied = Synchronization::Time;
   outcome.fallback = reason;
   outcome.ratios.fill(0.0);
-  return synchronize_time_solved(axes, {}, duration);
+  DurationRequest request;
+  request.arrival_slack = arrival_slack;
+  return synchronize_time_solved(axes, request, duration);
 }
 
 }  // namespace otgen

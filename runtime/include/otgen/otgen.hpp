@@ -251,8 +251,14 @@ class Generator {
         !(same_states(input.current, last_.current, n) || same_states(input.current, given_, n));
     output.calculation_duration = 0.0;
     if (output.new_calculation) {
+      // A trajectory being followed, planned anew from another current state (a measured
+      // one): its axes may arrive early by kReplanArrivalCycles of a cycle where they cannot
+      // meet the slowest axis' remainder exactly (arrival_slack_).
+      const bool replanned = following_ && &output == last_output_ && same_request(input, last_);
+      arrival_slack_ = replanned ? kReplanArrivalCycles * cycle_time_ : 0.0;
       following_ = false;
       const Result r = calculate(input, output.trajectory);
+      arrival_slack_ = 0.0;
       output.calculation_duration = output.trajectory.calculation_duration();
       if (is_error(r)) return r;
       cycles_ = 0;
@@ -480,7 +486,8 @@ class Generator {
     }
     const double step = discrete ? cycle_time_ : 0.0;
     // The synchronized axes end no earlier than the free ones.
-    const DurationRequest request{std::max(input.minimum_duration, free_longest), step};
+    DurationRequest request{std::max(input.minimum_duration, free_longest), step};
+    request.arrival_slack = arrival_slack_;
     const bool trivial_request = request.minimum == 0.0 && step == 0.0;
     Result r = Result::Working;
     // The own minima of axes whose free components are fixed for Step 2: their free optima.
@@ -566,7 +573,7 @@ class Generator {
     PhaseOutcome outcome;
     const Result r = synchronize_phase(
         axes, sync == Synchronization::Phase ? PhaseMode::Homothetic : PhaseMode::StraightLine,
-        trajectory.duration_, outcome);
+        trajectory.duration_, outcome, request.arrival_slack);
     if (is_error(r)) return r;
     trajectory.sync_applied_ = outcome.applied;
     trajectory.phase_fallback_ = outcome.fallback;
@@ -602,7 +609,14 @@ class Generator {
   }
 
   static constexpr bool kAxisEnabled[1] = {true};
+  // Near its end a remainder is rigid: an axis that cannot stretch it by what the slowest
+  // axis' measured state leaves unresolved would otherwise take a long way round. In a loop
+  // that plans every cycle from states read back a few ulps off, the arrivals of seven axes
+  // drifted 5.7e-6 s apart (4.5e-4 of a cycle) by the end. No controller sees a thousandth of
+  // its cycle.
+  static constexpr double kReplanArrivalCycles = 1e-3;
   double cycle_time_;
+  double arrival_slack_ = 0.0;  // DurationRequest::arrival_slack of the plan being made
   // What the trajectory being followed was planned for, its current state advanced to the
   // last commanded one; the current states the last update was given; and the output that
   // holds the trajectory.

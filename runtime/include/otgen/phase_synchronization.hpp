@@ -126,8 +126,8 @@ struct PhaseOutcome {
 // trivially (each axis' own optimum). The solutions are scratch: after a straight line at
 // tightened limits, solutions[reference] holds the line problem's solution. (A DurationRequest
 // is time synchronization's: Generator falls back to it when the phase-synchronized duration
-// does not meet the request.)
+// does not meet the request; the fallback takes `arrival_slack`, DurationRequest's.)
 Result synchronize_phase(const SynchronizationAxes& axes, PhaseMode mode, double& duration,
-                         PhaseOutcome& outcome) noexcept;
+                         PhaseOutcome& outcome, double arrival_slack = 0.0) noexcept;
 
 }  // namespace otgen

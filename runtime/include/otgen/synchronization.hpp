@@ -57,6 +57,10 @@ struct DurationRequest {
   // no profile of it (see synchronize_time_solved). Interception aims the targets at the
   // duration, so a longer one would miss them.
   bool exact = false;
+  // Seconds by which an axis that has no profile of the slowest axis' minimum may arrive early
+  // beyond what the durations resolve (Generator::update sets it when it plans a trajectory it
+  // was following anew from a measured state: kReplanArrivalCycles of its cycle).
+  double arrival_slack = 0.0;
 };
 
 // The smallest duration, at least every axis' minimum and request.minimum, a multiple of
