@@ -1,6 +1,7 @@
-// Closed loops through Generator::update, fed back with the state it commanded (see
-// support/closed_loop.hpp): every cycle ok, the plan verified, every loop finishes in the cycle
-// its first plan said and stays finished while the target is held. OTGEN_LONG_TESTS=1 runs a
+// Closed loops through Generator::update, fed back with the state it commanded, or with that
+// state read back a few ulps off (see support/closed_loop.hpp): every cycle ok, the plan
+// verified, every loop finishes in the cycle its first plan said (read back: within a cycle of
+// it) and stays finished while the target is held. OTGEN_LONG_TESTS=1 runs a
 // hundred times as many loops.
 #include <gtest/gtest.h>
 
@@ -24,17 +25,19 @@ std::size_t loop_count(std::size_t default_count) {
 
 constexpr std::uint64_t kSeed = 20261216;
 
-void run_loops(std::size_t axes, double velocity_share, std::size_t count) {
+void run_loops(std::size_t axes, double velocity_share, std::size_t count,
+               Feedback feedback = Feedback::Follow) {
   std::size_t failures = 0, cycles = 0;
   for (std::size_t i = 0; i < count; ++i) {
-    const LoopOutcome out = run_loop(random_loop(kSeed, axes, i, velocity_share));
+    const LoopOutcome out = run_loop(random_loop(kSeed, axes, i, velocity_share, feedback));
     cycles += out.cycles;
     if (!out.passed && ++failures <= 5) {
       ADD_FAILURE() << "loop " << i << ": " << out.failure << "\n" << out.reproducer;
     }
   }
-  std::printf("%zu axes, velocity share %.2f: %zu loops, %zu failed, %zu cycles to finish\n", axes,
-              velocity_share, count, failures, cycles);
+  std::printf("%zu axes, velocity share %.2f%s: %zu loops, %zu failed, %zu cycles to finish\n",
+              axes, velocity_share, feedback == Feedback::Measured ? ", measured" : "", count,
+              failures, cycles);
   EXPECT_EQ(failures, 0u);
 }
 
@@ -45,6 +48,13 @@ TEST(ClosedLoop, ThreeAxes) { run_loops(3, 0.0, loop_count(200)); }
 TEST(ClosedLoop, ThreeMixedAxes) { run_loops(3, 0.4, loop_count(100)); }
 TEST(ClosedLoop, FiveAxes) { run_loops(5, 0.2, loop_count(100)); }
 TEST(ClosedLoop, SevenAxes) { run_loops(7, 0.0, loop_count(100)); }
+
+// The commanded state read back a few ulps off (Feedback::Measured): every cycle plans anew.
+TEST(ClosedLoop, MeasuredOneAxis) { run_loops(1, 0.2, loop_count(300), Feedback::Measured); }
+TEST(ClosedLoop, MeasuredTwoAxes) { run_loops(2, 0.0, loop_count(200), Feedback::Measured); }
+TEST(ClosedLoop, MeasuredThreeAxes) { run_loops(3, 0.3, loop_count(200), Feedback::Measured); }
+TEST(ClosedLoop, MeasuredFiveAxes) { run_loops(5, 0.2, loop_count(100), Feedback::Measured); }
+TEST(ClosedLoop, MeasuredSevenAxes) { run_loops(7, 0.0, loop_count(100), Feedback::Measured); }
 
 }  // namespace
 }  // namespace otgen::testing::closed_loop

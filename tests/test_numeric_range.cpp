@@ -589,22 +589,11 @@ bool on_target_until(const Profile& profile, const AxisProblem& problem, double 
   return ok(report, tol);
 }
 
-// Known defects (issue 8, open): the replans of these problems miss.
-// - 801, 1e-6 T before the end: the slowest axis cruises on vmin = -0.0066 and ends on a ramp
-//   pair to amax that reaches vf 4.4e-14 m/s off, which the validation accepts of a final
-//   velocity (vf is 2.6e-18 inside vmin; the true pair is 3.1e-10 s short). Its states in the
-//   cruise, integrated back from the target, are beyond vmin, and replanned from there the axis
-//   brakes and loops (14,889 s).
-// The test checks that they still miss, so that this list is kept true. (The list is of the
-// default run: the long run draws its limits from a wider range too.)
-constexpr std::size_t kKnownReplanDefects[] = {801};
-
 TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
   const std::size_t n = count(20000);
   Rng rng(0x5A1C7u);
   FailureLog log("time synchronization over the numeric range");
   std::size_t solved = 0, braked = 0, later = 0, replans = 0;
-  std::vector<std::size_t> known_missed;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t axes = 2 + static_cast<std::size_t>(rng.uniform() * 3);
     InputParameter<kDynamicDOFs> input(axes);
@@ -665,12 +654,7 @@ TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
       if (!(t > 0.0)) continue;
       bellman::replan_synchronized_at(trajectory, t, generator, replan);
       ++replans;
-      const bool missed = replan.error() || replan.off_remainder();
-      if (missed && !long_tests() &&
-          std::find(std::begin(kKnownReplanDefects), std::end(kKnownReplanDefects), i) !=
-              std::end(kKnownReplanDefects)) {
-        known_missed.push_back(i);
-      } else if (missed) {
+      if (replan.error() || replan.off_remainder()) {
         log.add(where + "\n  replanned at " + names[kind] +
                     format(", %.17g of T = %.17g:\n", t, T) +
                     bellman::input_csv(replan.replan, "replan"),
@@ -683,14 +667,8 @@ TEST(NumericRange, RandomSynchronizedAxesSolveAndVerify) {
   std::printf(
       "[ synchronized numeric range ] %zu problems of 2 to 4 axes, %zu synchronized and "
       "verified (%zu braked axes), %zu at a duration past the slowest minimum; %zu replans "
-      "from their states (%zu known defects)\n",
-      n, solved, braked, later, replans, known_missed.size());
-  for (const std::size_t i : kKnownReplanDefects) {
-    if (!long_tests()) {
-      EXPECT_NE(std::find(known_missed.begin(), known_missed.end(), i), known_missed.end())
-          << "problem " << i << "'s replans arrive now: remove it from kKnownReplanDefects";
-    }
-  }
+      "from their states\n",
+      n, solved, braked, later, replans);
   log.report();
 }
 

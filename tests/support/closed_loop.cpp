@@ -51,6 +51,19 @@ Loop random_loop(std::uint64_t base_seed, std::size_t axes, std::size_t index,
   loop.sync = kModes[rng.integer(0, 3)];
   loop.cycle = rng.log_uniform(1.0 / 400.0, 1.0 / 5.0);  // times the first duration (below)
   loop.feedback = feedback;
+  loop.noise_seed = sync_property::problem_seed(base_seed ^ 0x5e750ull, axes, index);
+  // Unsynchronized, an axis that meets a target that moves on before the others are done moves
+  // past it, and planned anew from a state read back there it has to come back (the target is
+  // a state to reach): such loops are run time-synchronized when measured.
+  bool moving_target = false;
+  for (std::size_t k = 0; k < axes; ++k) {
+    const State& target = loop.problem.axis[k].problem.target;
+    moving_target = moving_target || target.v != 0.0 || target.a != 0.0;
+  }
+  if (feedback == Feedback::Measured && loop.sync == Synchronization::None && axes > 1 &&
+      moving_target) {
+    loop.sync = Synchronization::Time;
+  }
   return loop;
 }
 
@@ -94,11 +107,26 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
   Generator<kDynamicDOFs>& generator = *generator_storage;
   out.expected_cycles =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(out.first_duration / cycle)));
+  // (Measured: a state moved by a few ulps is another problem, whose remainder can differ by
+  // far more than their ratio near the end: two ulps of a position of 35 m, 1.9e-10 m before a
+  // target at rest reached by a final ramp at jmax = 580, add 9.9e-6 s, as the exact reference
+  // confirms. The loop has to finish within a cycle of the first plan's prediction.)
   out.bellman_checked =
-      loop.feedback == Feedback::Follow || loop.sync == Synchronization::None || n == 1;
+      loop.feedback == Feedback::Follow ||
+      (loop.feedback == Feedback::Replan && (loop.sync == Synchronization::None || n == 1));
+  const std::size_t arrival_slack = loop.feedback == Feedback::Measured ? 1 : 0;
 
   const std::size_t max_cycles = out.expected_cycles + 2;
   const bool replan = loop.feedback == Feedback::Replan;
+  const bool measured = loop.feedback == Feedback::Measured;
+  Rng noise(loop.noise_seed);
+  // A component read back within kMeasuredUlps of its commanded value.
+  const auto read_back = [&noise](double x) {
+    const int ulps = static_cast<int>(noise.integer(-kMeasuredUlps, kMeasuredUlps));
+    const double toward = ulps < 0 ? -INFINITY : INFINITY;
+    for (int i = 0; i < std::abs(ulps); ++i) x = std::nextafter(x, toward);
+    return x;
+  };
   double previous = out.first_duration;  // the remaining duration planned last cycle
   bool finished = false;
   std::size_t hold = 0;
@@ -139,7 +167,7 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
       std::printf("\n");
     }
     if (output->new_calculation) {
-      if (!replan && cycle_index > 1)
+      if (loop.feedback == Feedback::Follow && cycle_index > 1)
         return fail("the fed-back state was planned anew", cycle_index);
       for (std::size_t k = 0; k < n; ++k) {
         const std::string v =
@@ -161,14 +189,16 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
       if (r == Result::Finished) {
         finished = true;
         out.cycles = cycle_index;
-        if (out.bellman_checked && cycle_index != out.expected_cycles) {
+        const bool on_time = cycle_index + arrival_slack >= out.expected_cycles &&
+                             cycle_index <= out.expected_cycles + arrival_slack;
+        if ((out.bellman_checked || measured) && !on_time) {
           std::snprintf(buffer, sizeof buffer, "finished in cycle %zu, the first plan said %zu",
                         cycle_index, out.expected_cycles);
           return fail(buffer, cycle_index);
         }
         // Memoryless replanning from past a moving target has to come back to it: only
         // targets that stay where they were met are held that way.
-        if (replan && !resting_targets) break;
+        if ((replan || measured) && !resting_targets) break;
       } else if (cycle_index >= max_cycles) {
         std::snprintf(buffer, sizeof buffer, "not finished after %zu cycles (expected %zu)",
                       cycle_index, out.expected_cycles);
@@ -179,7 +209,12 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
       if (r != Result::Finished) return fail("left the target while it was held", cycle_index);
       if (++hold == kHoldCycles) break;
     }
-    for (std::size_t k = 0; k < n; ++k) input->current[k] = output->new_state[k];
+    for (std::size_t k = 0; k < n; ++k) {
+      input->current[k] = output->new_state[k];
+      if (!measured) continue;
+      input->current[k].p = read_back(input->current[k].p);
+      input->current[k].v = read_back(input->current[k].v);
+    }
   }
   return out;
 }

@@ -18,8 +18,10 @@
 // - Bellman: the plan from a state of the previous plan ends when the previous plan did
 //   (duration = previous duration - cycle, to kBellman relative to the first plan's duration);
 //   checked with Synchronization::None and for single-axis loops, where the optimum is unique
-//   in time, and reported (not failed) for the synchronized modes;
-// - the loop finishes in the cycle the first plan predicts (ceil(T / cycle)), and once finished
+//   in time, and reported (not failed) for the synchronized modes; with Feedback::Measured
+//   reported only (a state read back a few ulps off is another problem);
+// - the loop finishes in the cycle the first plan predicts (ceil(T / cycle); measured, within a
+//   cycle of it), and once finished
 //   stays finished for kHoldCycles while the target is held (an axis that met a moving target
 //   moves on with the target's velocity and acceleration; with Feedback::Replan only targets
 //   that stay where they are met are held, the others the axis has to come back to).
@@ -41,14 +43,19 @@ constexpr std::size_t kHoldCycles = 200;
 // How the commanded state comes back. Follow: Generator::update with new_state fed back (the
 // trajectory is followed, planned once). Replan: Generator::calculate every cycle from the
 // fed-back state (memoryless replanning: every cycle solves a problem at a state of the last
-// plan, down to sub-cycle remainders and arrival residuals).
-enum class Feedback { Follow, Replan };
+// plan, down to sub-cycle remainders and arrival residuals). Measured: Generator::update with
+// the commanded state as a sensor would read it back, each position and velocity moved by up to
+// kMeasuredUlps ulps either way (a state within the rounding of the one commanded, which the
+// plan cannot tell from it): every cycle plans anew from a state next to the last plan's.
+enum class Feedback { Follow, Replan, Measured };
+constexpr int kMeasuredUlps = 2;
 
 struct Loop {
   sync_property::SyncProblem problem;
   Synchronization sync = Synchronization::Time;
   double cycle = 0.001;
   Feedback feedback = Feedback::Follow;
+  std::uint64_t noise_seed = 0;  // Feedback::Measured's readings
 };
 
 // The loop of `index`: a random problem, one of the four synchronizations, a cycle time.

@@ -36,8 +36,7 @@ void expect_verified(const AxisProblem& problem, const Profile& profile) {
   EXPECT_TRUE(verify::ok(report, tol)) << verify::failures(report, tol);
 }
 
-double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima,
-                    Bellman bellman) {
+double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima) {
   InputParameter<kDynamicDOFs> input(axes.size());
   for (std::size_t k = 0; k < axes.size(); ++k) {
     input.current[k] = axes[k].start;
@@ -58,13 +57,13 @@ double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* m
                 1e-9 * trajectory.duration());
     if (minima) minima->push_back(trajectory.independent_min_durations()[k]);
   }
-  expect_bellman(input, trajectory, generator, bellman);
+  expect_bellman(input, trajectory, generator);
   return trajectory.duration();
 }
 
 void expect_bellman(const InputParameter<kDynamicDOFs>& input,
-                    const Trajectory<kDynamicDOFs>& trajectory, Generator<kDynamicDOFs>& generator,
-                    Bellman bellman) {
+                    const Trajectory<kDynamicDOFs>& trajectory,
+                    Generator<kDynamicDOFs>& generator) {
   const double T = trajectory.duration();
   std::vector<double> times;
   for (const double fraction : {0.001, 0.1, 0.37, 0.5, 0.9, 0.999, 1 - 1e-6}) {
@@ -73,19 +72,12 @@ void expect_bellman(const InputParameter<kDynamicDOFs>& input,
   if (T > 2 * generator.cycle_time()) times.push_back(T - generator.cycle_time());
   bellman::SynchronizedReplan r;
   r.input = input;
-  std::size_t off = 0;
   for (const double t : times) {
     bellman::replan_synchronized_at(trajectory, t, generator, r);
     SCOPED_TRACE(bellman::input_csv(r.replan, "replan at " + std::to_string(t / T) + " T"));
     EXPECT_FALSE(r.error()) << result_name(r.result);
-    off += r.off_remainder() ? 1 : 0;
-    if (bellman == Bellman::Consistent) {
-      EXPECT_FALSE(r.off_remainder()) << "arrives in " << r.duration << " s, not " << T - t
-                                      << " s (allowed " << r.allowed << ")";
-    }
-  }
-  if (bellman == Bellman::KnownDefect) {
-    EXPECT_GT(off, 0u) << "every replan arrives now: the defect is fixed, say so in the test";
+    EXPECT_FALSE(r.off_remainder())
+        << "arrives in " << r.duration << " s, not " << T - t << " s (allowed " << r.allowed << ")";
   }
 }
 

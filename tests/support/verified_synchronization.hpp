@@ -19,22 +19,16 @@ void expect_verified(const AxisProblem& problem, const Profile& profile);
 // gets the axis' own optimum.
 Profile verified_fixed_duration(const AxisProblem& axis, double duration, Profile* own = nullptr);
 
-// Whether the replans of a synchronized trajectory arrive when it does (expect_bellman), or are
-// a known defect that still misses (the test says which and why).
-enum class Bellman { Consistent, KnownDefect };
-
 // Time synchronization of `axes`: ok, every axis verified and of the trajectory's duration, and
 // replanned as expect_bellman checks. Returns that duration (-1 on an error); `minima`, when
 // given, gets each axis' own minimum.
-double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima = nullptr,
-                    Bellman bellman = Bellman::Consistent);
+double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima = nullptr);
 
 // Replanned from the states of `trajectory` (of `input`) at 0.001, 0.1, 0.37, 0.5, 0.9, 0.999
 // and 1 - 1e-6 of its duration T and a cycle before its end, as a control loop would: every
-// replan ok and, if Consistent, arriving at T to 1e-9 T plus what the rounding of the positions
-// resolves (bellman.hpp); if KnownDefect, at least one arriving otherwise.
+// replan ok and arriving at T to 1e-9 T plus what the rounding of the positions resolves
+// (bellman.hpp).
 void expect_bellman(const InputParameter<kDynamicDOFs>& input,
-                    const Trajectory<kDynamicDOFs>& trajectory, Generator<kDynamicDOFs>& generator,
-                    Bellman bellman);
+                    const Trajectory<kDynamicDOFs>& trajectory, Generator<kDynamicDOFs>& generator);
 
 }  // namespace otgen::testing

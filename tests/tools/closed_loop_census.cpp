@@ -1,7 +1,7 @@
 // Diagnostic program, not a test: runs the closed loops of test_closed_loop.cpp (or any number
 // of them) and counts the failures by their kind, printing the first ones with reproducers.
 //   otgen_closed_loop_census [--loops N] [--axes K] [--velocity SHARE] [--index I] [--seed S]
-//                            [--feedback follow|replan] [--examples N]
+//                            [--feedback follow|replan|measured] [--examples N]
 //   otgen_closed_loop_census --bellman N   (single-axis replanning from a profile's own states)
 #include <cmath>
 #include <cstdio>
@@ -82,7 +82,10 @@ int main(int argc, char** argv) {
     if (flag == "--velocity") velocity = std::strtod(argv[i + 1], nullptr);
     if (flag == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
     if (flag == "--feedback") {
-      feedback = std::string(argv[i + 1]) == "replan" ? Feedback::Replan : Feedback::Follow;
+      const std::string f = argv[i + 1];
+      feedback = f == "replan"     ? Feedback::Replan
+                 : f == "measured" ? Feedback::Measured
+                                   : Feedback::Follow;
     }
     if (flag == "--examples") examples = std::strtoull(argv[i + 1], nullptr, 10);
     if (flag == "--index") {
