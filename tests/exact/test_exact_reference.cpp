@@ -207,18 +207,6 @@ double percentile(std::vector<double> x, double q) {
   return x[static_cast<std::size_t>(q * static_cast<double>(x.size() - 1))];
 }
 
-// Known open failures of the default problems, each a runtime defect still to fix (issue
-// "The control loop must never fail"), listed so that any other failure fails the test; each
-// is still compared and reported, and one that passes is reported as fixed.
-// - 3686, 6136: a target on its velocity limit after a long cruise: the final velocity is off
-//   by about 3e4 ulps (1e-10 relative: the validation's tolerance, the root is not polished).
-constexpr std::size_t kKnownFailures[] = {3686, 6136};
-
-bool known_failure(std::size_t index) {
-  return std::find(std::begin(kKnownFailures), std::end(kKnownFailures), index) !=
-         std::end(kKnownFailures);
-}
-
 // otgen takes a target within the positions' own resolution as met where a motion ends
 // there (the lone final cases near a remainder's end, runtime/src/axis.cpp: 2 ulps of the
 // positions' magnitude, and the rounding of the sum p0 + dp): a profile faster than the exact
@@ -248,12 +236,6 @@ TEST(ExactReference, OtgenIsTheFastestValidProfileOnRandomProblems) {
       worst_final = c.final_ulps.worst();
       worst_final_line = problem_line("exact-" + std::to_string(i), r.problem);
     }
-    if (known_failure(i)) {
-      std::printf(
-          "known failure %zu: %s\n", i,
-          c.failure.empty() ? "now passes (remove it from kKnownFailures)" : c.failure.c_str());
-      continue;
-    }
     if (c.failure.empty()) continue;
     if (within_position_resolution(c)) {
       if (within_resolution++ < 3) {
@@ -274,14 +256,14 @@ TEST(ExactReference, OtgenIsTheFastestValidProfileOnRandomProblems) {
     }
   }
   std::printf(
-      "%zu random problems (%zu known failures apart): %zu failed: %zu with otgen not the fastest, "
+      "%zu random problems: %zu failed: %zu with otgen not the fastest, "
       "%zu faster than the exact "
       "minimum, %zu final states off by more than %.0f ulps, %zu unsolved (otgen or reference)\n"
       "  duration error in ulps: worst %.3g, p99.9 %.3g, p99 %.3g, median %.3g\n"
       "  final-state error in ulps: worst %.3g, p99.9 %.3g, p99 %.3g, median %.3g; worst:\n  %s\n"
       "  faster than the exact minimum within the positions' resolution (not failed): %zu\n",
-      problems, std::size(kKnownFailures), failures, not_fastest, faster, final_off,
-      kFinalStateUlps, unsolved, percentile(duration_ulps, 1.0), percentile(duration_ulps, 0.999),
+      problems, failures, not_fastest, faster, final_off, kFinalStateUlps, unsolved,
+      percentile(duration_ulps, 1.0), percentile(duration_ulps, 0.999),
       percentile(duration_ulps, 0.99), percentile(duration_ulps, 0.5), worst_final,
       percentile(final_ulps, 0.999), percentile(final_ulps, 0.99), percentile(final_ulps, 0.5),
       worst_final_line.c_str(), within_resolution);
