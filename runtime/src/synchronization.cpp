@@ -211,8 +211,8 @@ double measured_resolution(const AxisProblem& problem, double minimum) noexcept 
 }
 
 // Where an axis may arrive early, having no profile of the synchronization time: by up to what
-// the slowest axis' minimum resolves, anyway (minimum_resolution, or measured where that is
-// not enough; computed once, when first asked).
+// the slowest axis' minimum resolves, anyway (minimum_resolution, or, in a replan of a loop,
+// measured where that is not enough; computed once, when first asked).
 class EarlyArrival {
  public:
   EarlyArrival() = default;
@@ -232,6 +232,9 @@ class EarlyArrival {
                                       tolerance::kSynchronizationArrival, slack_});
     if (estimated_ < 0.0) estimated_ = minimum_resolution(*slowest_, minimum_);
     if (by <= estimated_ + rounding) return true;
+    // (Measured only in a replan of a loop, where a state read back off the plan is the rule:
+    // elsewhere four solves for every blocked minimum cost 1.8% of pos3_time's instructions.)
+    if (!(slack_ > 0.0)) return false;
     if (measured_ < 0.0) measured_ = measured_resolution(*slowest_, minimum_);
     return by <= measured_ + rounding;
   }
