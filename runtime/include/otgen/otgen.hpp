@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 
@@ -457,16 +458,22 @@ class Generator {
     const Synchronization sync = input.synchronization;
     const bool phase = sync == Synchronization::Phase || sync == Synchronization::StraightLine;
 
-    // Which axes are synchronized; the others (free) take their own optimum.
+    // Which axes are synchronized; the others (free) take their own optimum; disabled ones and,
+    // in a replan of a loop, those that have passed their target (passed_target) hold their
+    // motion.
     std::array<AxisProblem, kCapacity> problems;
     std::array<bool, kCapacity> synchronized{};
+    std::array<bool, kCapacity> held{};
     std::size_t synchronized_count = 0;
     for (std::size_t k = 0; k < n; ++k) {
       problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k],
                      input.free[k]};
-      if (!input.enabled[k]) continue;
+      held[k] = !input.enabled[k];
+      if (held[k]) continue;
       const Result r = complete_limits(problems[k]);
       if (is_error(r)) return r;
+      held[k] = arrival_slack_ > 0.0 && !moving && passed_target(problems[k], arrival_slack_);
+      if (held[k]) continue;
       synchronized[k] = is_synchronized(input, k, moving);
       synchronized_count += synchronized[k] ? 1 : 0;
     }
@@ -474,7 +481,7 @@ class Generator {
     for (std::size_t k = 0; k < n; ++k) {
       Profile& p = trajectory.profiles_[k];
       trajectory.min_durations_[k] = 0.0;
-      if (!input.enabled[k]) {
+      if (held[k]) {
         p = hold(input.current[k]);
       } else if (!synchronized[k]) {
         const Result r = solve_axis(problems[k], solutions_[k], &orders_[k]);
@@ -529,7 +536,7 @@ class Generator {
       // (free components fixed first, as above).
       const DurationRequest own{input.minimum_duration, step};
       for (std::size_t k = 0; k < n; ++k) {
-        if (!input.enabled[k] || meets(trajectory.profiles_[k].duration, own)) continue;
+        if (held[k] || meets(trajectory.profiles_[k].duration, own)) continue;
         double unused = 0.0;
         if (!problems[k].free.any()) {
           r = synchronize_time_solved(axes_of(problems, kAxisEnabled, k, 1, trajectory), own,
@@ -552,7 +559,7 @@ class Generator {
     }
     // Free axes: their own optima (the synchronization held them still).
     for (std::size_t k = 0; k < n; ++k) {
-      if (input.enabled[k] && !synchronized[k]) {
+      if (!held[k] && !synchronized[k]) {
         if (synchronized_count > 0) trajectory.profiles_[k] = solutions_[k].optimal;
         trajectory.min_durations_[k] = solutions_[k].optimal.duration;
       }
@@ -601,6 +608,34 @@ class Generator {
             std::span<double>(trajectory.min_durations_.data() + first, count)};
   }
 
+  // Whether the start is the target continued with its acceleration for at most `slack`
+  // seconds, to kPassedTargetUlps of each component's magnitude: an axis that arrived early in
+  // the plan being followed (the synchronization lets it), read back past its target. Planned
+  // anew it would have to come back (105 s for 3.2e-11 s left); it holds its motion instead.
+  static bool passed_target(const AxisProblem& p, double slack) noexcept {
+    const State& s = p.start;
+    const State& f = p.target;
+    if (p.free.any() || (f.v == 0.0 && f.a == 0.0)) return false;
+    const double ulps = kPassedTargetUlps * std::numeric_limits<double>::epsilon();
+    const bool position = p.interface == Interface::Position;
+    // The time past the target: from the velocity where the target accelerates, else from the
+    // position.
+    const double tau = f.a != 0.0 ? (s.v - f.v) / f.a : position ? (s.p - f.p) / f.v : 0.0;
+    if (!(tau >= 0.0 && tau <= slack)) return false;
+    const auto near = [ulps](double x, double y, double scale) {
+      return std::abs(x - y) <= ulps * std::max({std::abs(x), std::abs(y), scale});
+    };
+    const double v = f.v + f.a * tau;
+    const double p_past = f.p + tau * (f.v + f.a * tau / 2);
+    // (A time taken from the velocity is known to its ulps over the acceleration, and the
+    // position moves at the velocity meanwhile: 4e-16 m at 193 m/s, 3.2e-12 s past.)
+    const double timing =
+        f.a != 0.0 ? ulps * std::max(std::abs(s.v), std::abs(f.v)) / std::abs(f.a) : 0.0;
+    return near(s.a, f.a, 0.0) && near(s.v, v, std::abs(f.v)) &&
+           (!position || std::abs(s.p - p_past) <=
+                             ulps * std::max(std::abs(s.p), std::abs(f.p)) + std::abs(v) * timing);
+  }
+
   static Profile hold(const State& s) noexcept {
     Profile p;
     p.start = s;
@@ -615,6 +650,8 @@ class Generator {
   // drifted 5.7e-6 s apart (4.5e-4 of a cycle) by the end. No controller sees a thousandth of
   // its cycle.
   static constexpr double kReplanArrivalCycles = 1e-3;
+  // A state read back this many ulps off its target continued has passed the target.
+  static constexpr double kPassedTargetUlps = 4.0;
   double cycle_time_;
   double arrival_slack_ = 0.0;  // DurationRequest::arrival_slack of the plan being made
   // What the trajectory being followed was planned for, its current state advanced to the
