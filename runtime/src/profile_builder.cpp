@@ -43,10 +43,17 @@ void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   // The velocity's rounding scale: the durations come from the case's equations in units where
   // the whole swing is O(1), so a phase's velocity change is known to a few ulps of that swing,
   // not of its own (a final ramp pair of 1.9e-6 m/s after a swing of 37 m/s: 3.5e-15 off).
-  double swing = std::max(std::abs(problem.start.v), std::abs(problem.target.v));
-  for (std::size_t k = 0; k < kPhases; ++k) {
-    swing += p.t[k] * std::max(std::abs(p.boundary[k].a), std::abs(p.boundary[k + 1].a));
-  }
+  // (Summed where a cruise on a limit needs it.)
+  double swing = -1.0;
+  const auto velocity_swing = [&]() {
+    if (swing < 0.0) {
+      swing = std::max(std::abs(problem.start.v), std::abs(problem.target.v));
+      for (std::size_t k = 0; k < kPhases; ++k) {
+        swing += p.t[k] * std::max(std::abs(p.boundary[k].a), std::abs(p.boundary[k + 1].a));
+      }
+    }
+    return swing;
+  };
   for (std::size_t k = kPhases; k-- > middle;) {
     const double h = p.t[k];
     const State& next = p.boundary[k + 1];
@@ -59,8 +66,8 @@ void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
     // beyond the limit and brake, or, inside it (3.5e-15 inside vmin = -1.9e-6 after a swing of
     // 37 m/s, before a final pair to rest), cruise slower than the profile does: over the
     // 1.36e5 s that remained, 2.5e-4 s sooner.
-    const bool on_limit =
-        cruise != 0.0 && std::abs(next.v - change - cruise) <= tolerance::kSnapVelocity * swing;
+    const bool on_limit = cruise != 0.0 && std::abs(next.v - change - cruise) <=
+                                               tolerance::kSnapVelocity * velocity_swing();
     s.v = on_limit ? cruise : next.v - change;
     s.p = next.p - h * (s.v + h * (s.a / 2 + h * p.j[k] / 6));
   }
