@@ -33,17 +33,19 @@ TEST(SynchronizedReproducers, SynchronizeVerifiedAndReplannedOnTime) {
   }
 }
 
-// The problems whose replans missed in the long run of NumericRange.RandomSynchronizedAxesSolve-
-// AndVerify on 62cc1b0 (tests/data/long_run_replans.problems.csv), replanned as above and at the
-// random times that run drew. Among
+// The problems whose replans missed in the long runs of NumericRange.RandomSynchronizedAxesSolve-
+// AndVerify on 62cc1b0 and then on b74c0fb (tests/data/long_run_replans.problems.csv), replanned
+// as above and at the random times the first run drew. Among
 // the causes: sampled states where a hold at amax = 1.9e-4 beside amin = -42071 had no profile
 // (axis.cpp, refine_hold); a spurious ramp pair after a cruise on vmax = 1.08e-5 m/s that tied
 // with the profile without it (axis.cpp, entry_for); a cruise 3.5e-15 inside vmin = -1.9e-6
 // when integrated back from the target (profile_builder.cpp); a hold's velocity resolved to 2.3
-// ulps, not 2 (synchronization.cpp, minimum_resolution).
+// ulps, not 2 (synchronization.cpp, minimum_resolution). The second run's seven: sampled states
+// with no profile at all, where the optimum touches a limit 10^5 times smaller than the other
+// inside a ramp, or holds at such an acceleration (axis.cpp, solve_inside's last resort).
 TEST(SynchronizedReproducers, LongRunReplansArriveOnTime) {
   const std::vector<ReferenceProblem> problems = load_problem_set("long_run_replans");
-  ASSERT_EQ(problems.size(), 17u);
+  ASSERT_EQ(problems.size(), 24u);
   const std::vector<std::pair<std::string, double>> random_times = {
       {"n8021", 101254.60016020437},  {"n18233", 187892.70906253179},
       {"n18924", 5848.151336955515},  {"n27925", 248984.84193742217},

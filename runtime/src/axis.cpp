@@ -312,6 +312,7 @@ struct Search {
   // pinned UDUD templates get none.
   double position_resolution = 0.0;
   bool touching = false;        // roots are the polynomials' touching points (second pass)
+  bool last_resort = false;     // nothing valid otherwise (the last pass, see solve_inside)
   bool skip_impossible = true;  // Step1Cases::SkipImpossible (may_be_valid)
   // The fixed-target search's normalized inputs (Up, Down) and their conditions' margins.
   const generated::CaseInput* inputs = nullptr;
@@ -703,7 +704,28 @@ struct Search {
       add(candidate, slot);
       return;
     }
-    if (!std::isfinite(candidate.position_error)) return;  // not for the position alone
+    if (!std::isfinite(candidate.position_error)) {
+      // A hold at a small acceleration can come out negative (-0.016 for +0.013, normalized: a
+      // hold at amax = 3.9e-6 beside amin = -978 before a drop to vmin, which the root puts to
+      // a velocity over that acceleration): from zero, refine_hold places it. (Only in the last
+      // resort: elsewhere it adds near copies of valid profiles, 3e-10 apart, and the first one
+      // found for a target at rest then depends on the order of the search.)
+      if (!last_resort) return;
+      std::size_t negative_hold = kPhases;
+      for (std::size_t k = 0; k < kPhases; ++k) {
+        if (info.jerk_signs[k] != 0 || !(t[k] < 0.0)) continue;
+        t[k] = 0.0;
+        negative_hold = k;
+      }
+      if (negative_hold == kPhases) return;
+      if (detail::validate_candidate(in, info.jerk_signs, t, candidate)) {
+        add(candidate, slot);
+      } else if (std::isfinite(candidate.position_error) &&
+                 refine_hold(in, info.jerk_signs, candidate, negative_hold)) {
+        add(candidate, slot);
+      }
+      return;
+    }
     const detail::Candidate missed = candidate;
     if (polish(case_index, in, root, candidate)) {
       add(candidate, slot);
@@ -721,11 +743,13 @@ struct Search {
   // the validation accepts (a step of 1.5e-3 at amax = 3.1e-8 beside a target on vmin, all
   // normalized: 4.7e-11 beyond it), the last ramp and the ramp of opposite jerk before it,
   // with no hold between them, are lengthened alike, which leaves the end acceleration and
-  // takes the velocity back: one Newton step on both (a sampled state 0.022 s before a
-  // drop to vmin = -57 m/s, amax = 1.9e-4 beside amin = -42071, had no profile). Bounded:
-  // two validations.
+  // takes the velocity back: Newton on both, two steps at most (a sampled state 0.022 s before
+  // a drop to vmin = -57 m/s, amax = 1.9e-4 beside amin = -42071, had no profile; one 0.18 s
+  // before the end of a 184,416 s trajectory, with a hold at amin = -2.8e-6 beside amax =
+  // 10,283, was still 1.2 times its position tolerance off after one step). Bounded: three
+  // validations.
   bool refine_hold(const generated::CaseInput& in, const detail::JerkSigns& jerk,
-                   detail::Candidate& candidate) const noexcept {
+                   detail::Candidate& candidate, std::size_t given_hold = kPhases) const noexcept {
     // The end position's and velocity's derivatives by phase k's duration: a moment more of
     // it adds its end state's velocity, acceleration and jerk, carried over the rest.
     std::array<double, kPhases> rest{};
@@ -739,11 +763,14 @@ struct Search {
       return e.v + rest[k] * (e.a + rest[k] * jerk[k] / 2);
     };
     const auto dv = [&](std::size_t k) { return candidate.boundary[k + 1].a + rest[k] * jerk[k]; };
+    // (The hold: the one moving the position most per end velocity, or `given_hold`, one of
+    // zero duration so far.)
     std::size_t hold = kPhases;
     double best = 0.0;
     for (std::size_t k = 0; k < kPhases; ++k) {
       const double a = candidate.boundary[k].a;
-      if (jerk[k] != 0 || !(candidate.t[k] > 0.0) || a == 0.0) continue;
+      const bool held = candidate.t[k] > 0.0 || k == given_hold;
+      if (jerk[k] != 0 || !held || a == 0.0) continue;
       if (std::abs(dp(k) / a) > best) {
         best = std::abs(dp(k) / a);
         hold = k;
@@ -770,17 +797,24 @@ struct Search {
     }
     if (first == kPhases) return false;
     candidate = missed;
-    const double p_pair = dp(first) + dp(last), v_pair = dv(first) + dv(last);
-    const double p_hold = dp(hold), v_hold = dv(hold);
-    const double det = p_hold * v_pair - p_pair * v_hold;
-    if (!std::isfinite(det) || det == 0.0) return false;
-    const double step_hold = -(position_error * v_pair - p_pair * velocity_error) / det;
-    const double step_pair = -(p_hold * velocity_error - position_error * v_hold) / det;
     t = missed.t;
-    t[hold] += step_hold;
-    t[first] += step_pair;
-    t[last] += step_pair;
-    return detail::validate_candidate(in, jerk, t, candidate);
+    double p_error = position_error, v_error = velocity_error;
+    for (int step = 0; step < 2; ++step) {  // (a second step where the first one's slopes moved)
+      const double p_pair = dp(first) + dp(last), v_pair = dv(first) + dv(last);
+      const double p_hold = dp(hold), v_hold = dv(hold);
+      const double det = p_hold * v_pair - p_pair * v_hold;
+      if (!std::isfinite(det) || det == 0.0) return false;
+      const double step_hold = -(p_error * v_pair - p_pair * v_error) / det;
+      const double step_pair = -(p_hold * v_error - p_error * v_hold) / det;
+      t[hold] += step_hold;
+      t[first] += step_pair;
+      t[last] += step_pair;
+      if (detail::validate_candidate(in, jerk, t, candidate)) return true;
+      if (!std::isfinite(candidate.position_error)) return false;
+      p_error = candidate.position_error;
+      v_error = candidate.boundary[kPhases].v - in.vf;
+    }
+    return false;
   }
 };
 
@@ -854,6 +888,21 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // polynomials' touching points (a second pass only where the first found nothing).
     search.touching = true;
     for (std::uint8_t slot : kCold.order) search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
+  }
+  if (solution.valid_count == 0 && problem.interface == Interface::Position &&
+      !problem.free.any()) {
+    // An optimum that touches a velocity limit inside a ramp, beside a limit 10^5 times larger
+    // (vmin = -2.3e-6 beside vmax = 0.27, a state sampled 1e-6 T before a synchronized
+    // trajectory's end, the exact optimum 1.6e-13 of vmin beyond it): its durations are known
+    // to the rounding of the whole velocity swing, and the dip they give passes the limit by
+    // more than the segments reached so far round to (1.2e-12 of it). No neighbour shape ends
+    // on the limit there, so that one is valid where nothing else is (a pass only where the
+    // others found nothing; it also refines holds that came out negative, see try_root).
+    search.touching = false;
+    search.last_resort = true;
+    search.candidate.beyond_by_swing = true;
+    for (std::uint8_t slot : kCold.order) search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
+    search.candidate.beyond_by_swing = false;
   }
   // A profile whose values overflowed is no answer (never an ok with a non-finite value).
   std::size_t finite = 0;

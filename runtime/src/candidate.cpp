@@ -85,7 +85,10 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     // more (a ramp onto vmin = -2.8e-5 that misses it by 30 ulps of a target velocity of 0.2; a
     // dip onto vmin = -161 that passes it by 2.2e-12 of it on the way to af = 2208) does not
     // keep the limit; its neighbour shape ends on it.
+    // (Where no profile keeps the limit so, a profile that touches it comes out of durations
+    // known to the rounding of the whole swing: out.beyond_by_swing, a last resort.)
     const auto beyond = [&](double a_max, double elapsed, double changes) {
+      if (out.beyond_by_swing) return v_rounding;
       return std::min(v_rounding, tolerance::kSegmentRoundingUlps * tolerance::kEpsilon *
                                       (a_max * elapsed + changes));
     };

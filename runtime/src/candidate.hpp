@@ -26,6 +26,10 @@ struct Candidate {
   std::array<State, kPhases + 1> boundary;  // normalized state at each phase start and at the end
   double duration;
   double position_error;  // integrated end position minus target (normalized)
+  // Set by the caller, for a last resort: a velocity may pass a limit by the rounding of the
+  // velocity swing alone, not only by what the segments reached so far round to (see
+  // integrate_candidate).
+  bool beyond_by_swing = false;
 };
 
 // validate_candidate past its duration test (any_negative: some duration is below zero).
