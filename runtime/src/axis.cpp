@@ -795,7 +795,8 @@ struct Search {
         first = k;
       }
     }
-    if (first == kPhases) return false;
+    // (A hold given at zero duration is not among them yet: one between them would move too.)
+    if (first == kPhases || (hold > first && hold < last)) return false;
     candidate = missed;
     t = missed.t;
     double p_error = position_error, v_error = velocity_error;

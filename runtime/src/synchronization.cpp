@@ -323,8 +323,8 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
   // profile shorter by 1/64, 1/8 or all of the slack (the least that works: what is left of
   // the slack serves the next cycles).
   const double slack = early.slack();
+  if (!(slack > 0.0 && duration > slack)) return r;
   for (const double share : {1.0 / 64, 1.0 / 8, 1.0}) {
-    if (!(slack > 0.0 && duration > slack)) break;
     if (!is_error(detail::solve_fixed_duration(
             problem, duration - share * slack, p, s.optimal.direction, last,
             &axes.solutions[k].shapes_evaluated, &s.optimal, resorts))) {

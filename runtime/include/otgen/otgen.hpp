@@ -472,6 +472,7 @@ class Generator {
       if (held[k]) continue;
       const Result r = complete_limits(problems[k]);
       if (is_error(r)) return r;
+      // (Not in an interception's frame, `moving`, where a met target is at rest.)
       held[k] = arrival_slack_ > 0.0 && !moving && passed_target(problems[k], arrival_slack_);
       if (held[k]) continue;
       synchronized[k] = is_synchronized(input, k, moving);
