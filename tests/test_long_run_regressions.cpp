@@ -150,5 +150,26 @@ TEST(LongRunRegressions, FinalPieceOfTheWrongDirectionIsNoProfile) {
   }
 }
 
+// An axis at 9.5e7 m whose minimum (0.0197 s) is 0.0156 s shorter than the other axis', an
+// interval its positions do not resolve at 1.9e-6 m/s, and for which Step 2 has no profile of
+// the synchronization time: it arrived early and moved on with its target's acceleration of
+// -8e-6 m/s^2, 8% of its target velocity off at the end (NumericRange long, problem 140171).
+// It now waits at zero acceleration where it starts (synchronization.cpp, lengthen_at_rest):
+// of the trajectory's duration and verified.
+TEST(LongRunRegressions, EarlyAxisTowardAnAcceleratingTargetWaitsAtRest) {
+  const AxisProblem slowest{{4186178.1407029317, 2.9260130548581153e-06, -0.015350562210354924},
+                            {4186178.140703103, -4.1190797825106768e-06, 0.00086309465049764957},
+                            {5.131708698996826e-06, -4.1191680435189446e-06, 0.00086426492526896789,
+                             -0.006148477124654792, 4220.0536246998226}};
+  const AxisProblem early{{-94604878.146265939, -1.8900766187469886e-06, 0},
+                          {-94604878.146265939, -1.5334952863517892e-06, -8.0099169711094468e-06},
+                          {4.0702214216257118e-06, -1.8900766187469886e-06, 1.809065954967059e-05,
+                           -1.7165129052162019e-05, 14.951175933052493}};
+  std::vector<double> minima;
+  EXPECT_NEAR(synchronized({slowest, early}, &minima), 0.035316167956896037, 1e-12);
+  ASSERT_EQ(minima.size(), 2u);
+  EXPECT_NEAR(minima[1], 0.019712662120661712, 1e-12);
+}
+
 }  // namespace
 }  // namespace otgen::testing

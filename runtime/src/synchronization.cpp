@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "fixed_duration.hpp"
+#include "profile_middle.hpp"
 #include "tolerances.hpp"
 
 namespace otgen {
@@ -154,31 +155,97 @@ Result synchronize_time(const SynchronizationAxes& axes, const DurationRequest& 
 
 namespace {
 
-// Whether `p`, ended `early` before the synchronization time and continued with its final
-// acceleration until then, is still on the target as the validation judges a final state: the
-// position within kFinalPosition of the distance travelled plus the rounding of the positions
-// (kPositionUlps of their magnitude), the velocity within kFinalVelocity of its swing (scales
-// as validate_candidate's). At a target at rest, always.
-bool stays_on_target(const AxisProblem& problem, const Profile& p, double early) noexcept {
-  const State& f = p.final_state();
-  double path = std::abs(problem.target.p - problem.start.p);
-  double swing = std::max(std::abs(problem.start.v), std::abs(problem.target.v));
+// What the validation judges a final state by (validate_candidate's scales): the distance
+// travelled and the velocity swing, both from the start, over the brake and the phases.
+struct FinalStateScales {
+  double path, swing;
+};
+
+FinalStateScales final_state_scales(const AxisProblem& problem, const Profile& p) noexcept {
+  FinalStateScales out{std::abs(problem.target.p - problem.start.p),
+                       std::max(std::abs(problem.start.v), std::abs(problem.target.v))};
   State before = p.start;
   double h = p.brake_duration();
   for (std::size_t k = 0; k <= kPhases; ++k) {
     const State& after = p.boundary[k];
-    path += h * std::max(std::abs(before.v), std::abs(after.v));
-    swing += h * std::max(std::abs(before.a), std::abs(after.a));
+    out.path += h * std::max(std::abs(before.v), std::abs(after.v));
+    out.swing += h * std::max(std::abs(before.a), std::abs(after.a));
     before = after;
     h = k < kPhases ? p.t[k] : 0.0;
   }
-  const double drift_v = std::abs(f.a) * early;
-  const double drift_p = early * (std::abs(f.v) + drift_v / 2);
+  return out;
+}
+
+// Whether a final position `drift` off the target is on it as the validation judges: within
+// kFinalPosition of the distance travelled plus the rounding of the positions (kPositionUlps of
+// their magnitude).
+bool position_within(const AxisProblem& problem, const FinalStateScales& scales,
+                     double drift) noexcept {
   const double rounding = tolerance::kPositionUlps * tolerance::kEpsilon *
                           std::max(std::abs(problem.start.p), std::abs(problem.target.p));
-  return (problem.interface != Interface::Position ||
-          drift_p <= tolerance::kFinalPosition * path + rounding) &&
-         (problem.free.velocity || drift_v <= tolerance::kFinalVelocity * swing);
+  return problem.interface != Interface::Position ||
+         drift <= tolerance::kFinalPosition * scales.path + rounding;
+}
+
+// Whether `p`, ended `early` before the synchronization time and continued with its final
+// acceleration until then, is still on the target as the validation judges a final state: the
+// position as position_within says, the velocity within kFinalVelocity of its swing. At a target
+// at rest, always.
+bool stays_on_target(const AxisProblem& problem, const Profile& p, double early) noexcept {
+  const State& f = p.final_state();
+  const FinalStateScales scales = final_state_scales(problem, p);
+  const double drift_v = std::abs(f.a) * early;
+  const double drift_p = early * (std::abs(f.v) + drift_v / 2);
+  return position_within(problem, scales, drift_p) &&
+         (problem.free.velocity || drift_v <= tolerance::kFinalVelocity * scales.swing);
+}
+
+// `shorter`, `by` shorter than `duration`, lengthened to it at zero acceleration: in a phase of
+// zero jerk that starts there (the cruise between the pulses), or before its first phase where
+// it starts at rest in acceleration without a brake (a hold in the brake's place). Of those, the
+// one of the least speed, where the distance covered meanwhile, that speed times `by`, is within
+// what the positions resolve (position_within). Its end state is then the target's in velocity
+// and acceleration, which a profile continued with its final acceleration (stays_on_target) is
+// not: an axis at 9.5e7 m, whose minimum is 0.0156 s shorter than the others', an interval its
+// position does not resolve at 1.9e-6 m/s, toward a target accelerating at -8e-6 m/s^2, arrived
+// so 8% of its target's velocity off. The boundaries move as the lengthened profile's chains do
+// (profile_middle.hpp): those integrated forward from the start by that distance after the
+// insertion, those integrated back from the target by it before. False where no such place is.
+bool lengthen_at_rest(const AxisProblem& problem, const Profile& shorter, double duration,
+                      double by, Profile& out) noexcept {
+  constexpr std::size_t kBeforeFirst = kPhases + 1;  // (the brake's place)
+  std::size_t at = kPhases;
+  double speed = std::numeric_limits<double>::infinity();
+  if (shorter.brake_duration() == 0.0 && shorter.start.a == 0.0) {
+    at = kBeforeFirst;
+    speed = std::abs(shorter.start.v);
+  }
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    if (shorter.j[k] != 0.0 || shorter.boundary[k].a != 0.0) continue;
+    if (std::abs(shorter.boundary[k].v) < speed) {
+      at = k;
+      speed = std::abs(shorter.boundary[k].v);
+    }
+  }
+  if (at == kPhases) return false;
+  const double distance = speed * by;
+  if (!position_within(problem, final_state_scales(problem, shorter), distance)) return false;
+  out = shorter;
+  if (at == kBeforeFirst) {
+    out.brake_t = {by, 0.0};
+    out.brake_j = {0.0, 0.0};
+  } else {
+    out.t[at] += by;
+  }
+  out.duration = duration;
+  const double moved = (at == kBeforeFirst ? shorter.start.v : shorter.boundary[at].v) * by;
+  const std::size_t middle = detail::phase_middle(out.t).phase;
+  for (std::size_t m = 0; m <= kPhases; ++m) {
+    const bool after = at == kBeforeFirst || m > at;  // boundary m follows the insertion
+    if (m < middle && after) out.boundary[m].p += moved;
+    if (m >= middle && !after) out.boundary[m].p -= moved;
+  }
+  return true;
 }
 
 // How much shorter the minimum duration of an axis can be, measured: solved again from its
@@ -311,8 +378,14 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
   const double own = minimum_resolution(problem, s.optimal.duration);
   for (std::size_t i = s.valid_count; i-- > 0;) {
     const double by = duration - s.valid[i].duration;
-    if (by > 0.0 && (by <= own || (moving && stays_on_target(problem, s.valid[i], by)) ||
-                     early.unresolved(by))) {
+    if (!(by > 0.0)) continue;
+    const bool stays = !moving || stays_on_target(problem, s.valid[i], by);
+    if (!stays && (by <= own || early.unresolved(by))) {
+      // (Continued, it would leave the target: lengthened at zero acceleration, where that
+      // is unresolved, as it was before.)
+      if (lengthen_at_rest(problem, s.valid[i], duration, by, p)) return Result::Working;
+    }
+    if (by <= own || (moving && stays) || early.unresolved(by)) {
       p = s.valid[i];
       return Result::Working;
     }

@@ -112,7 +112,9 @@ constexpr std::size_t kBrakePhases = 2;
 // One axis' constant-jerk profile from its start state. A start outside the limits is first
 // brought back inside by the brake pre-trajectory (brake_t[i] with jerk brake_j[i], zero
 // durations when not needed); a fixed-duration profile may use it to settle a moving start's
-// acceleration to zero first (one ramp); then phase k lasts t[k] with jerk j[k].
+// acceleration to zero first (one ramp), and a synchronized one to wait at a start at rest in
+// acceleration (one hold of zero jerk, shorter than its positions resolve); then phase k lasts
+// t[k] with jerk j[k].
 struct Profile {
   std::array<double, kBrakePhases> brake_t{};
   std::array<double, kBrakePhases> brake_j{};
