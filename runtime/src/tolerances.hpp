@@ -34,6 +34,11 @@ inline constexpr double kResidualDenormals = 4.0;
 // target: the target stands for half an ulp around it, and the sum p0 + dp rounds by another
 // half (the distance travelled can be far smaller: a sub-cycle remainder far from zero).
 inline constexpr double kPositionUlps = 2.0;
+// A state read back within this many ulps of the one commanded (each of position, velocity and
+// acceleration, of its magnitude) cannot be told from it: the trajectory being followed may
+// continue from it where the reading's difference, carried to the end, is all it misses by
+// (followed_remainder.hpp).
+inline constexpr double kReadBackUlps = 4.0;
 // The end position is also known only to the timing of a ramp, whose duration is a difference
 // of accelerations: this many ulps of the largest acceleration (over the jerk), times the
 // largest velocity (see validate_candidate).

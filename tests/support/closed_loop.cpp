@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 #include "verifier/verifier.hpp"
 
@@ -110,13 +111,15 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
   // (Measured: a state moved by a few ulps is another problem, whose remainder can differ by
   // far more than their ratio near the end: two ulps of a position of 35 m, 1.9e-10 m before a
   // target at rest reached by a final ramp at jmax = 580, add 9.9e-6 s, as the exact reference
-  // confirms. The loop has to finish within a cycle of the first plan's prediction.)
+  // confirms. The loop has to finish within a cycle of the first plan's prediction, or of the
+  // prediction a reading moved: see below.)
   out.bellman_checked =
       loop.feedback == Feedback::Follow ||
       (loop.feedback == Feedback::Replan && (loop.sync == Synchronization::None || n == 1));
   const std::size_t arrival_slack = loop.feedback == Feedback::Measured ? 1 : 0;
 
-  const std::size_t max_cycles = out.expected_cycles + 2;
+  std::size_t expected_finish = out.expected_cycles;  // moved only by a reading (below)
+  std::size_t max_cycles = out.expected_cycles + 2;
   const bool replan = loop.feedback == Feedback::Replan;
   const bool measured = loop.feedback == Feedback::Measured;
   Rng noise(loop.noise_seed);
@@ -128,6 +131,12 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
     return x;
   };
   double previous = out.first_duration;  // the remaining duration planned last cycle
+  std::vector<State> commanded(n);       // measured: the state commanded, before the reading
+  // The cycle in which a plan made in `cycle_index` with `remaining` left finishes.
+  const auto finish_cycle = [cycle](std::size_t cycle_index, double remaining) {
+    const double cycles = std::max(1.0, std::ceil(remaining / cycle));
+    return cycle_index - 1 + static_cast<std::size_t>(cycles);
+  };
   bool finished = false;
   std::size_t hold = 0;
   const sync_property::SyncProblem& problem = loop.problem;
@@ -180,6 +189,34 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
       const double expected = cycle_index == 1 ? out.first_duration : previous - cycle;
       const double deviation = std::abs(remaining - expected) / std::max(out.first_duration, cycle);
       out.worst_bellman = std::max(out.worst_bellman, deviation);
+      // Measured: a plan that moves the finish by more than a cycle is the reading's doing only
+      // where the state commanded, planned from as it was, finishes as predicted (Bellman at the
+      // commanded state; otherwise the generator is at fault). The prediction is then the new
+      // plan's: the loop must keep to that.
+      const std::size_t predicted = finish_cycle(cycle_index, remaining);
+      const auto off = [&](std::size_t c) {
+        return std::max(c, expected_finish) - std::min(c, expected_finish) > arrival_slack;
+      };
+      if (measured && cycle_index > 1 && output->new_calculation && off(predicted)) {
+        auto as_commanded = std::make_unique<InputParameter<kDynamicDOFs>>(*input);
+        for (std::size_t k = 0; k < n; ++k) as_commanded->current[k] = commanded[k];
+        auto plan = std::make_unique<Trajectory<kDynamicDOFs>>();
+        const Result rc =
+            std::make_unique<Generator<kDynamicDOFs>>(cycle)->calculate(*as_commanded, *plan);
+        if (is_error(rc)) {
+          return fail(std::string("from the state commanded: ") + result_name(rc), cycle_index);
+        }
+        const std::size_t from_commanded = finish_cycle(cycle_index, plan->duration());
+        if (off(from_commanded)) {
+          std::snprintf(buffer, sizeof buffer,
+                        "planned from the state commanded, finishes in cycle %zu; predicted %zu",
+                        from_commanded, expected_finish);
+          return fail(buffer, cycle_index);
+        }
+        ++out.reading_jumps;
+        expected_finish = predicted;
+        max_cycles = std::max(max_cycles, expected_finish + 2);
+      }
       if (out.bellman_checked && deviation > kBellman) {
         std::snprintf(buffer, sizeof buffer, "Bellman: %.17g s remain, expected %.17g s", remaining,
                       expected);
@@ -189,19 +226,19 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
       if (r == Result::Finished) {
         finished = true;
         out.cycles = cycle_index;
-        const bool on_time = cycle_index + arrival_slack >= out.expected_cycles &&
-                             cycle_index <= out.expected_cycles + arrival_slack;
+        const bool on_time = cycle_index + arrival_slack >= expected_finish &&
+                             cycle_index <= expected_finish + arrival_slack;
         if ((out.bellman_checked || measured) && !on_time) {
-          std::snprintf(buffer, sizeof buffer, "finished in cycle %zu, the first plan said %zu",
-                        cycle_index, out.expected_cycles);
+          std::snprintf(buffer, sizeof buffer, "finished in cycle %zu, predicted %zu", cycle_index,
+                        expected_finish);
           return fail(buffer, cycle_index);
         }
         // Memoryless replanning from past a moving target has to come back to it: only
         // targets that stay where they were met are held that way.
         if ((replan || measured) && !resting_targets) break;
       } else if (cycle_index >= max_cycles) {
-        std::snprintf(buffer, sizeof buffer, "not finished after %zu cycles (expected %zu)",
-                      cycle_index, out.expected_cycles);
+        std::snprintf(buffer, sizeof buffer, "not finished after %zu cycles (predicted %zu)",
+                      cycle_index, expected_finish);
         return fail(buffer, cycle_index);
       }
     } else {
@@ -211,6 +248,7 @@ LoopOutcome run_loop(const Loop& loop, bool trace) {
     }
     for (std::size_t k = 0; k < n; ++k) {
       input->current[k] = output->new_state[k];
+      commanded[k] = output->new_state[k];
       if (!measured) continue;
       input->current[k].p = read_back(input->current[k].p);
       input->current[k].v = read_back(input->current[k].v);

@@ -21,7 +21,10 @@
 //   in time, and reported (not failed) for the synchronized modes; with Feedback::Measured
 //   reported only (a state read back a few ulps off is another problem);
 // - the loop finishes in the cycle the first plan predicts (ceil(T / cycle); measured, within a
-//   cycle of it), and once finished
+//   cycle of it, or of a later plan's where the reading moved it: a plan that moves the finish
+//   by more than a cycle is the reading's doing only where the same cycle planned from the state
+//   commanded, as it was, still finishes as predicted; otherwise that is a failure), and once
+//   finished
 //   stays finished for kHoldCycles while the target is held (an axis that met a moving target
 //   moves on with the target's velocity and acceleration; with Feedback::Replan only targets
 //   that stay where they are met are held, the others the axis has to come back to).
@@ -67,10 +70,11 @@ struct LoopOutcome {
   std::size_t cycles = 0;           // cycles until Finished (or until the failure)
   std::size_t expected_cycles = 0;  // ceil(first duration / cycle)
   double first_duration = 0.0;
-  double worst_bellman = 0.0;    // largest |duration - (previous - cycle)| / first duration
-  bool bellman_checked = false;  // Bellman is a failure for this loop (see the header)
-  std::string failure;           // the first failed check, with the cycle and the state
-  std::string reproducer;        // the failing cycle's problem as problem-file lines
+  double worst_bellman = 0.0;     // largest |duration - (previous - cycle)| / first duration
+  bool bellman_checked = false;   // Bellman is a failure for this loop (see the header)
+  std::size_t reading_jumps = 0;  // measured: plans whose finish the reading moved (header)
+  std::string failure;            // the first failed check, with the cycle and the state
+  std::string reproducer;         // the failing cycle's problem as problem-file lines
 };
 
 // With `trace`, prints every cycle's plan (a diagnostic).

@@ -27,6 +27,7 @@
 #include <span>
 
 #include "otgen/axis.hpp"
+#include "otgen/followed_remainder.hpp"
 #include "otgen/interception.hpp"
 #include "otgen/phase_synchronization.hpp"
 #include "otgen/synchronization.hpp"
@@ -258,8 +259,20 @@ class Generator {
       const bool replanned = following_ && &output == last_output_ && same_request(input, last_);
       arrival_slack_ = replanned ? kReplanArrivalCycles * cycle_time_ : 0.0;
       following_ = false;
+      // (The followed trajectory, for keep_followed: where it stood and what it would take.)
+      const double followed_time = output.time;
+      const double followed_left = output.trajectory.duration() - followed_time;
+      if (replanned) {
+        for (std::size_t k = 0; k < output.trajectory.size(); ++k) {
+          followed_[k] = output.trajectory.profiles_[k];
+          commanded_[k] = last_.current[k];
+        }
+      }
       const Result r = calculate(input, output.trajectory);
       arrival_slack_ = 0.0;
+      if (replanned && !is_error(r) && output.trajectory.duration() > followed_left + cycle_time_) {
+        keep_followed(input, output.trajectory, followed_time);
+      }
       output.calculation_duration = output.trajectory.calculation_duration();
       if (is_error(r)) return r;
       cycles_ = 0;
@@ -280,6 +293,38 @@ class Generator {
   }
 
  private:
+  // A plan from a measured state that finishes more than a cycle after the trajectory it
+  // replans would have: where every axis' remainder of that trajectory, continued from the
+  // measured state, still ends on its target as the validation judges (followed_remainder.hpp),
+  // those remainders take its place. (Fixed targets without free components, every axis
+  // enabled; the plan's own minima are kept, capped at the remainders'.) Bounded: a validation
+  // per axis.
+  void keep_followed(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory,
+                     double time) noexcept {
+    const std::size_t n = trajectory.size();
+    double duration = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!input.enabled[k] || input.target_motion[k] == TargetMotion::Moving ||
+          input.free[k].any()) {
+        return;
+      }
+      AxisProblem problem{input.current[k], input.target[k], input.limits[k], input.interface[k],
+                          input.free[k]};
+      Profile remainder;
+      if (is_error(complete_limits(problem)) ||
+          !followed_remainder(problem, commanded_[k], followed_[k], time, remainder)) {
+        return;
+      }
+      followed_[k] = remainder;
+      duration = std::max(duration, remainder.duration);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      trajectory.profiles_[k] = followed_[k];
+      trajectory.min_durations_[k] = std::min(trajectory.min_durations_[k], followed_[k].duration);
+    }
+    trajectory.duration_ = duration;
+  }
+
   // The limits each interface needs: all five for a position axis; a velocity axis is not
   // constrained by vmax and vmin, so unset ones get the widest values the arithmetic takes.
   static Result complete_limits(AxisProblem& problem) noexcept {
@@ -664,6 +709,9 @@ class Generator {
   bool following_ = false;
   std::uint64_t cycles_ = 0;  // along the trajectory being followed
   std::array<CaseOrder, kCapacity> orders_{};
+  // update: the trajectory being replanned and the states it commanded (keep_followed)
+  std::array<Profile, kCapacity> followed_{};
+  std::array<State, kCapacity> commanded_{};
   std::array<AxisSolution, kCapacity> solutions_{};
   InputParameter<DOFs> relative_{};  // scratch: the input seen from moving targets
 };
