@@ -171,5 +171,29 @@ TEST(LongRunRegressions, EarlyAxisTowardAnAcceleratingTargetWaitsAtRest) {
   EXPECT_NEAR(minima[1], 0.019712662120661712, 1e-12);
 }
 
+// A velocity axis synchronized with a position axis whose start acceleration is a residual of
+// -2.8e-15 m/s^2 before a ramp: the slowest axis' minimum was taken as unresolved by a hold's
+// timing at that acceleration (28 s at 88 m/s), and the velocity axis, with no profile of the
+// synchronization time, arrived 1.46 s early and went on at -257 m/s^2, 375 m/s past its target
+// velocity (ClosedLoop long, measured loop 13591, cycle 6: the plan before and the one after
+// took 3.52 and 3.46 s). Only holds of the slowest axis' optimum count (synchronization.cpp,
+// minimum_resolution).
+TEST(LongRunRegressions, ResidualStartAccelerationIsNoHoldToResolve) {
+  AxisProblem position{{-1.5464529566679452, -10.741974456352192, -2.7820090622258233e-15},
+                       {0.016381626718552224, 87.809638096299409, 87.366745011492185},
+                       {302.77384380582811, -520.55401262709927, 125.88485851560053,
+                        -94.003906528318794, 2356.2471445995798}};
+  AxisProblem velocity{{1.5707518867469044, -39.067826183395852, -310.55111598265273},
+                       {1.5707518867469044, -94.969556368254899, -256.98823798316812},
+                       {117.46311308564169, -117.46311308564169, 555.23332642410196,
+                        -699.12148615576984, 309.31765976544943}};
+  velocity.interface = Interface::Velocity;
+  const AxisProblem at_rest{{-12.424666396435352, -24.550028572003242, 241.41345006978821},
+                            {-14.0890417732338, 0, 0},
+                            {78.155737799784077, -78.155737799784077, 1308.7564205014746,
+                             -1308.7564205014746, 1186.973239229972}};
+  EXPECT_NEAR(synchronized({position, velocity, at_rest}), 3.4699292009623091, 1e-9);
+}
+
 }  // namespace
 }  // namespace otgen::testing

@@ -51,12 +51,15 @@ namespace {
 //   at both, its average one (a cruise of 1 ms at 0.004 m/s at 41,914 m: 3.7e-9 s; one at
 //   1e-6 m/s at 2e8 m: 0.09 s);
 // - a velocity by what the validation allows a hold's timing (kVelocityUlpsInPosition of the
-//   velocities' magnitude), over the acceleration, the smaller of its start's and its target's
-//   (a hold at -0.068 m/s^2 at -33,421 m/s: 4.4e-10 s; one at -2.07 m/s^2 at -540,700 m/s,
-//   sampled a cycle before its end, came out 2.3 ulps of its velocity, 1.3e-10 s, longer than
-//   the other axes' remainders).
+//   velocities' magnitude), over the acceleration of each hold of its optimum `optimal` (a hold
+//   at -0.068 m/s^2 at -33,421 m/s: 4.4e-10 s; one at -2.07 m/s^2 at -540,700 m/s, sampled a
+//   cycle before its end, came out 2.3 ulps of its velocity, 1.3e-10 s, longer than the other
+//   axes' remainders). Not the start's acceleration where no hold is at it: a residual of
+//   -2.8e-15 m/s^2 before a ramp, at 88 m/s, would have counted 28 s unresolved, and an axis
+//   arrived 1.46 s early and left its target velocity by 375 m/s.
 // The velocity interface: only the second.
-double minimum_resolution(const AxisProblem& problem, double minimum) noexcept {
+double minimum_resolution(const AxisProblem& problem, const Profile& optimal) noexcept {
+  const double minimum = optimal.duration;
   if (!(minimum > 0.0)) return 0.0;
   const double ulps = tolerance::kPositionUlps * tolerance::kEpsilon;
   const State& s = problem.start;
@@ -71,10 +74,12 @@ double minimum_resolution(const AxisProblem& problem, double minimum) noexcept {
     return x > 0.0 && y > 0.0 ? std::min(x, y) : x + y;
   };
   double resolution = 0.0;
-  const double acceleration = smaller(s.a, f.a);
-  if (acceleration > 0.0) {
-    resolution = tolerance::kVelocityUlpsInPosition * tolerance::kEpsilon *
-                 std::max(std::abs(s.v), std::abs(f.v)) / acceleration;
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    const double a = std::abs(optimal.boundary[k].a);
+    if (optimal.j[k] != 0.0 || !(optimal.t[k] > 0.0) || !(a > 0.0)) continue;
+    const double v = std::max(std::abs(optimal.boundary[k].v), std::abs(optimal.boundary[k + 1].v));
+    resolution =
+        std::max(resolution, tolerance::kVelocityUlpsInPosition * tolerance::kEpsilon * v / a);
   }
   if (problem.interface == Interface::Position) {
     double speed = smaller(s.v, f.v);
@@ -283,8 +288,9 @@ double measured_resolution(const AxisProblem& problem, double minimum) noexcept 
 class EarlyArrival {
  public:
   EarlyArrival() = default;
-  EarlyArrival(bool allowed, const AxisProblem* slowest, double minimum, double slack) noexcept
-      : allowed_(allowed), slowest_(slowest), minimum_(minimum), slack_(slack) {}
+  EarlyArrival(bool allowed, const AxisProblem* slowest, const Profile* optimum, double minimum,
+               double slack) noexcept
+      : allowed_(allowed), slowest_(slowest), optimum_(optimum), minimum_(minimum), slack_(slack) {}
   bool allowed() const noexcept { return allowed_; }
   double slack() const noexcept { return slack_; }
   // Whether arriving `by` early is within what the slowest axis' minimum resolves (it could be
@@ -297,7 +303,7 @@ class EarlyArrival {
     // 183 cycles.)
     const double rounding = std::max({tolerance::kSynchronizationRounding * minimum_,
                                       tolerance::kSynchronizationArrival, slack_});
-    if (estimated_ < 0.0) estimated_ = minimum_resolution(*slowest_, minimum_);
+    if (estimated_ < 0.0) estimated_ = minimum_resolution(*slowest_, *optimum_);
     if (by <= estimated_ + rounding) return true;
     // (Measured only in a replan of a loop, where a state read back off the plan is the rule:
     // elsewhere four solves for every blocked minimum cost 1.8% of pos3_time's instructions.)
@@ -309,6 +315,7 @@ class EarlyArrival {
  private:
   bool allowed_ = false;
   const AxisProblem* slowest_ = nullptr;
+  const Profile* optimum_ = nullptr;  // the slowest axis' own optimum
   double minimum_ = 0.0;
   double slack_ = 0.0;                                 // DurationRequest::arrival_slack
   mutable double estimated_ = -1.0, measured_ = -1.0;  // (-1: not computed yet)
@@ -375,7 +382,7 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
   }
   if (!early.allowed()) return r;
   const bool moving = problem.target.v != 0.0 || problem.target.a != 0.0;
-  const double own = minimum_resolution(problem, s.optimal.duration);
+  const double own = minimum_resolution(problem, s.optimal);
   for (std::size_t i = s.valid_count; i-- > 0;) {
     const double by = duration - s.valid[i].duration;
     if (!(by > 0.0)) continue;
@@ -467,8 +474,9 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
   // the end, a cruise's minimum came out 4.9e-10 s past another axis' own, whose interval
   // begins there, and the next duration outside it was 106 s.
   const EarlyArrival early(!request.exact && !(request.step > 0.0),
-                           slowest_axis < count ? &axes.problems[slowest_axis] : nullptr, slowest,
-                           request.arrival_slack);
+                           slowest_axis < count ? &axes.problems[slowest_axis] : nullptr,
+                           slowest_axis < count ? &axes.solutions[slowest_axis].optimal : nullptr,
+                           slowest, request.arrival_slack);
   if (!(request.step > 0.0) && (duration < 0.0 || duration > slowest)) {
     // The slowest axis' minimum lies in another axis' inoperative interval, or so its valid
     // profiles say: a tangent root (the remainder of a synchronized profile replanned near

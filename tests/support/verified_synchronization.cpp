@@ -42,6 +42,7 @@ double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* m
     input.current[k] = axes[k].start;
     input.target[k] = axes[k].target;
     input.limits[k] = axes[k].limits;
+    input.interface[k] = axes[k].interface;
   }
   input.synchronization = Synchronization::Time;
   Generator<kDynamicDOFs> generator(0.001);
