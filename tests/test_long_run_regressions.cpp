@@ -195,5 +195,27 @@ TEST(LongRunRegressions, ResidualStartAccelerationIsNoHoldToResolve) {
   EXPECT_NEAR(synchronized({position, velocity, at_rest}), 3.4699292009623091, 1e-9);
 }
 
+// The slowest axis at 8.5e6 m cruises at 1.6e-5 m/s toward a target at 8.1e-11 m/s: its minimum
+// was taken as unresolved by two ulps of its position at the target's speed (46 s), and an axis
+// that cannot slow down in the 0.0346 s synchronization time (it needs 25 s to lose 2e-4 m/s)
+// arrived 0.0173 s early and went on past its target by its whole displacement (NumericRange
+// long, problem 293107). The slowest cruise of the optimum is the speed that counts
+// (synchronization.cpp, minimum_resolution): the axes synchronize at 772 s, all on their targets.
+TEST(LongRunRegressions, SlowTargetAfterACruiseResolvesByTheCruise) {
+  const AxisProblem at_rest{{439893.06118300837, 2.8670332988780032e-318, 2.9108915062593307e-318},
+                            {439893.06118300837, 0, 0},
+                            {79.493512283747535, -178.64398937211354, 25.39546743487934,
+                             -4.960728319523243, 22.920099385727408}};
+  const AxisProblem rigid{{0, 0.00039500641835139302, 5.4472560642955421e-07},
+                          {6.8580108418693413e-06, 0.00039500640415947471, -4.9346238693986885e-06},
+                          {0.00039500641852646364, -0.00011853830945760663, 1.7622654824447516e-06,
+                           -7.8862372315725858e-06, 0.84744662989733655}};
+  const AxisProblem slowest{{-8472975.5696750786, 1.5943563935088483e-05, 0},
+                            {-8472975.5696750823, 8.0864157792816177e-11, -0.0065508936668479852},
+                            {1.6796231338041659e-05, -3.5716313545590869e-06, 62602.476324452633,
+                             -387419.26189786883, 2.2179995926622369}};
+  EXPECT_NEAR(synchronized({at_rest, rigid, slowest}), 772.24316147309378, 1e-6);
+}
+
 }  // namespace
 }  // namespace otgen::testing

@@ -47,9 +47,11 @@ namespace {
 // How far the minimum duration of an axis moves when its start or target state moves by its
 // rounding:
 // - a position by what the validation accepts of a final one (kPositionUlps of the positions'
-//   magnitude), over the axis' speed: the slower of its start's and its target's or, at rest
-//   at both, its average one (a cruise of 1 ms at 0.004 m/s at 41,914 m: 3.7e-9 s; one at
-//   1e-6 m/s at 2e8 m: 0.09 s);
+//   magnitude), over the axis' speed: that of the slowest cruise of its optimum, else the
+//   slower of its start's and its target's or, at rest at both, its average one (a cruise of
+//   1 ms at 0.004 m/s at 41,914 m: 3.7e-9 s; one at 1e-6 m/s at 2e8 m: 0.09 s; not the target's
+//   8.1e-11 m/s after a cruise at 1.6e-5 m/s at 8.5e6 m, which counted 46 s, and an axis
+//   arrived 0.0173 s early and went on past its target by its whole displacement);
 // - a velocity by what the validation allows a hold's timing (kVelocityUlpsInPosition of the
 //   velocities' magnitude), over the acceleration of each hold of its optimum `optimal` (a hold
 //   at -0.068 m/s^2 at -33,421 m/s: 4.4e-10 s; one at -2.07 m/s^2 at -540,700 m/s, sampled a
@@ -82,7 +84,13 @@ double minimum_resolution(const AxisProblem& problem, const Profile& optimal) no
         std::max(resolution, tolerance::kVelocityUlpsInPosition * tolerance::kEpsilon * v / a);
   }
   if (problem.interface == Interface::Position) {
-    double speed = smaller(s.v, f.v);
+    double cruise = -1.0;  // the slowest cruise of the optimum (a phase at zero acceleration)
+    for (std::size_t k = 0; k < kPhases; ++k) {
+      if (optimal.j[k] != 0.0 || !(optimal.t[k] > 0.0) || optimal.boundary[k].a != 0.0) continue;
+      const double v = std::abs(optimal.boundary[k].v);
+      if (cruise < 0.0 || v < cruise) cruise = v;
+    }
+    double speed = cruise > 0.0 ? cruise : smaller(s.v, f.v);
     if (!(speed > 0.0)) speed = std::abs(f.p - s.p) / minimum;
     if (speed > 0.0) {
       resolution = std::max(resolution, ulps * std::max(std::abs(s.p), std::abs(f.p)) / speed);
