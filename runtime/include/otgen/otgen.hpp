@@ -270,7 +270,8 @@ class Generator {
       }
       const Result r = calculate(input, output.trajectory);
       arrival_slack_ = 0.0;
-      if (replanned && !is_error(r) && output.trajectory.duration() > followed_left + cycle_time_) {
+      if (replanned && !is_error(r) && followed_left > 0.0 &&
+          output.trajectory.duration() > followed_left + cycle_time_) {
         keep_followed(input, output.trajectory, followed_time);
       }
       output.calculation_duration = output.trajectory.calculation_duration();
