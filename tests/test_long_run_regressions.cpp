@@ -217,5 +217,98 @@ TEST(LongRunRegressions, SlowTargetAfterACruiseResolvesByTheCruise) {
   EXPECT_NEAR(synchronized({at_rest, rigid, slowest}), 772.24316147309378, 1e-6);
 }
 
+// Replanned a cycle before the end of a 9e6 s trajectory: the axis at 2e8 m holds at the
+// target's acceleration of 1.2e-7 m/s^2 for its last 0.001 s, a valid profile 2.8e-10 s longer
+// than the other axis' minimum, which Step 2 did not find (its positions do not resolve the
+// motion). It arrived 0.001 s early by its 1.9e-7 s profile and went on 2e-5 of its velocity
+// off its target; the hold shortened to the synchronization time validates
+// (stretched_profile.hpp). (NumericRange, problem 445.)
+TEST(LongRunRegressions, LostRemainderIsItsNeighbourStretched) {
+  const AxisProblem holding{{196442922.67728934, 5.7903248324067068e-06, 1.2081829846281725e-07},
+                            {196442922.67728934, 5.7904456507249737e-06, 1.2081829846281728e-07},
+                            {0.047441640966083047, -0.017743858945743526, 0.00078167270188861436,
+                             -0.00038843719212545784, 19395.500228271609}};
+  const AxisProblem cruising{{38078225.607763022, 4.8384001351087944, 0},
+                             {38078225.612601422, 4.8384001349936554, -8.4348649985300215e-05},
+                             {4.8384001351087944, -9.0008760279157833, 3.7914358438863358e-05,
+                              -0.00037550728710917576, 30.895996284140928}};
+  EXPECT_NEAR(synchronized({holding, cruising}), 0.00099999988714307678, 1e-15);
+}
+
+// The same a cycle before the end of a 7.3e5 s trajectory: an axis at rest in its target's
+// position, 3.6e-13 m/s and -5e-19 m/s^2 off rest, waits 3e-4 s before the 7e-4 s ramps onto its
+// target at 5.4e-7 m/s^2. Early, it arrived 0.8% of its velocity off; it now waits where it starts
+// (a hold in the brake's place, validated). (NumericRange, problem 10967.)
+TEST(LongRunRegressions, ResidualMotionWaitsBeforeItsFinalRamps) {
+  const AxisProblem first{{-48844.717175684025, -0.0049122967698411041, 9.8245930730390771},
+                          {-48844.717177321458, 0, 0},
+                          {0.2091192322276931, -0.30014520369463604, 4016.4689653203213,
+                           -477.78888399255879, 9824.5926063959687}};
+  const AxisProblem fast{{-19992725.161933094, 1325.5816428049764, -0.0096967710921856895},
+                         {-19992723.836351395, 1325.5816331081951, -0.0096967904645221866},
+                         {1328.0084893057465, -6810.137657780574, 0.0042333755824536315,
+                          -0.014958800101555743, 1.9372335577139038e-05}};
+  const AxisProblem stopping{{421.61807022130074, 0.02586371320542924, -51.727423953937681},
+                             {421.61807884253886, 0, 0},
+                             {4430.5841109539124, -17758.507113409127, 25340.106449107992,
+                              -24996.090765602337, 51727.421497017}};
+  const AxisProblem waiting{{-129248.37256625011, -3.6391012270769737e-13, -5.0022569922209058e-19},
+                            {-129248.37256625011, 1.9047908099092829e-08, 5.3820718265382039e-07},
+                            {1.1910329151900943e-06, -1.0150770932909222e-06,
+                             4.0468279483776135e-05, -1.5460601387833688e-05, 0.17685036505840301}};
+  EXPECT_NEAR(synchronized({first, fast, stopping, waiting}), 0.0010000000475443025, 1e-15);
+}
+
+// A cycle before the end of 3572 s: the axis at 1e7 m holds at 1.7e-9 m/s^2 before its final
+// ramp onto -0.0163 m/s^2, a remainder that moves 1.5 ulps of its position. No Step-1 profile
+// neighbours it, and Step 2 with the position equation had none: the axis arrived 1e-4 s early,
+// 50% of its velocity's swing off its target. Step 2 of the velocity interface gives it, and
+// it validates as a position profile (synchronization.cpp, unresolved_position_profile).
+// (NumericRange, problem 268.)
+TEST(LongRunRegressions, UnresolvedPositionTakesTheVelocityInterfacesProfile) {
+  const AxisProblem stopping{{953.34383269497698, -5.64907552384097e-07, 0.0011298151045380203},
+                             {953.34383269478872, 0, 0},
+                             {0.85865884135732462, -0.56656430103142641, 0.0028211666067003882,
+                              -0.00030739607754888619, 1.1298151043078466}};
+  const AxisProblem at_rest{{-0.011464325347528951, 0, 0},
+                            {-0.011464325347528951, 0, 0},
+                            {0.00016568189960309608, -0.00050894648576441971, 755.50499314341425,
+                             -217.43497502548738, 85.530425797012526}};
+  const AxisProblem holding{{-9960130.9009321649, 3.0175485452350717e-06, 1.7067165975826011e-09},
+                            {-9960130.900932163, 6.4131318219205409e-11, -0.016302029380571372},
+                            {6.9413266290446029e-06, -3.0792953797027381e-06, 3306.6881789900171,
+                             -2694.8962571543188, 51.57627723387187}};
+  const AxisProblem landing{{-0.098699270220865984, 0.83065925799961648, 0.00012047025771755447},
+                            {-0.097868610922540386, 0.83065931823474537, 0},
+                            {0.83065931823474537, -0.34191268091367777, 0.0016792860843911487,
+                             -0.0026387521391785631, 0.12047025769301145}};
+  EXPECT_NEAR(synchronized({stopping, at_rest, holding, landing}), 0.0010000000002037268, 1e-15);
+}
+
+// The velocity interface's Step 2 gave the axis on vmin at 7.2e6 m a ramp onto -8e-17 m/s^2
+// and a cruise of 4.66 s that moved it 9.2 m off its target, which the validation took for the
+// timing of a hold at that acceleration (candidate.cpp: a hold shorter than its timing's
+// rounding forgives nothing). The axes synchronize at 24086 s, all on their targets.
+// (NumericRange, problem 18807.)
+TEST(LongRunRegressions, HoldAtAResidualAccelerationForgivesNoCruise) {
+  const AxisProblem stopping{{0, -0.0017415330624008156, -0.86623867516725672},
+                             {-0.0066468515543558586, 0, 0},
+                             {0.0075450381256902763, -0.0017444572670304746, 1.0527131538808661,
+                              -0.92142436360814195, 60978.513768074532}};
+  const AxisProblem moving{{0.32159263489301831, 0, 0},
+                           {3.6835550835898339, 0, 0},
+                           {1.9937663345269092, -0.7503732507326063, 124.71859874287543,
+                            -540.90492459144718, 1.06281515542923}};
+  const AxisProblem at_rest{{-343231012.94060475, 2.216630460723211e-318, 0},
+                            {-343231012.94060475, 0, 0},
+                            {2.4552537009143096, -0.66626113260014497, 0.00010275790953798195,
+                             -0.00026402644792701183, 78987.266458607031}};
+  const AxisProblem on_vmin{{7202946.4631215688, -1.9768079575553488, -7.8214395794869379e-06},
+                            {7202946.4631215688, -1.9768079575553545, 0},
+                            {4.4931904582716049, -1.9768079575553545, 0.00024114255087948679,
+                             -0.00051407598330218351, 5237.1717955905697}};
+  EXPECT_NEAR(synchronized({stopping, moving, at_rest, on_vmin}), 24086.070342421954, 1e-5);
+}
+
 }  // namespace
 }  // namespace otgen::testing

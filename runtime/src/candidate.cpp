@@ -126,15 +126,17 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
     a_reached = std::max(a_reached, std::abs(s.a));
     // A hold at an acceleration ends where its velocity is reached: its duration is a
     // difference of velocities over that acceleration, known to their rounding, and the axis
-    // moves at its velocity meanwhile. Not by more than the hold itself lasts, though: a hold
-    // shorter than its own timing's rounding is no resolved piece of the motion (a hold of
-    // 5.6e-10 s at 3.3e-7 beside a velocity of 1.6, rounding 4e-9 s, would have forgiven the
-    // whole displacement of a profile that moved 2.1e-9 to a target at its start).
+    // moves at its velocity meanwhile. Only for a hold at least as long as that rounding,
+    // though: a shorter one changes its velocity by less than the velocity's own rounding, so
+    // no velocity difference sets its duration, and its motion is the position's to judge (a
+    // hold of 5.6e-10 s at 3.3e-7 beside a velocity of 1.6, rounding 4e-9 s, would have forgiven
+    // the whole displacement of a profile that moved 2.1e-9 to a target at its start; a cruise
+    // of 4.66 s at -1.98 m/s, after a ramp onto an acceleration of -8e-17 m/s^2, its 9.2 m).
     if (j == 0.0 && s.a != 0.0) {
       const double v = std::max(std::abs(v_start), std::abs(s.v));
       const double timing = tolerance::kVelocityUlpsInPosition *
                             std::numeric_limits<double>::epsilon() * v / std::abs(s.a);
-      hold_rounding = std::max(hold_rounding, v * std::min(timing, h));
+      if (h >= timing) hold_rounding = std::max(hold_rounding, v * timing);
     }
     a_swing += h * std::abs(j);
   }

@@ -6,6 +6,7 @@
 
 #include "fixed_duration.hpp"
 #include "profile_middle.hpp"
+#include "stretched_profile.hpp"
 #include "tolerances.hpp"
 
 namespace otgen {
@@ -329,6 +330,45 @@ class EarlyArrival {
   mutable double estimated_ = -1.0, measured_ = -1.0;  // (-1: not computed yet)
 };
 
+// The valid Step-1 profile nearest `duration` whose hold or cruise takes the difference and
+// still validates (stretched_profile.hpp), the nearest first: where Step 2 loses the profile to
+// rounding at an extreme scale. Bounded: kMaxValidProfiles stretches.
+bool stretched_nearest(const AxisProblem& problem, const AxisSolution& s, double duration,
+                       Profile& out) noexcept {
+  std::array<bool, kMaxValidProfiles> tried{};
+  for (std::size_t n = 0; n < s.valid_count; ++n) {
+    std::size_t nearest = s.valid_count;
+    for (std::size_t i = 0; i < s.valid_count; ++i) {
+      if (tried[i]) continue;
+      if (nearest == s.valid_count || std::abs(duration - s.valid[i].duration) <
+                                          std::abs(duration - s.valid[nearest].duration)) {
+        nearest = i;
+      }
+    }
+    tried[nearest] = true;
+    if (detail::stretched_profile(problem, s.valid[nearest], duration, out)) return true;
+  }
+  return false;
+}
+
+// Where the positions do not resolve the motion (a remainder of 0.001 s at 3e-6 m/s, 1e7 m
+// from the origin, moves 1.5 ulps), the position equation Step 2 solves with the others is
+// rounding: the problem's Step 2 with the velocity interface (the same limits, the end velocity
+// and acceleration of exactly `duration`), kept where its profile validates as one of the
+// position problem (revalidated). A hold at 1.7e-9 m/s^2 before the final ramp of such a
+// remainder had no position profile of its duration.
+bool unresolved_position_profile(const AxisProblem& problem, double duration, Direction first,
+                                 detail::Step2Resorts resorts, std::size_t& shapes_evaluated,
+                                 Profile& out) noexcept {
+  if (problem.interface != Interface::Position || problem.free.any()) return false;
+  AxisProblem velocity = problem;
+  velocity.interface = Interface::Velocity;
+  Profile profile;
+  return !is_error(detail::solve_fixed_duration(velocity, duration, profile, first, -1,
+                                                &shapes_evaluated, nullptr, resorts)) &&
+         detail::revalidated(problem, profile, detail::kNowhere, 0.0, out);
+}
+
 // One enabled axis' profile of exactly `duration`.
 // - A valid Step-1 profile of it (the slowest axis' optimum, or the end of an inoperative
 //   interval) is taken as it is, and so is one that ends before it within the
@@ -337,10 +377,13 @@ class EarlyArrival {
 //   not taken first: 9e-4 s short of 9e6 s, on a target at 5.8e-6 m/s and 1.2e-7 m/s^2, it
 //   is 1.2e-10 m/s off it, and from its state a cycle before the end that axis has no profile
 //   of what remains.
-// - Where Step 2 has none, that profile after all; and where `early` allows, the nearest
-//   shorter valid profile that is at most early.unresolved or the axis' own
-//   minimum_resolution shorter or, at a moving target, still on it (at a target at rest,
-//   waiting is Step 2's): the axis arrives early and moves on with its target's motion.
+// - Where Step 2 has none, the nearest valid profile stretched to it (stretched_nearest), or
+//   where the positions do not resolve the motion the velocity interface's profile
+//   (unresolved_position_profile), each revalidated; then that profile after all; and where
+//   `early` allows, the nearest shorter valid profile that is at most early.unresolved shorter,
+//   or the axis' own minimum_resolution shorter and still on its target (always, at a target at
+//   rest), or at a moving target still on it: the axis arrives early and moves on with its
+//   target's motion.
 Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, double duration,
                            detail::Step2Resorts resorts,
                            const EarlyArrival& early = EarlyArrival{}) noexcept {
@@ -384,6 +427,11 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
     last = p.slot;
     return Result::Working;
   }
+  if (stretched_nearest(problem, s, duration, p) ||
+      unresolved_position_profile(problem, duration, s.optimal.direction, resorts,
+                                  axes.solutions[k].shapes_evaluated, p)) {
+    return Result::Working;
+  }
   if (within) {
     p = *within;
     return Result::Working;
@@ -399,6 +447,9 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
       // (Continued, it would leave the target: lengthened at zero acceleration, where that
       // is unresolved, as it was before.)
       if (lengthen_at_rest(problem, s.valid[i], duration, by, p)) return Result::Working;
+      // (Not by its own resolution, then: 9.6e-5 s early at 9.96e6 m, toward a target at
+      // -0.0163 m/s^2, it arrived 50% of its velocity's swing off the target.)
+      if (!early.unresolved(by)) continue;
     }
     if (by <= own || (moving && stays) || early.unresolved(by)) {
       p = s.valid[i];
