@@ -351,16 +351,20 @@ bool stretched_nearest(const AxisProblem& problem, const AxisSolution& s, double
   return false;
 }
 
-// Where the positions do not resolve the motion (a remainder of 0.001 s at 3e-6 m/s, 1e7 m
-// from the origin, moves 1.5 ulps), the position equation Step 2 solves with the others is
-// rounding: the problem's Step 2 with the velocity interface (the same limits, the end velocity
-// and acceleration of exactly `duration`), kept where its profile validates as one of the
+// Where the positions do not resolve the motion (kUnresolvedMotion: a remainder of 0.001 s at
+// 3e-6 m/s, 1e7 m from the origin, moves 1.5 ulps), the position equation Step 2 solves with the
+// others is rounding: the problem's Step 2 with the velocity interface (the same limits, the end
+// velocity and acceleration of exactly `duration`), kept where its profile validates as one of the
 // position problem (revalidated). A hold at 1.7e-9 m/s^2 before the final ramp of such a
 // remainder had no position profile of its duration.
 bool unresolved_position_profile(const AxisProblem& problem, double duration, Direction first,
                                  detail::Step2Resorts resorts, std::size_t& shapes_evaluated,
                                  Profile& out) noexcept {
   if (problem.interface != Interface::Position || problem.free.any()) return false;
+  const double resolution = tolerance::kPositionUlps * tolerance::kEpsilon *
+                            std::max(std::abs(problem.start.p), std::abs(problem.target.p));
+  const double covered = (std::abs(problem.start.v) + std::abs(problem.target.v)) / 2 * duration;
+  if (!(resolution >= tolerance::kUnresolvedMotion * covered)) return false;
   AxisProblem velocity = problem;
   velocity.interface = Interface::Velocity;
   Profile profile;

@@ -34,6 +34,11 @@ inline constexpr double kResidualDenormals = 4.0;
 // target: the target stands for half an ulp around it, and the sum p0 + dp rounds by another
 // half (the distance travelled can be far smaller: a sub-cycle remainder far from zero).
 inline constexpr double kPositionUlps = 2.0;
+// The velocity interface's Step 2 stands in for the position's only where the positions' own
+// resolution (kPositionUlps of their magnitude) is at least this share of the distance the
+// start and target velocities cover over the duration: elsewhere its profile would meet the
+// target position by chance alone (synchronization.cpp, unresolved_position_profile).
+inline constexpr double kUnresolvedMotion = 1e-3;
 // A state read back within this many ulps of the one commanded (each of position, velocity and
 // acceleration, of its magnitude) cannot be told from it: the trajectory being followed may
 // continue from it where the reading's difference, carried to the end, is all it misses by
