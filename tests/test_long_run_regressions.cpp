@@ -310,5 +310,30 @@ TEST(LongRunRegressions, HoldAtAResidualAccelerationForgivesNoCruise) {
   EXPECT_NEAR(synchronized({stopping, moving, at_rest, on_vmin}), 24086.070342421954, 1e-5);
 }
 
+// At 8.5e5 m/s, a cycle before the end of a 1.46e6 s trajectory: the slowest axis holds at
+// amin = -5.1 m/s^2 for 9.4e-4 s and ramps onto its target. The hold's duration is a difference
+// of velocities over that acceleration, so an ulp of the velocity moves it by 2.3e-11 s, and it
+// missed the target by 2e-5 m, which the validation forgave as that timing's rounding and the
+// independent verifier does not (1e-9 of the 852 m travelled). A Newton step on the hold meets
+// it (candidate.cpp, refine_hold_timing). (NumericRange, problem 18, its replans verified.)
+TEST(LongRunRegressions, HoldTimedByAVelocityDifferenceIsRefinedOnThePosition) {
+  const AxisProblem fast{
+      {852.15972925530809, -852159.79293725197, -5.1123506908948881},
+      {-7.5065146510976205e-06, -852159.797912915, -0.25810615161514416},
+      {476962.02123034734, -1000000, 2.074805493768491, -5.1123506908948881, 86195.619934023751}};
+  const AxisProblem stopping{{1.0111646723436456e-06, -0.00011750362883272065, 0},
+                             {9.146010742726242e-07, 0, 0},
+                             {21.146015206595177, -166.30184969954669, 1.4339699725297648,
+                              -6.100769851290968, 3699.9814121034838}};
+  const AxisProblem cruising{
+      {1.6006806516998415e-05, -0.016006776049209217, -5.8714817781505272e-08},
+      {3.154158470754069e-11, -0.016006776107924031, 0},
+      {0.024595211949671833, -0.042739416447701267, 90731.642861530869, -117408.14699859066,
+       6836.4651713991661}};
+  // (The remainder of the trajectory the state was sampled from lasts 0.00099999993108212948 s;
+  // the unrefined hold ended 2.3e-11 s before it.)
+  EXPECT_NEAR(synchronized({fast, stopping, cruising}), 0.00099999993108212948, 1e-15);
+}
+
 }  // namespace
 }  // namespace otgen::testing

@@ -23,10 +23,51 @@ double snap_to_level(double a, double a_start, double h, const generated::CaseIn
 
 }  // namespace
 
+namespace {
+
+// A candidate whose end position passed only by the timing of a hold (`strict`: what it must
+// meet without it, normalized): one Newton step on that hold, the one that moves the end
+// position most per end velocity (a moment more of it adds its end velocity, and its
+// acceleration carried over the phases after it), kept where it validates and misses by less.
+// At 8.5e5 m/s a hold of 9.4e-4 s at -5.1 m/s^2 before a final ramp, its duration a difference
+// of velocities over that acceleration, missed by 2e-5 m: an ulp of the velocity moves it by
+// 2.3e-11 s.
+[[gnu::noinline]] void refine_hold_timing(const generated::CaseInput& in,
+                                          const JerkSigns& jerk_signs, Candidate& out,
+                                          Interface interface, double position_resolution,
+                                          FreeComponents free) noexcept {
+  std::size_t hold = kPhases;
+  double best = 0.0, slope = 0.0, after = 0.0;
+  for (std::size_t k = kPhases; k-- > 0;) {
+    const State& end = out.boundary[k + 1];
+    if (jerk_signs[k] == 0 && out.t[k] > 0.0 && end.a != 0.0) {
+      const double dp = end.v + after * end.a;
+      if (std::abs(dp / end.a) > best) {
+        best = std::abs(dp / end.a);
+        slope = dp;
+        hold = k;
+      }
+    }
+    after += out.t[k];
+  }
+  if (hold == kPhases || !std::isfinite(slope) || slope == 0.0) return;
+  generated::Durations t = out.t;
+  t[hold] -= out.position_error / slope;
+  if (!(t[hold] >= 0.0)) return;
+  Candidate refined = out;
+  if (integrate_candidate(in, jerk_signs, t, false, refined, interface, position_resolution, free,
+                          false) &&
+      std::abs(refined.position_error) < std::abs(out.position_error)) {
+    out = refined;
+  }
+}
+
+}  // namespace
+
 bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                          const generated::Durations& durations, bool any_negative, Candidate& out,
-                         Interface interface, double position_resolution,
-                         FreeComponents free) noexcept {
+                         Interface interface, double position_resolution, FreeComponents free,
+                         bool refine) noexcept {
   const bool position = interface == Interface::Position;
   for (std::size_t k = 0; k < kPhases; ++k) out.t[k] = durations[k] + 0.0;  // + 0.0: never -0
   if (any_negative) {
@@ -153,14 +194,19 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
                              std::numeric_limits<double>::epsilon() * a_peak * v_peak;
   // (A profile that does not move is no motion to a target a few ulps away: the resolution
   // allows for the rounding of a motion's end, not for standing still.)
-  const double resolution = out.duration > 0.0 && position_resolution > 0.0
-                                ? position_resolution + ramp_timing + hold_rounding
-                                : 0.0;
-  return (!position || std::abs(s.p - in.dp) <= tolerance::kFinalPosition * path + resolution) &&
-         (free.velocity ||
-          std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing + kResidual) &&
-         (free.acceleration ||
-          std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing + kResidual);
+  const bool resolved = out.duration > 0.0 && position_resolution > 0.0;
+  const double strict =
+      tolerance::kFinalPosition * path + (resolved ? position_resolution + ramp_timing : 0.0);
+  const double miss = std::abs(s.p - in.dp);
+  const bool valid =
+      (!position || miss <= strict + (resolved ? hold_rounding : 0.0)) &&
+      (free.velocity || std::abs(s.v - in.vf) <= tolerance::kFinalVelocity * v_swing + kResidual) &&
+      (free.acceleration ||
+       std::abs(s.a - in.af) <= tolerance::kFinalAcceleration * a_swing + kResidual);
+  if (valid && refine && position && miss > strict) {
+    refine_hold_timing(in, jerk_signs, out, interface, position_resolution, free);
+  }
+  return valid;
 }
 
 double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept {

@@ -33,10 +33,12 @@ struct Candidate {
 };
 
 // validate_candidate past its duration test (any_negative: some duration is below zero).
+// `refine`: a candidate whose end position passed only by the timing of a hold is refined by a
+// Newton step on that hold where that validates and misses by less.
 bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                          const generated::Durations& durations, bool any_negative, Candidate& out,
-                         Interface interface, double position_resolution,
-                         FreeComponents free = {}) noexcept;
+                         Interface interface, double position_resolution, FreeComponents free = {},
+                         bool refine = true) noexcept;
 
 // Clamps rounding-level negative durations to zero. Returns false when the candidate is
 // not a valid profile; on success fills `out`.
