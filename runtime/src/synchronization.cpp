@@ -306,22 +306,36 @@ class EarlyArrival {
   // that much shorter).
   bool unresolved(double by) const noexcept {
     if (!slowest_) return false;
-    // (Each bound to the synchronization's rounding, to which profiles are of a duration, or
-    // kSynchronizationArrival: the moved minimum that meets the other axes' remainders meets
-    // them to that, as they met the slowest one's in the plans before, 3.3e-14 s apart after
-    // 183 cycles.)
-    const double rounding = std::max({tolerance::kSynchronizationRounding * minimum_,
-                                      tolerance::kSynchronizationArrival, slack_});
     if (estimated_ < 0.0) estimated_ = minimum_resolution(*slowest_, *optimum_);
-    if (by <= estimated_ + rounding) return true;
+    if (by <= estimated_ + rounding()) return true;
     // (Measured only in a replan of a loop, where a state read back off the plan is the rule:
     // elsewhere four solves for every blocked minimum cost 1.8% of pos3_time's instructions.)
     if (!(slack_ > 0.0)) return false;
-    if (measured_ < 0.0) measured_ = measured_resolution(*slowest_, minimum_);
-    return by <= measured_ + rounding;
+    return by <= measured() + rounding();
+  }
+  // The same for an arrival that would leave a moving target: by what the slowest axis' minimum
+  // measurably leaves unresolved (measured_resolution, in every plan). The estimate can be far
+  // above it: an optimum at 1.2e8 m without a cruise, ending at 1.4e-9 m/s, counted 21 s from
+  // that speed, and an axis cruising onto vmin toward its target arrived 4.95 s early, 0.19 m
+  // past it.
+  bool unresolved_leaving(double by) const noexcept {
+    return slowest_ && by <= measured() + rounding();
   }
 
  private:
+  // (Each bound to the synchronization's rounding, to which profiles are of a duration, or
+  // kSynchronizationArrival: the moved minimum that meets the other axes' remainders meets
+  // them to that, as they met the slowest one's in the plans before, 3.3e-14 s apart after
+  // 183 cycles.)
+  double rounding() const noexcept {
+    return std::max({tolerance::kSynchronizationRounding * minimum_,
+                     tolerance::kSynchronizationArrival, slack_});
+  }
+  double measured() const noexcept {
+    if (measured_ < 0.0) measured_ = measured_resolution(*slowest_, minimum_);
+    return measured_;
+  }
+
   bool allowed_ = false;
   const AxisProblem* slowest_ = nullptr;
   const Profile* optimum_ = nullptr;  // the slowest axis' own optimum
@@ -453,7 +467,7 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
       if (lengthen_at_rest(problem, s.valid[i], duration, by, p)) return Result::Working;
       // (Not by its own resolution, then: 9.6e-5 s early at 9.96e6 m, toward a target at
       // -0.0163 m/s^2, it arrived 50% of its velocity's swing off the target.)
-      if (!early.unresolved(by)) continue;
+      if (!early.unresolved_leaving(by)) continue;
     }
     if (by <= own || (moving && stays) || early.unresolved(by)) {
       p = s.valid[i];
