@@ -335,5 +335,26 @@ TEST(LongRunRegressions, HoldTimedByAVelocityDifferenceIsRefinedOnThePosition) {
   EXPECT_NEAR(synchronized({fast, stopping, cruising}), 0.00099999993108212948, 1e-15);
 }
 
+// The slowest axis at 1.2e8 m accelerates, holds and ramps onto a target at -1.4e-9 m/s in
+// 4.95 s, without a cruise: its minimum's estimated resolution took that end speed (21 s for
+// two ulps of its position), and the other axis, cruising onto vmin toward its target with no
+// profile between 1e-4 s and 51 s, arrived 4.95 s early and went on 0.19 m past its target. An
+// arrival that would leave a moving target counts only what the slowest minimum measurably
+// leaves unresolved (synchronization.cpp, EarlyArrival::unresolved_leaving): the axes
+// synchronize at 51 s. (NumericRange long, problem 608640.)
+TEST(LongRunRegressions, EarlyArrivalOffTheTargetNeedsAMeasuredResolution) {
+  const AxisProblem slowest{
+      {-116940777.91729207, 0, 0},
+      {-116940777.917283, -1.3885256700451408e-09, 2.7446473911874152e-11},
+      {0.00014218756808366344, -0.00014086945391128455, 2.0242055158130557e-06,
+       -1.1735098450880896e-06, 0.00058325766536525389}};
+  const AxisProblem onto_vmin{
+      {0.00028698985443052522, -0.038154658634422509, -0.0011888368241463375},
+      {0.00028314976229914119, -0.038154658706892525, 0},
+      {2599.606251154752, -0.038154658706892525, 5275.0264204426621, -0.0014950794431955665,
+       9751.1553881493564}};
+  EXPECT_NEAR(synchronized({slowest, onto_vmin}), 51.045804073715082, 1e-7);
+}
+
 }  // namespace
 }  // namespace otgen::testing
