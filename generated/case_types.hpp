@@ -56,8 +56,9 @@ enum class PhaseShape : std::uint8_t { None, Ramp, FreeHold, LimitHold, ZeroHold
 
 // A case of a family's table: its solver, control signs and reached limits (names, then
 // typed), its final piece, polynomial degree (0: explicit durations), the jerk of each
-// phase in units of jMax (UP direction), and for the enumerated fixed-duration shapes
-// (has_shape) the shape of each phase.
+// phase in units of jMax (UP direction), for the enumerated fixed-duration shapes
+// (has_shape) the shape of each phase, and whether the durations leave the end position to the
+// validation (position_checked: explicit Step-1 cases that do not solve for it).
 struct CaseInfo {
   const char* solver;
   const char* signs_name;
@@ -69,6 +70,7 @@ struct CaseInfo {
   std::array<int, kPhases> jerk_signs;
   bool has_shape;
   std::array<PhaseShape, kPhases> shape;
+  bool position_checked;
 };
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();

@@ -30,13 +30,13 @@ enum class PositionBrakeCase : std::uint8_t {
 };
 
 inline constexpr std::array<CaseInfo, 7> kPositionBrakeCases = {{
-    {"position_brake_acc_to_amax", "", "ACC_TO_AMAX", CaseSigns::None, {false, false, false}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
-    {"position_brake_acc_to_amax_hold_to_vmin", "", "ACC_TO_AMAX_HOLD_TO_VMIN", CaseSigns::None, {false, false, false}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
-    {"position_brake_acc_to_amax_hold_to_vmax_envelope", "", "ACC_TO_AMAX_HOLD_TO_VMAX_ENVELOPE", CaseSigns::None, {false, false, false}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
-    {"position_brake_vel_to_vmax", "", "VEL_TO_VMAX", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
-    {"position_brake_vel_to_vmin_envelope", "", "VEL_TO_VMIN_ENVELOPE", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
-    {"position_brake_vel_to_amin_hold_to_vmax", "", "VEL_TO_AMIN_HOLD_TO_VMAX", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
-    {"position_brake_vel_to_amin_hold_to_vmin_envelope", "", "VEL_TO_AMIN_HOLD_TO_VMIN_ENVELOPE", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}},
+    {"position_brake_acc_to_amax", "", "ACC_TO_AMAX", CaseSigns::None, {false, false, false}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}, false},
+    {"position_brake_acc_to_amax_hold_to_vmin", "", "ACC_TO_AMAX_HOLD_TO_VMIN", CaseSigns::None, {false, false, false}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}, false},
+    {"position_brake_acc_to_amax_hold_to_vmax_envelope", "", "ACC_TO_AMAX_HOLD_TO_VMAX_ENVELOPE", CaseSigns::None, {false, false, false}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}, false},
+    {"position_brake_vel_to_vmax", "", "VEL_TO_VMAX", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}, false},
+    {"position_brake_vel_to_vmin_envelope", "", "VEL_TO_VMIN_ENVELOPE", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}, false},
+    {"position_brake_vel_to_amin_hold_to_vmax", "", "VEL_TO_AMIN_HOLD_TO_VMAX", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}, false},
+    {"position_brake_vel_to_amin_hold_to_vmin_envelope", "", "VEL_TO_AMIN_HOLD_TO_VMIN_ENVELOPE", CaseSigns::None, {false, false, true}, FinalPiece::None, 0, {-1, 0, 0, 0, 0, 0, 0}, false, {}, false},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

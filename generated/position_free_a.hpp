@@ -34,15 +34,15 @@ enum class PositionFreeACase : std::uint8_t {
 };
 
 inline constexpr std::array<CaseInfo, 9> kPositionFreeACases = {{
-    {"position_free_a_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_vel", "UDDU", "VEL", CaseSigns::UDDU, {false, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", CaseSigns::UDDU, {true, true, false}, FinalPiece::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_acc1", "UDDU", "ACC1", CaseSigns::UDDU, {false, true, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 6, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_a_uddu_none_alt", "UDDU", "NONE_ALT", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 6, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_free_a_uddu_acc0_acc1_vel", "UDDU", "ACC0_ACC1_VEL", CaseSigns::UDDU, {true, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_acc1_vel", "UDDU", "ACC1_VEL", CaseSigns::UDDU, {false, true, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_vel", "UDDU", "VEL", CaseSigns::UDDU, {false, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_acc0_acc1", "UDDU", "ACC0_ACC1", CaseSigns::UDDU, {true, true, false}, FinalPiece::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_acc1", "UDDU", "ACC1", CaseSigns::UDDU, {false, true, false}, FinalPiece::None, 4, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 6, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_a_uddu_none_alt", "UDDU", "NONE_ALT", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 6, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

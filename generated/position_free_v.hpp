@@ -24,10 +24,10 @@ enum class PositionFreeVCase : std::uint8_t {
 };
 
 inline constexpr std::array<CaseInfo, 4> kPositionFreeVCases = {{
-    {"position_free_v_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_v_uddu_vel", "UDDU", "VEL", CaseSigns::UDDU, {false, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_v_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, FinalPiece::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}},
-    {"position_free_v_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 3, {1, 0, -1, 0, -1, 0, 1}, false, {}},
+    {"position_free_v_uddu_acc0_vel", "UDDU", "ACC0_VEL", CaseSigns::UDDU, {true, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_v_uddu_vel", "UDDU", "VEL", CaseSigns::UDDU, {false, false, true}, FinalPiece::None, 0, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_v_uddu_acc0", "UDDU", "ACC0", CaseSigns::UDDU, {true, false, false}, FinalPiece::None, 2, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
+    {"position_free_v_uddu_none", "UDDU", "NONE", CaseSigns::UDDU, {false, false, false}, FinalPiece::None, 3, {1, 0, -1, 0, -1, 0, 1}, false, {}, false},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

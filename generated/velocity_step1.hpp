@@ -20,8 +20,8 @@ enum class VelocityStep1Case : std::uint8_t {
 };
 
 inline constexpr std::array<CaseInfo, 2> kVelocityStep1Cases = {{
-    {"velocity_step1_ud_acc0", "UD", "ACC0", CaseSigns::UD, {true, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}},
-    {"velocity_step1_ud_none", "UD", "NONE", CaseSigns::UD, {false, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}},
+    {"velocity_step1_ud_acc0", "UD", "ACC0", CaseSigns::UD, {true, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}, false},
+    {"velocity_step1_ud_none", "UD", "NONE", CaseSigns::UD, {false, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}, false},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.

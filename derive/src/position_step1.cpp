@@ -332,6 +332,21 @@ std::vector<CaseDerivation> derive_position_step1(const Symbols& s) {
     }
   }
   for (auto& c : derive_lone_final_phases(s)) cases.push_back(c);
+  // Which explicit cases leave the position to the validation: their end position, integrated
+  // from their durations, is not the target's identically (a square root's square is its
+  // argument).
+  for (CaseDerivation& c : cases) {
+    if (c.has_polynomial()) continue;
+    const auto states = integrate_profile({0, s.v0, s.a0}, c.durations, c.jerk_signs);
+    GiNaC::ex miss = GiNaC::expand(GiNaC::numer(GiNaC::normal(states[6].p - s.dp)));
+    for (const Definition& d : c.definitions) {
+      if (d.is_sqrt) {
+        miss = GiNaC::expand(
+            miss.subs(GiNaC::pow(d.name, 2) == d.value, GiNaC::subs_options::algebraic));
+      }
+    }
+    c.position_checked = !GiNaC::normal(miss).is_zero();
+  }
   return cases;
 }
 

@@ -220,8 +220,9 @@ enum class PhaseShape : std::uint8_t { None, Ramp, FreeHold, LimitHold, ZeroHold
 
 // A case of a family's table: its solver, control signs and reached limits (names, then
 // typed), its final piece, polynomial degree (0: explicit durations), the jerk of each
-// phase in units of jMax (UP direction), and for the enumerated fixed-duration shapes
-// (has_shape) the shape of each phase.
+// phase in units of jMax (UP direction), for the enumerated fixed-duration shapes
+// (has_shape) the shape of each phase, and whether the durations leave the end position to the
+// validation (position_checked: explicit Step-1 cases that do not solve for it).
 struct CaseInfo {
   const char* solver;
   const char* signs_name;
@@ -233,6 +234,7 @@ struct CaseInfo {
   std::array<int, kPhases> jerk_signs;
   bool has_shape;
   std::array<PhaseShape, kPhases> shape;
+  bool position_checked;
 };
 
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -381,7 +383,8 @@ std::string case_table(const std::string& family,
        << signs_enumerator(c->signs) << ", " << limit_flags(c->limits) << ", "
        << final_piece_enumerator(*c) << ", " << c->degree() << ", {";
     for (std::size_t k = 0; k < 7; ++k) os << (k ? ", " : "") << c->jerk_signs[k];
-    os << "}, " << shape_fields(c->shape) << "},\n";
+    os << "}, " << shape_fields(c->shape) << ", " << (c->position_checked ? "true" : "false")
+       << "},\n";
   }
   os << "}};\n\n"
      << "// Fills the case's polynomial and returns its degree; 0 for explicit cases.\n"

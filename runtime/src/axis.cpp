@@ -3,6 +3,7 @@
 #include "otgen/axis.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -298,6 +299,17 @@ std::uint32_t admissible_cases(const generated::CaseInput& in, const ConditionMa
           ...);
 }
 static_assert(generated::kPositionStep1CaseCount <= 32);
+
+// Masks of generated case indices: the UDDU templates (the first kStep1Cases), and the UDUD ones
+// with explicit durations (the next kStep1Cases, degree 0).
+constexpr std::uint32_t kUdduTemplateCases = (std::uint32_t{1} << kStep1Cases) - 1;
+constexpr std::uint32_t kUdudExplicitCases = [] {
+  std::uint32_t mask = 0;
+  for (std::size_t c = kStep1Cases; c < 2 * kStep1Cases; ++c) {
+    if (generated::kPositionStep1Cases[c].degree == 0) mask |= std::uint32_t{1} << c;
+  }
+  return mask;
+}();
 
 struct Search {
   const AxisProblem& problem;
@@ -655,6 +667,17 @@ struct Search {
     if (admissible[side] >> case_index & 1) evaluate_admitted(slot, side, case_index);
   }
 
+  // The admitted ones of `cases` (a mask of generated case indices) in the direction `side`, in
+  // ascending order, case c in slot first_slot + c - first_case: the same as evaluating their
+  // slots in ascending order, without a test for each slot that is not admitted.
+  void evaluate_each(std::uint32_t cases, int side, std::size_t first_case,
+                     std::size_t first_slot) noexcept {
+    for (std::uint32_t m = cases & admissible[side]; m != 0; m &= m - 1) {
+      const int c = std::countr_zero(m);
+      evaluate_admitted(static_cast<std::uint8_t>(first_slot + c - first_case), side, c);
+    }
+  }
+
   [[gnu::noinline]] void evaluate_admitted(std::uint8_t slot, int side, int case_index) noexcept {
     const generated::CaseInput& in = inputs[side];
     const auto& info = generated::kPositionStep1Cases[case_index];
@@ -667,6 +690,11 @@ struct Search {
       const bool final_piece = slot >= kFinalRampSlot || case_index == kRampPairFromVelocityCase;
       if (slot >= kFinalRampSlot && !detail::final_piece_durations(t)) return;
       const double resolution = final_piece ? position_resolution : 0.0;
+      // (A cruise of phase 4 would get a Newton step on the position: refine_cruise.)
+      if (skip_impossible && info.position_checked && !(t[3] > 0.0) &&
+          !detail::may_meet_position(in, info.jerk_signs, t, resolution)) {
+        return;
+      }
       if (detail::validate_candidate(in, info.jerk_signs, t, candidate, Interface::Position,
                                      resolution) ||
           refine_cruise(in, info.jerk_signs, candidate)) {
@@ -862,8 +890,10 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
       }
     }
   } else {
-    // Every slot is evaluated: the fixed order is as good as any and predicts better.
-    for (std::uint8_t slot : kCold.order) search.evaluate(slot, slot < kStep1Cases ? 0 : 1);
+    // Every slot is evaluated: the fixed order (the cold one, ascending) is as good as any and
+    // predicts better.
+    search.evaluate_each(kUdduTemplateCases, 0, 0, 0);
+    search.evaluate_each(kUdduTemplateCases, 1, 0, kStep1Cases);
   }
   if (problem.interface == Interface::Position && !problem.free.any()) {
     // The explicit UDUD templates: in Step 1 only degenerate profiles, but those include
@@ -872,10 +902,8 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     // but near such a point a UDDU candidate within the validation's tolerance can be slower
     // (memoryless replanning of one axis: 175 of 1000 census loops fail with them, 302
     // without them for targets at rest).
-    for (std::uint8_t slot = kCaseSlots; slot < 2 * kCaseSlots; ++slot) {
-      if (generated::kPositionStep1Cases[Search::generated_case(slot)].degree != 0) continue;
-      search.evaluate(slot, (slot - kCaseSlots) < kStep1Cases ? 0 : 1);
-    }
+    search.evaluate_each(kUdudExplicitCases, 0, kStep1Cases, kCaseSlots);
+    search.evaluate_each(kUdudExplicitCases, 1, kStep1Cases, kCaseSlots + kStep1Cases);
     // The lone final ramp, hold and cruise, the ramp pair, the hold and ramp and the ramp, hold and
     // ramp: the remainders of profiles replanned inside their last phases, which the templates
     // reach only where they are ill-conditioned (see derive/).

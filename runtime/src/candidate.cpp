@@ -209,6 +209,53 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
   return valid;
 }
 
+bool may_meet_position(const generated::CaseInput& in, const JerkSigns& jerk_signs,
+                       const generated::Durations& t, double position_resolution) noexcept {
+  // The end position, and the least acceleration a hold keeps (its timing's tolerance grows as
+  // that shrinks).
+  // (A negative or NaN duration first: the validation's clamping decides those.)
+  bool all_nonnegative = true;
+#pragma GCC unroll 7
+  for (std::size_t k = 0; k < kPhases; ++k) all_nonnegative &= t[k] >= 0.0;
+  if (!all_nonnegative) return true;
+  double p = 0.0, v = in.v0, a = in.a0, duration = 0.0;
+  double least_hold = std::numeric_limits<double>::infinity();
+  int holds = 0;
+#pragma GCC unroll 7
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    const double h = t[k];
+    if (h == 0.0) continue;  // (most phases of the pieces this is for)
+    const double j = jerk_signs[k];
+    p += h * (v + h * (a / 2 + h * j / 6));
+    v += h * (a + h * j / 2);
+    if (j == 0.0 && a != 0.0) {
+      least_hold = std::min(least_hold, std::abs(a));
+      ++holds;
+    }
+    a += j * h;
+    duration += h;
+  }
+  // Bounds of what the validation accepts of a candidate inside the limits (the others it
+  // rejects anyway): its accelerations within the limits and the target's, its velocities
+  // within the start's plus that times the duration, its path and velocity swing from those.
+  const double a_bound =
+      std::max(std::max(std::abs(in.a0), std::abs(in.af)), std::max(in.aMax, -in.aMin)) *
+      (1 + tolerance::kQuickPositionMargin);
+  const double v_bound = std::max(std::abs(in.v0), std::abs(in.vf)) + a_bound * duration;
+  const double path = std::abs(in.dp) + v_bound * duration;
+  const double v_swing = v_bound;
+  const double ramp_timing =
+      tolerance::kAccelerationUlpsInPosition * tolerance::kEpsilon * a_bound * v_swing;
+  const double hold_timing = holds == 0 ? 0.0
+                                        : holds * tolerance::kVelocityUlpsInPosition *
+                                              tolerance::kEpsilon * v_bound * v_bound / least_hold;
+  const double most =
+      tolerance::kFinalPosition * (path + tolerance::kVelocityRoundingInPath * v_swing * duration) +
+      position_resolution + ramp_timing + hold_timing;
+  return !(std::abs(p - in.dp) >
+           2 * most + tolerance::kQuickPositionMargin * (path + v_swing * duration));
+}
+
 double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept {
   if (problem.interface != Interface::Position) return 0.0;
   const double magnitude = std::max(std::abs(problem.start.p), std::abs(problem.target.p));

@@ -72,6 +72,18 @@ inline bool final_piece_durations(const generated::Durations& t) noexcept {
   return !(lowest < -tolerance::kNegativeDuration * total);
 }
 
+// A quick look at a candidate whose durations leave its end position to the validation
+// (CaseInfo::position_checked): false where the end position, integrated without the
+// validation's bookkeeping, misses the target by more than twice the most the validation could
+// accept (its final-position tolerance over an upper bound of the path, the positions'
+// resolution, the timing of a ramp and of every hold) plus 1e-9 of the motion's magnitudes (the
+// validation's snapping of levels, far below that). Bounds hold for a candidate inside the
+// limits (the validation rejects the others). True where a duration is negative or NaN (the
+// validation's clamping decides those). For the generic states, where such a case's durations are
+// no profile: a fraction of a validation's work.
+bool may_meet_position(const generated::CaseInput& in, const JerkSigns& jerk_signs,
+                       const generated::Durations& t, double position_resolution) noexcept;
+
 // Inline: most candidates fail the duration test, and need not pay for a call that sets up
 // the integration.
 inline bool validate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_signs,

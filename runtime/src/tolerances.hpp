@@ -108,6 +108,11 @@ inline constexpr double kSameDuration = 1e-12;
 // the validation forgives (its clamped durations, limit and end-state tolerances, rounding), so
 // that a case that could give a valid profile is evaluated.
 inline constexpr double kNecessaryConditionMargin = 1e-6;
+// A candidate that leaves its position to the validation is skipped where its quickly integrated
+// end position misses by more than twice the validation's largest tolerance plus this of the
+// motion's magnitudes (candidate.hpp, may_meet_position): far beyond the validation's snapping
+// of levels (1e-14) and the two integrations' rounding.
+inline constexpr double kQuickPositionMargin = 1e-9;
 // The time unit (normalization.hpp, scale_of) skips the displacement's cube root where |dp| / jmax
 // exceeds the cube of the limits' time by this, relative: far beyond the roundings of the cube,
 // the quotient and the cube roots (a few ulps), so that the root is certainly the longer time.

@@ -46,6 +46,12 @@ struct CaseDerivation {
   // so that the last ramp has zero duration.
   bool last_ramp_pinned = false;
 
+  // Explicit Step-1 cases whose durations leave the end position open (they follow from the
+  // other end conditions; the pinned templates, the lone final ramp and hold, the hold and ramp,
+  // the ramp, hold and ramp): the validation checks it, and a candidate far from the target is
+  // none. False where the position is one of the case's equations.
+  bool position_checked = false;
+
   std::vector<Definition> definitions;
   std::array<GiNaC::ex, 7> durations;  // in the inputs, the definitions and u
 
