@@ -113,6 +113,34 @@ inline int position_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
   }
 }
 
+// Bit i: an input condition of case i (a velocity that is at least zero wherever the case
+// has a valid candidate; derive/: add_input_conditions) is below -margin. (Not for NaN.)
+inline std::uint32_t position_step1_impossible_cases(const CaseInput& in, double margin) noexcept {
+  double g[2];
+  const double _t0 = 2.0 * in.v0;
+  const double _t1 = in.a0 * in.a0;
+  const double _t2 = in.af * in.af;
+  const double _t3 = in.aMax * in.aMax;
+  const double _t4 = 2.0 * _t3;
+  const double _t5 = _t2 + _t4;
+  const double _t6 = 2.0 * in.vf;
+  const double _t7 = _t5 - _t6;
+  const double _t8 = _t7 - _t1;
+  const double _t9 = _t0 + _t8;
+  const double _t10 = in.aMin * in.aMin;
+  const double _t11 = 2.0 * _t10;
+  const double _t12 = _t11 - _t2;
+  const double _t13 = _t6 + _t12;
+  const double _t14 = _t1 + _t13;
+  const double _t15 = _t14 - _t0;
+  g[0] = _t9;
+  g[1] = _t15;
+  std::uint32_t out = 0;
+  if (g[0] < -margin) out |= std::uint32_t{1} << 7;
+  if (g[1] < -margin) out |= std::uint32_t{1} << 7;
+  return out;
+}
+
 // The cases' durations by case index: a table, not a switch, which would inline every
 // case into one function whose register saves each call would pay.
 inline constexpr std::array<DurationsFunction, 22> kPositionStep1Durations = {{

@@ -15,6 +15,9 @@ int main() {
       std::cout << c.solver_name() << ": degree " << c.degree() << ", candidates " << c.candidates()
                 << (problem.empty() ? ", self-check ok" : ", SELF-CHECK FAILED: ") << problem
                 << "\n";
+      for (const GiNaC::ex& condition : c.input_conditions) {
+        std::cout << "    input condition: " << condition << " >= 0\n";
+      }
       if (!problem.empty()) ++failures;
     }
   } catch (const std::exception& e) {

@@ -167,6 +167,7 @@ CaseDerivation derive_ramp_family(const Symbols& s, const ReachedSpec& spec, boo
   }
   c.coefficients = polynomial_coefficients(residual, s.u, s.inputs());
   add_linear_duration_bounds(c, s.u);
+  add_input_conditions(c, s);
   return c;
 }
 

@@ -200,6 +200,13 @@ std::string self_check(const CaseDerivation& c, const Symbols& s) {
     }
     known.append(s.u == u_true);
   }
+  // Every input condition holds for the case's own exact profile.
+  for (const ex& condition : c.input_conditions) {
+    const ex value = GiNaC::normal(condition.subs(known));
+    if (!GiNaC::is_a<numeric>(value) || GiNaC::ex_to<numeric>(value).is_negative()) {
+      err << "input condition " << condition << " is " << value << "; ";
+    }
+  }
   for (std::size_t k = 0; k < 7; ++k) {
     const ex got = GiNaC::normal(c.durations[k].subs(known));
     if (!GiNaC::normal(got - t[k]).is_zero()) {

@@ -7,6 +7,7 @@
 namespace otgen::derive {
 
 using GiNaC::ex;
+using GiNaC::lst;
 
 namespace {
 std::string str(const ex& e) {
@@ -118,6 +119,76 @@ void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u) {
     auto& list =
         GiNaC::ex_to<GiNaC::numeric>(slope).is_positive() ? c.lower_bounds : c.upper_bounds;
     if (!known(list, bound)) list.push_back(bound);
+  }
+}
+
+namespace {
+
+// The dimension of an expression in normalized time (jMax = 1: accelerations and durations 1,
+// velocities 2, positions 3; u an acceleration or a duration); -1 where it is not homogeneous.
+int time_weight(const ex& e, const Symbols& s) {
+  const GiNaC::symbol lambda("lambda");
+  const ex l2 = GiNaC::pow(lambda, 2), l3 = GiNaC::pow(lambda, 3);
+  const lst scaled{s.dp == s.dp * l3,     s.v0 == s.v0 * l2,         s.a0 == s.a0 * lambda,
+                   s.vf == s.vf * l2,     s.af == s.af * lambda,     s.vMax == s.vMax * l2,
+                   s.vMin == s.vMin * l2, s.aMax == s.aMax * lambda, s.aMin == s.aMin * lambda,
+                   s.tf == s.tf * lambda, s.u == s.u * lambda};
+  const ex ratio = GiNaC::normal(e.subs(scaled) / e);
+  for (int w = 0; w <= 8; ++w) {
+    if (GiNaC::normal(ratio - GiNaC::pow(lambda, w)).is_zero()) return w;
+  }
+  return -1;
+}
+
+}  // namespace
+
+void add_input_conditions(CaseDerivation& c, const Symbols& s) {
+  if (!c.has_polynomial() || !c.definitions.empty()) return;
+  const GiNaC::symbol& u = s.u;
+  // A denominator c u is positive only where the interval lies at u >= 0.
+  bool u_nonnegative = false, u_within_span = false;
+  for (const ex& b : c.lower_bounds) u_nonnegative = u_nonnegative || b.is_zero();
+  for (const ex& b : c.upper_bounds) {
+    u_within_span = u_within_span || GiNaC::normal(b - (s.aMax - s.aMin)).is_zero();
+  }
+  // (The runtime's margin takes u within the accelerations' span: see axis.cpp.)
+  if (!u_nonnegative || !u_within_span) return;
+  // Each >= 0 for a valid candidate. Of the levels only the side a ramp heads for: a ramp up ends
+  // above where it starts, so its level's margin to aMin follows from the one before (the start's
+  // is the input's, inside the limits).
+  std::vector<ex> margins;
+  ex a = s.a0;
+  for (std::size_t k = 0; k < 7; ++k) {
+    margins.push_back(c.durations[k]);
+    a = a + c.jerk_signs[k] * c.durations[k];
+    if (k + 1 < 7 && c.jerk_signs[k] > 0) margins.push_back(s.aMax - a);
+    if (k + 1 < 7 && c.jerk_signs[k] < 0) margins.push_back(a - s.aMin);
+  }
+  for (const ex& margin : margins) {
+    const ex r = GiNaC::normal(margin);
+    ex numerator = GiNaC::expand(GiNaC::numer(r)), denominator = GiNaC::expand(GiNaC::denom(r));
+    if (denominator.degree(u) != 1 || denominator.ldegree(u) != 1) continue;
+    const ex factor = GiNaC::normal(denominator / u);
+    if (!GiNaC::is_a<GiNaC::numeric>(factor) || factor.is_zero()) continue;
+    if (GiNaC::ex_to<GiNaC::numeric>(factor).is_negative()) numerator = -numerator;
+    if (abs(GiNaC::ex_to<GiNaC::numeric>(factor)) > 4) continue;
+    if (numerator.degree(u) != 2 || numerator.ldegree(u) < 0) continue;
+    const ex c2 = numerator.coeff(u, 2), c1 = numerator.coeff(u, 1), c0 = numerator.coeff(u, 0);
+    if (!GiNaC::is_a<GiNaC::numeric>(c2) || !GiNaC::ex_to<GiNaC::numeric>(c2).is_negative()) {
+      continue;  // (not a downward parabola: no largest value free of u)
+    }
+    const ex largest = GiNaC::normal(c0 - c1 * c1 / (4 * c2));
+    if (time_weight(largest, s) != 2) {
+      throw std::runtime_error("add_input_conditions: a condition of " + c.solver_name() +
+                               " is not a velocity");
+    }
+    bool known = false;
+    for (const ex& other : c.input_conditions) {
+      const ex ratio = GiNaC::normal(largest / other);
+      known = known || (GiNaC::is_a<GiNaC::numeric>(ratio) &&
+                        GiNaC::ex_to<GiNaC::numeric>(ratio).is_positive());
+    }
+    if (!known) c.input_conditions.push_back(largest);
   }
 }
 

@@ -358,8 +358,45 @@ std::string camel_case(const std::string& name) {
 }
 
 // The family's cases in the runtime's case-index order, with dispatch by index.
+// The family's cases that their input conditions rule out (derive::add_input_conditions), as
+// one function over all of them, so that conditions the cases share are computed once; "" for a
+// family without input conditions.
+std::string impossible_cases(const std::string& family,
+                             const std::vector<const derive::CaseDerivation*>& cases,
+                             const derive::Symbols& s) {
+  Lowered l;
+  lower_inputs(l, s);
+  Lowering lowering(l.program, l.variables);
+  std::vector<Assignment> assignments;
+  std::vector<std::size_t> case_of;  // the case index of each condition
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    for (const ex& condition : cases[i]->input_conditions) {
+      std::ostringstream target;
+      target << "g[" << assignments.size() << "]";
+      assignments.push_back({target.str(), lowering.rational(condition)});
+      case_of.push_back(i);
+    }
+  }
+  if (assignments.empty()) return "";
+  std::ostringstream os;
+  os << "// Bit i: an input condition of case i (a velocity that is at least zero wherever the "
+        "case\n"
+     << "// has a valid candidate; derive/: add_input_conditions) is below -margin. (Not for "
+        "NaN.)\n"
+     << "inline std::uint32_t " << family
+     << "_impossible_cases(const CaseInput& in, double margin) noexcept {\n"
+     << "  double g[" << assignments.size() << "];\n"
+     << print_body(l.program, assignments, false) << "  std::uint32_t out = 0;\n";
+  for (std::size_t k = 0; k < assignments.size(); ++k) {
+    os << "  if (g[" << k << "] < -margin) out |= std::uint32_t{1} << " << case_of[k] << ";\n";
+  }
+  os << "  return out;\n}\n\n";
+  return os.str();
+}
+
 std::string case_table(const std::string& family,
-                       const std::vector<const derive::CaseDerivation*>& cases) {
+                       const std::vector<const derive::CaseDerivation*>& cases,
+                       const derive::Symbols& s) {
   const std::string upper = camel_case(family);
   std::ostringstream os;
   os << kBanner << "// The " << family
@@ -397,6 +434,7 @@ std::string case_table(const std::string& family,
        << "_polynomial(in, poly);\n      return poly.degree;\n";
   }
   os << "    default:\n      return 0;\n  }\n}\n\n"
+     << impossible_cases(family, cases, s)
      << "// The cases' durations by case index: a table, not a switch, which would inline every\n"
      << "// case into one function whose register saves each call would pay.\n"
      << "inline constexpr std::array<DurationsFunction, " << cases.size() << "> k" << upper
@@ -431,7 +469,7 @@ std::map<std::string, std::string> emit_all(const std::vector<derive::CaseDeriva
     families[c.family].push_back(&c);
   }
   for (const std::string& family : order) {
-    files[family + ".hpp"] = case_table(family, families[family]);
+    files[family + ".hpp"] = case_table(family, families[family], s);
   }
   files["op_counts.json"] = op_counts_json(counts);
   return files;

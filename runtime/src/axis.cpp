@@ -192,9 +192,10 @@ static_assert(kStep1Conditions[kRampPairFromVelocityCase] == Condition::Velocity
 // The margins of the conditions, which depend on the direction's input alone: computed once per
 // direction, not per case.
 struct ConditionMargins {
-  double a_abs;        // the accelerations' magnitudes
-  double margin;       // of the velocity conditions
-  double peak_margin;  // of the peak and cruise conditions (see below)
+  double a_abs;         // the accelerations' magnitudes
+  double margin;        // of the velocity conditions
+  double peak_margin;   // of the peak and cruise conditions (see below)
+  double input_margin;  // of the generated input conditions (see below)
 };
 
 ConditionMargins condition_margins(const generated::CaseInput& in) noexcept {
@@ -203,10 +204,17 @@ ConditionMargins condition_margins(const generated::CaseInput& in) noexcept {
   const double margin = tolerance::kNecessaryConditionMargin * (v_abs + a_abs * a_abs);
   // (The validation's velocity rounding grows with the velocity gained in a hold at aMax, up
   // to the velocities over aMax times the accelerations: allowed for.)
+  const double edge_ramp = detail::envelope_edge_ramp(in);
   const double peak_margin = margin +
                              tolerance::kNecessaryConditionMargin * v_abs * a_abs / in.aMax +
-                             4.0 * detail::envelope_edge_ramp(in) * a_abs;
-  return {a_abs, margin, peak_margin};
+                             4.0 * edge_ramp * a_abs;
+  // The input conditions (generated::position_step1_impossible_cases, derive/:
+  // add_input_conditions) are the largest values of a duration or a level's margin times c u
+  // (|c| <= 4, u within the accelerations' span): what the validation forgives of those (a
+  // duration clamped by 1e-10 of the profile's magnitudes, or by the envelope ramp) times up to
+  // 4 a_abs, and their rounding, lie far inside this.
+  const double input_margin = margin * (1.0 + a_abs) + 16.0 * edge_ramp * a_abs;
+  return {a_abs, margin, peak_margin, input_margin};
 }
 
 // The final ramp pair's position (Condition::RampPair, after its velocity): a valid pair's peak
@@ -654,9 +662,11 @@ struct Search {
     inputs = both;
     if (!skip_impossible) return;
     for (int d = 0; d < 2; ++d) {
+      const ConditionMargins margins = condition_margins(both[d]);
       admissible[d] =
-          admissible_cases(both[d], condition_margins(both[d]),
-                           std::make_index_sequence<generated::kPositionStep1CaseCount>{});
+          admissible_cases(both[d], margins,
+                           std::make_index_sequence<generated::kPositionStep1CaseCount>{}) &
+          ~generated::position_step1_impossible_cases(both[d], margins.input_margin);
     }
   }
 

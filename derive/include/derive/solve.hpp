@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "derive/case_derivation.hpp"
+#include "derive/symbols.hpp"
 
 namespace otgen::derive {
 
@@ -34,5 +35,11 @@ Elimination eliminate(const GiNaC::ex& p, const GiNaC::ex& q, const GiNaC::symbo
 
 // Every duration that is linear in u with a numeric slope bounds u (durations are >= 0).
 void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u);
+
+// The case's input conditions (CaseDerivation::input_conditions): of each duration, and each
+// acceleration level's margin to the limit its ramp heads for, that is a downward parabola in u
+// over a positive denominator c u (|c| <= 4, the interval within [0, aMax - aMin]), the largest
+// value over all u. Throws where one is not a velocity (weight 2).
+void add_input_conditions(CaseDerivation& c, const Symbols& s);
 
 }  // namespace otgen::derive
