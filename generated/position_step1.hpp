@@ -113,31 +113,90 @@ inline int position_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
   }
 }
 
-// Bit i: an input condition of case i (a velocity that is at least zero wherever the case
-// has a valid candidate; derive/: add_input_conditions) is below -margin. (Not for NaN.)
+// Bit i: every value of an input condition of case i (one of them is at least zero
+// wherever the case has a valid candidate; derive/: add_input_conditions) is below
+// -margin. (Not for NaN.)
 inline std::uint32_t position_step1_impossible_cases(const CaseInput& in, double margin) noexcept {
-  double g[2];
+  double g[12];
   const double _t0 = 2.0 * in.v0;
   const double _t1 = in.a0 * in.a0;
   const double _t2 = in.af * in.af;
-  const double _t3 = in.aMax * in.aMax;
-  const double _t4 = 2.0 * _t3;
-  const double _t5 = _t2 + _t4;
-  const double _t6 = 2.0 * in.vf;
-  const double _t7 = _t5 - _t6;
-  const double _t8 = _t7 - _t1;
-  const double _t9 = _t0 + _t8;
-  const double _t10 = in.aMin * in.aMin;
-  const double _t11 = 2.0 * _t10;
-  const double _t12 = _t11 - _t2;
-  const double _t13 = _t6 + _t12;
-  const double _t14 = _t1 + _t13;
-  const double _t15 = _t14 - _t0;
-  g[0] = _t9;
+  const double _t3 = 2.0 * in.vf;
+  const double _t4 = _t2 - _t3;
+  const double _t5 = _t4 - _t1;
+  const double _t6 = _t0 + _t5;
+  const double _t7 = in.aMax * in.aMax;
+  const double _t8 = 2.0 * _t7;
+  const double _t9 = in.aMin * in.aMin;
+  const double _t10 = 2.0 * _t9;
+  const double _t11 = _t8 - _t10;
+  const double _t12 = _t2 + _t11;
+  const double _t13 = _t12 - _t3;
+  const double _t14 = _t13 - _t1;
+  const double _t15 = _t0 + _t14;
+  const double _t16 = _t10 - _t8;
+  const double _t17 = _t16 - _t2;
+  const double _t18 = _t3 + _t17;
+  const double _t19 = _t1 + _t18;
+  const double _t20 = _t19 - _t0;
+  const double _t21 = _t3 - _t2;
+  const double _t22 = _t1 + _t21;
+  const double _t23 = _t22 - _t0;
+  const double _t24 = 4.0 * in.aMin;
+  const double _t25 = 4.0 * in.aMax;
+  const double _t26 = _t24 - _t25;
+  const double _t27 = in.a0 + _t26;
+  const double _t28 = in.a0 * _t27;
+  const double _t29 = 2.0 * in.aMax;
+  const double _t30 = _t29 - _t24;
+  const double _t31 = in.aMax * _t30;
+  const double _t32 = _t31 + _t10;
+  const double _t33 = _t32 - _t2;
+  const double _t34 = _t3 + _t33;
+  const double _t35 = _t28 + _t34;
+  const double _t36 = _t35 - _t0;
+  const double _t37 = _t2 + _t8;
+  const double _t38 = _t37 - _t3;
+  const double _t39 = _t38 - _t1;
+  const double _t40 = _t0 + _t39;
+  const double _t41 = _t10 - _t2;
+  const double _t42 = _t3 + _t41;
+  const double _t43 = _t1 + _t42;
+  const double _t44 = _t43 - _t0;
+  const double _t45 = _t25 - _t24;
+  const double _t46 = in.af + _t45;
+  const double _t47 = in.af * _t46;
+  const double _t48 = _t47 + _t32;
+  const double _t49 = _t48 - _t3;
+  const double _t50 = _t49 - _t1;
+  const double _t51 = _t0 + _t50;
+  const double _t52 = _t41 - _t3;
+  const double _t53 = _t52 - _t1;
+  const double _t54 = _t0 + _t53;
+  const double _t55 = _t8 - _t2;
+  const double _t56 = _t55 - _t3;
+  const double _t57 = _t56 - _t1;
+  const double _t58 = _t0 + _t57;
+  g[0] = _t6;
   g[1] = _t15;
+  g[2] = _t20;
+  g[3] = _t23;
+  g[4] = _t23;
+  g[5] = _t36;
+  g[6] = _t40;
+  g[7] = _t44;
+  g[8] = _t6;
+  g[9] = _t51;
+  g[10] = _t54;
+  g[11] = _t58;
   std::uint32_t out = 0;
-  if (g[0] < -margin) out |= std::uint32_t{1} << 7;
-  if (g[1] < -margin) out |= std::uint32_t{1} << 7;
+  if (g[0] < -margin && g[1] < -margin) out |= std::uint32_t{1} << 5;
+  if (g[2] < -margin && g[3] < -margin) out |= std::uint32_t{1} << 6;
+  if (g[4] < -margin && g[5] < -margin) out |= std::uint32_t{1} << 7;
+  if (g[6] < -margin) out |= std::uint32_t{1} << 7;
+  if (g[7] < -margin) out |= std::uint32_t{1} << 7;
+  if (g[8] < -margin && g[9] < -margin) out |= std::uint32_t{1} << 7;
+  if (g[10] < -margin && g[11] < -margin) out |= std::uint32_t{1} << 13;
   return out;
 }
 

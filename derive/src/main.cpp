@@ -15,8 +15,10 @@ int main() {
       std::cout << c.solver_name() << ": degree " << c.degree() << ", candidates " << c.candidates()
                 << (problem.empty() ? ", self-check ok" : ", SELF-CHECK FAILED: ") << problem
                 << "\n";
-      for (const GiNaC::ex& condition : c.input_conditions) {
-        std::cout << "    input condition: " << condition << " >= 0\n";
+      for (const auto& condition : c.input_conditions) {
+        std::cout << "    input condition:";
+        for (const GiNaC::ex& value : condition) std::cout << " " << value << " >= 0";
+        std::cout << "\n";
       }
       if (!problem.empty()) ++failures;
     }

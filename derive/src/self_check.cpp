@@ -201,11 +201,13 @@ std::string self_check(const CaseDerivation& c, const Symbols& s) {
     known.append(s.u == u_true);
   }
   // Every input condition holds for the case's own exact profile.
-  for (const ex& condition : c.input_conditions) {
-    const ex value = GiNaC::normal(condition.subs(known));
-    if (!GiNaC::is_a<numeric>(value) || GiNaC::ex_to<numeric>(value).is_negative()) {
-      err << "input condition " << condition << " is " << value << "; ";
+  for (const auto& condition : c.input_conditions) {
+    bool holds = false;
+    for (const ex& alternative : condition) {
+      const ex value = GiNaC::normal(alternative.subs(known));
+      holds = holds || (GiNaC::is_a<numeric>(value) && !GiNaC::ex_to<numeric>(value).is_negative());
     }
+    if (!holds) err << "an input condition fails (" << condition.front() << "); ";
   }
   for (std::size_t k = 0; k < 7; ++k) {
     const ex got = GiNaC::normal(c.durations[k].subs(known));

@@ -1,5 +1,6 @@
 #include "derive/solve.hpp"
 
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -145,14 +146,20 @@ int time_weight(const ex& e, const Symbols& s) {
 void add_input_conditions(CaseDerivation& c, const Symbols& s) {
   if (!c.has_polynomial() || !c.definitions.empty()) return;
   const GiNaC::symbol& u = s.u;
-  // A denominator c u is positive only where the interval lies at u >= 0.
-  bool u_nonnegative = false, u_within_span = false;
-  for (const ex& b : c.lower_bounds) u_nonnegative = u_nonnegative || b.is_zero();
-  for (const ex& b : c.upper_bounds) {
-    u_within_span = u_within_span || GiNaC::normal(b - (s.aMax - s.aMin)).is_zero();
+  // An interval that contains the case's (a lower and an upper bound of it), of accelerations
+  // within the span the runtime's margin takes (see axis.cpp); whether it lies at u >= 0, where a
+  // denominator c u is positive.
+  const auto acceleration = [&](const ex& b) { return time_weight(b, s) == 1 || b.is_zero(); };
+  std::optional<ex> lo, hi;
+  bool u_nonnegative = false;
+  for (const ex& b : c.lower_bounds) {
+    u_nonnegative = u_nonnegative || b.is_zero();
+    if (!lo && acceleration(b)) lo = b;
   }
-  // (The runtime's margin takes u within the accelerations' span: see axis.cpp.)
-  if (!u_nonnegative || !u_within_span) return;
+  for (const ex& b : c.upper_bounds) {
+    if (!hi && acceleration(b)) hi = b;
+  }
+  if (u_nonnegative) lo = ex(0);
   // Each >= 0 for a valid candidate. Of the levels only the side a ramp heads for: a ramp up ends
   // above where it starts, so its level's margin to aMin follows from the one before (the start's
   // is the input's, inside the limits).
@@ -166,29 +173,59 @@ void add_input_conditions(CaseDerivation& c, const Symbols& s) {
   }
   for (const ex& margin : margins) {
     const ex r = GiNaC::normal(margin);
+    if (!r.has(u)) continue;
     ex numerator = GiNaC::expand(GiNaC::numer(r)), denominator = GiNaC::expand(GiNaC::denom(r));
-    if (denominator.degree(u) != 1 || denominator.ldegree(u) != 1) continue;
-    const ex factor = GiNaC::normal(denominator / u);
+    // The denominator: c u (at u >= 0), c aMax or c (-aMin), with a number 0 < |c| <= 4 (the
+    // runtime's margin takes it at most 4 accelerations).
+    const int m = denominator.degree(u), i = denominator.degree(s.aMax);
+    const int j = denominator.degree(s.aMin);
+    if (m != denominator.ldegree(u) || i != denominator.ldegree(s.aMax) ||
+        j != denominator.ldegree(s.aMin) || m + i + j != 1 || (m == 1 && !u_nonnegative)) {
+      continue;
+    }
+    const ex factor = GiNaC::normal(
+        denominator / (GiNaC::pow(u, m) * GiNaC::pow(s.aMax, i) * GiNaC::pow(-s.aMin, j)));
     if (!GiNaC::is_a<GiNaC::numeric>(factor) || factor.is_zero()) continue;
     if (GiNaC::ex_to<GiNaC::numeric>(factor).is_negative()) numerator = -numerator;
     if (abs(GiNaC::ex_to<GiNaC::numeric>(factor)) > 4) continue;
-    if (numerator.degree(u) != 2 || numerator.ldegree(u) < 0) continue;
+    const int degree = numerator.degree(u);
+    if (degree < 1 || degree > 2 || numerator.ldegree(u) < 0) continue;
     const ex c2 = numerator.coeff(u, 2), c1 = numerator.coeff(u, 1), c0 = numerator.coeff(u, 0);
-    if (!GiNaC::is_a<GiNaC::numeric>(c2) || !GiNaC::ex_to<GiNaC::numeric>(c2).is_negative()) {
-      continue;  // (not a downward parabola: no largest value free of u)
+    if (degree == 2 && !GiNaC::is_a<GiNaC::numeric>(c2)) continue;
+    // The largest value over u: a downward parabola's at its vertex, anywhere; otherwise at one
+    // of the interval's ends.
+    std::vector<ex> values;
+    if (degree == 2 && GiNaC::ex_to<GiNaC::numeric>(c2).is_negative()) {
+      values.push_back(GiNaC::normal(c0 - c1 * c1 / (4 * c2)));
+    } else if (lo && hi) {
+      values.push_back(GiNaC::normal(numerator.subs(u == *lo)));
+      values.push_back(GiNaC::normal(numerator.subs(u == *hi)));
+    } else {
+      continue;
     }
-    const ex largest = GiNaC::normal(c0 - c1 * c1 / (4 * c2));
-    if (time_weight(largest, s) != 2) {
-      throw std::runtime_error("add_input_conditions: a condition of " + c.solver_name() +
-                               " is not a velocity");
+    for (const ex& v : values) {
+      if (!v.is_zero() && time_weight(v, s) != 2) {
+        throw std::runtime_error("add_input_conditions: a condition of " + c.solver_name() +
+                                 " is not a velocity");
+      }
+    }
+    // (A condition that holds whatever the inputs, or one known already, is left out.)
+    bool trivial = false;
+    for (const ex& v : values) {
+      trivial = trivial ||
+                (GiNaC::is_a<GiNaC::numeric>(v) && !GiNaC::ex_to<GiNaC::numeric>(v).is_negative());
     }
     bool known = false;
-    for (const ex& other : c.input_conditions) {
-      const ex ratio = GiNaC::normal(largest / other);
-      known = known || (GiNaC::is_a<GiNaC::numeric>(ratio) &&
-                        GiNaC::ex_to<GiNaC::numeric>(ratio).is_positive());
+    for (const auto& other : c.input_conditions) {
+      bool same = other.size() == values.size();
+      for (std::size_t k = 0; same && k < values.size(); ++k) {
+        const ex ratio = GiNaC::normal(values[k] / other[k]);
+        same =
+            GiNaC::is_a<GiNaC::numeric>(ratio) && GiNaC::ex_to<GiNaC::numeric>(ratio).is_positive();
+      }
+      known = known || same;
     }
-    if (!known) c.input_conditions.push_back(largest);
+    if (!trivial && !known) c.input_conditions.push_back(values);
   }
 }
 

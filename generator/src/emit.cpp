@@ -357,9 +357,8 @@ std::string camel_case(const std::string& name) {
   return out;
 }
 
-// The family's cases in the runtime's case-index order, with dispatch by index.
 // The family's cases that their input conditions rule out (derive::add_input_conditions), as
-// one function over all of them, so that conditions the cases share are computed once; "" for a
+// one function over all of them, so that terms the cases share are computed once; "" for a
 // family without input conditions.
 std::string impossible_cases(const std::string& family,
                              const std::vector<const derive::CaseDerivation*>& cases,
@@ -368,32 +367,42 @@ std::string impossible_cases(const std::string& family,
   lower_inputs(l, s);
   Lowering lowering(l.program, l.variables);
   std::vector<Assignment> assignments;
-  std::vector<std::size_t> case_of;  // the case index of each condition
+  // Per condition: its case's index, its first value's index and its number of values.
+  struct Condition {
+    std::size_t case_index, first, count;
+  };
+  std::vector<Condition> conditions;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    for (const ex& condition : cases[i]->input_conditions) {
-      std::ostringstream target;
-      target << "g[" << assignments.size() << "]";
-      assignments.push_back({target.str(), lowering.rational(condition)});
-      case_of.push_back(i);
+    for (const auto& condition : cases[i]->input_conditions) {
+      conditions.push_back({i, assignments.size(), condition.size()});
+      for (const ex& value : condition) {
+        std::ostringstream target;
+        target << "g[" << assignments.size() << "]";
+        assignments.push_back({target.str(), lowering.rational(value)});
+      }
     }
   }
   if (assignments.empty()) return "";
   std::ostringstream os;
-  os << "// Bit i: an input condition of case i (a velocity that is at least zero wherever the "
-        "case\n"
-     << "// has a valid candidate; derive/: add_input_conditions) is below -margin. (Not for "
-        "NaN.)\n"
+  os << "// Bit i: every value of an input condition of case i (one of them is at least zero\n"
+     << "// wherever the case has a valid candidate; derive/: add_input_conditions) is below\n"
+     << "// -margin. (Not for NaN.)\n"
      << "inline std::uint32_t " << family
      << "_impossible_cases(const CaseInput& in, double margin) noexcept {\n"
      << "  double g[" << assignments.size() << "];\n"
      << print_body(l.program, assignments, false) << "  std::uint32_t out = 0;\n";
-  for (std::size_t k = 0; k < assignments.size(); ++k) {
-    os << "  if (g[" << k << "] < -margin) out |= std::uint32_t{1} << " << case_of[k] << ";\n";
+  for (const Condition& c : conditions) {
+    os << "  if (";
+    for (std::size_t k = 0; k < c.count; ++k) {
+      os << (k ? " && " : "") << "g[" << c.first + k << "] < -margin";
+    }
+    os << ") out |= std::uint32_t{1} << " << c.case_index << ";\n";
   }
   os << "  return out;\n}\n\n";
   return os.str();
 }
 
+// The family's cases in the runtime's case-index order, with dispatch by index.
 std::string case_table(const std::string& family,
                        const std::vector<const derive::CaseDerivation*>& cases,
                        const derive::Symbols& s) {

@@ -334,6 +334,10 @@ struct Search {
   bool touching = false;        // roots are the polynomials' touching points (second pass)
   bool last_resort = false;     // nothing valid otherwise (the last pass, see solve_inside)
   bool skip_impossible = true;  // Step1Cases::SkipImpossible (may_be_valid)
+  // With skip_impossible, for a search that evaluates every case (a moving target; set_inputs):
+  // the skips that cost operations of their own (the generated input conditions, the quick look
+  // at a position the validation checks), worth them there.
+  bool every_case = false;
   // The fixed-target search's normalized inputs (Up, Down) and their conditions' margins.
   const generated::CaseInput* inputs = nullptr;
   std::uint32_t admissible[2] = {~std::uint32_t{0}, ~std::uint32_t{0}};  // admissible_cases
@@ -658,15 +662,19 @@ struct Search {
     return static_cast<int>(slot % kStep1Cases + (slot >= kCaseSlots ? kStep1Cases : 0));
   }
 
-  void set_inputs(const generated::CaseInput (&both)[2]) noexcept {
+  // `evaluates_every_case`: a moving target (every_case); a target at rest ends the search at its
+  // first valid profile.
+  void set_inputs(const generated::CaseInput (&both)[2], bool evaluates_every_case) noexcept {
     inputs = both;
     if (!skip_impossible) return;
+    every_case = evaluates_every_case;
     for (int d = 0; d < 2; ++d) {
       const ConditionMargins margins = condition_margins(both[d]);
-      admissible[d] =
-          admissible_cases(both[d], margins,
-                           std::make_index_sequence<generated::kPositionStep1CaseCount>{}) &
-          ~generated::position_step1_impossible_cases(both[d], margins.input_margin);
+      admissible[d] = admissible_cases(
+          both[d], margins, std::make_index_sequence<generated::kPositionStep1CaseCount>{});
+      if (every_case) {
+        admissible[d] &= ~generated::position_step1_impossible_cases(both[d], margins.input_margin);
+      }
     }
   }
 
@@ -701,7 +709,7 @@ struct Search {
       if (slot >= kFinalRampSlot && !detail::final_piece_durations(t)) return;
       const double resolution = final_piece ? position_resolution : 0.0;
       // (A cruise of phase 4 would get a Newton step on the position: refine_cruise.)
-      if (skip_impossible && info.position_checked && !(t[3] > 0.0) &&
+      if (every_case && info.position_checked && !(t[3] > 0.0) &&
           !detail::may_meet_position(in, info.jerk_signs, t, resolution)) {
         return;
       }
@@ -873,7 +881,8 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
   search.skip_impossible = cases == Step1Cases::SkipImpossible;
   search.position_resolution = detail::position_resolution(problem, scale);
   const bool fixed_position = problem.interface == Interface::Position && !problem.free.any();
-  if (fixed_position) search.set_inputs(inputs);  // (the searches that call evaluate)
+  const bool at_rest = problem.target.v == 0.0 && problem.target.a == 0.0;
+  if (fixed_position) search.set_inputs(inputs, !at_rest);  // (the searches that call evaluate)
   static const CaseOrder kCold;
 
   if (problem.free.any()) {
@@ -887,7 +896,7 @@ Result solve_inside(const AxisProblem& problem, AxisSolution& solution, CaseOrde
     for (std::uint8_t slot = 0; slot < 2 * kVelocityCases; ++slot) {
       search.evaluate_velocity(slot, inputs[slot < kVelocityCases ? 0 : 1]);
     }
-  } else if (problem.target.v == 0.0 && problem.target.a == 0.0) {
+  } else if (at_rest) {
     // With the target at rest the valid profile is unique: the first one ends the search,
     // tried in the previous cycle's order, the direction toward the target first.
     const CaseOrder& used = order ? *order : kCold;

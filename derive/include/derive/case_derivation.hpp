@@ -40,9 +40,9 @@ struct CaseDerivation {
   std::vector<GiNaC::ex> coefficients;
   std::vector<GiNaC::ex> lower_bounds, upper_bounds;
   // Necessary conditions on the inputs alone (Step-1 polynomial cases; add_input_conditions):
-  // each is >= 0 wherever the case has a valid candidate. Velocities (weight 2 in normalized
-  // time), from margins within numerator / (c u), |c| <= 4, of an acceleration-sized u.
-  std::vector<GiNaC::ex> input_conditions;
+  // wherever the case has a valid candidate, one of the values of each condition is >= 0.
+  // Velocities (weight 2 in normalized time).
+  std::vector<std::vector<GiNaC::ex>> input_conditions;
   std::string unknown;  // what u stands for, e.g. "A5 (acceleration of phase 6)"
   int root_phase = -1;  // switching time (0-based) the polynomial solves for; -1: a level
 

@@ -37,9 +37,11 @@ Elimination eliminate(const GiNaC::ex& p, const GiNaC::ex& q, const GiNaC::symbo
 void add_linear_duration_bounds(CaseDerivation& c, const GiNaC::symbol& u);
 
 // The case's input conditions (CaseDerivation::input_conditions): of each duration, and each
-// acceleration level's margin to the limit its ramp heads for, that is a downward parabola in u
-// over a positive denominator c u (|c| <= 4, the interval within [0, aMax - aMin]), the largest
-// value over all u. Throws where one is not a velocity (weight 2).
+// acceleration level's margin to the limit its ramp heads for, that is a polynomial of degree 1
+// or 2 in u over a positive denominator (c u with the interval at u >= 0, c aMax or -c aMin;
+// 0 < |c| <= 4), the largest value over u: a downward parabola's at its vertex, otherwise at the
+// ends of an interval of accelerations that contains the case's. Throws where one is not a
+// velocity (weight 2).
 void add_input_conditions(CaseDerivation& c, const Symbols& s);
 
 }  // namespace otgen::derive
