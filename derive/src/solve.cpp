@@ -149,7 +149,7 @@ void add_input_conditions(CaseDerivation& c, const Symbols& s) {
   // An interval that contains the case's (a lower and an upper bound of it), of accelerations
   // within the span the runtime's margin takes (see axis.cpp); whether it lies at u >= 0, where a
   // denominator c u is positive.
-  const auto acceleration = [&](const ex& b) { return time_weight(b, s) == 1 || b.is_zero(); };
+  const auto acceleration = [&](const ex& b) { return b.is_zero() || time_weight(b, s) == 1; };
   std::optional<ex> lo, hi;
   bool u_nonnegative = false;
   for (const ex& b : c.lower_bounds) {
