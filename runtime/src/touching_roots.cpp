@@ -38,15 +38,35 @@ double relative_value(const double* k, int degree, double x) noexcept {
 
 }  // namespace
 
-int roots_at_ends(const double* k, int degree, double lo, double hi, double* roots) noexcept {
+// Whether |p(x)| is within `tolerance` of the size of its terms at max(1, |x|) (relative_value
+// without its quotient, for both ends at once; D as there).
+template <int D>
+int ends_near_zero(const double* k, int degree, double lo, double hi, double* roots) noexcept {
+  if constexpr (D >= 0) degree = D;
   int count = 0;
-  for (const double x : {lo, hi}) {
-    if (std::isfinite(x) && relative_value(k, degree, x) <= tolerance::kRootAtEnd &&
-        (count == 0 || x != roots[0])) {
-      roots[count++] = x;
-    }
+  const double ends[2] = {lo, hi};
+  for (const double x : ends) {
+    if (!std::isfinite(x) || (count == 1 && x == roots[0])) continue;
+    const double reach = std::max(1.0, std::abs(x));
+    double value = 0.0, size = 0.0, power = 1.0;
+    for (int j = degree; j >= 0; --j) value = value * x + k[j];
+    for (int j = 0; j <= degree; ++j, power *= reach) size = std::max(size, std::abs(k[j]) * power);
+    if (std::abs(value) <= tolerance::kRootAtEnd * size || size == 0.0) roots[count++] = x;
   }
   return count;
+}
+
+int roots_at_ends(const double* k, int degree, double lo, double hi, double* roots) noexcept {
+  switch (degree) {
+    case 2:
+      return ends_near_zero<2>(k, degree, lo, hi, roots);
+    case 3:
+      return ends_near_zero<3>(k, degree, lo, hi, roots);
+    case 4:
+      return ends_near_zero<4>(k, degree, lo, hi, roots);
+    default:
+      return ends_near_zero<-1>(k, degree, lo, hi, roots);
+  }
 }
 
 int touching_roots(const double* k, int degree, double lo, double hi, double* roots) noexcept {
