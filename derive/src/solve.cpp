@@ -150,16 +150,20 @@ void add_input_conditions(CaseDerivation& c, const Symbols& s) {
   // within the span the runtime's margin takes (see axis.cpp); whether it lies at u >= 0, where a
   // denominator c u is positive.
   const auto acceleration = [&](const ex& b) { return b.is_zero() || time_weight(b, s) == 1; };
+  // A denominator c u needs the interval within [0, aMax - aMin] (the runtime's margin takes the
+  // denominator at most 4 accelerations).
   std::optional<ex> lo, hi;
-  bool u_nonnegative = false;
+  bool u_nonnegative = false, u_within_span = false;
   for (const ex& b : c.lower_bounds) {
     u_nonnegative = u_nonnegative || b.is_zero();
     if (!lo && acceleration(b)) lo = b;
   }
   for (const ex& b : c.upper_bounds) {
+    u_within_span = u_within_span || GiNaC::normal(b - (s.aMax - s.aMin)).is_zero();
     if (!hi && acceleration(b)) hi = b;
   }
   if (u_nonnegative) lo = ex(0);
+  const bool u_denominator_positive = u_nonnegative && u_within_span;
   // Each >= 0 for a valid candidate. Of the levels only the side a ramp heads for: a ramp up ends
   // above where it starts, so its level's margin to aMin follows from the one before (the start's
   // is the input's, inside the limits).
@@ -175,12 +179,12 @@ void add_input_conditions(CaseDerivation& c, const Symbols& s) {
     const ex r = GiNaC::normal(margin);
     if (!r.has(u)) continue;
     ex numerator = GiNaC::expand(GiNaC::numer(r)), denominator = GiNaC::expand(GiNaC::denom(r));
-    // The denominator: c u (at u >= 0), c aMax or c (-aMin), with a number 0 < |c| <= 4 (the
-    // runtime's margin takes it at most 4 accelerations).
+    // The denominator: c u (u in [0, aMax - aMin]), c aMax or c (-aMin), with a number
+    // 0 < |c| <= 4.
     const int m = denominator.degree(u), i = denominator.degree(s.aMax);
     const int j = denominator.degree(s.aMin);
     if (m != denominator.ldegree(u) || i != denominator.ldegree(s.aMax) ||
-        j != denominator.ldegree(s.aMin) || m + i + j != 1 || (m == 1 && !u_nonnegative)) {
+        j != denominator.ldegree(s.aMin) || m + i + j != 1 || (m == 1 && !u_denominator_positive)) {
       continue;
     }
     const ex factor = GiNaC::normal(

@@ -373,6 +373,9 @@ std::string impossible_cases(const std::string& family,
   };
   std::vector<Condition> conditions;
   for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (!cases[i]->input_conditions.empty() && i >= 32) {
+      throw std::runtime_error(family + ": input conditions of a case past bit 31 of the mask");
+    }
     for (const auto& condition : cases[i]->input_conditions) {
       conditions.push_back({i, assignments.size(), condition.size()});
       for (const ex& value : condition) {

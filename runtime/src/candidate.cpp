@@ -211,13 +211,13 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
 
 bool may_meet_position(const generated::CaseInput& in, const JerkSigns& jerk_signs,
                        const generated::Durations& t, double position_resolution) noexcept {
-  // The end position, and the least acceleration a hold keeps (its timing's tolerance grows as
-  // that shrinks).
   // (A negative or NaN duration first: the validation's clamping decides those.)
   bool all_nonnegative = true;
 #pragma GCC unroll 7
   for (std::size_t k = 0; k < kPhases; ++k) all_nonnegative &= t[k] >= 0.0;
   if (!all_nonnegative) return true;
+  // The end position, and the least acceleration a hold keeps (its timing's tolerance grows as
+  // that shrinks).
   double p = 0.0, v = in.v0, a = in.a0, duration = 0.0;
   double least_hold = std::numeric_limits<double>::infinity();
   int holds = 0;
