@@ -356,5 +356,43 @@ TEST(LongRunRegressions, EarlyArrivalOffTheTargetNeedsAMeasuredResolution) {
   EXPECT_NEAR(synchronized({slowest, onto_vmin}), 51.045804073715082, 1e-7);
 }
 
+// An axis that arrived at its moving target early (by the 1.6e-158 s the other axis' denormal
+// residual took) moves on with the target's motion; replanned 1e-164 s before the end, it is
+// 3.6e-159 m past its target. Planned anew from there it would come back (44 s); it holds its
+// motion, and the replan takes the other axis' remainder (NumericRange long, problem 388906).
+TEST(LongRunRegressions, AStartJustPastAMovingTargetHoldsItsMotion) {
+  InputParameter<kDynamicDOFs> input(2);
+  input.current[0] = {3.6455969942456964e-159, 0.2252392146320942, 0};
+  input.target[0] = {0, 0.2252392146320942, 0};
+  input.limits[0] = {0.2252392146320942, -1.1221804570352893, 0.41390767929428079,
+                     -0.010462472418247623, 70.658906223680106};
+  input.current[1] = {0.94081205981427551, 0, 1.7839214267971522e-166};
+  input.target[1] = {0.94081205981427551, 0, 0};
+  input.limits[1] = {1.1988140742913581e-05, -2.4729729423259502e-05, 0.2470477735772359,
+                     -0.039304321546432139, 0.011021751991182596};
+  input.synchronization = Synchronization::Time;
+  Generator<kDynamicDOFs> generator(0.001);
+  Trajectory<kDynamicDOFs> trajectory;
+  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
+  EXPECT_LT(trajectory.duration(), 1e-150);
+  EXPECT_EQ(trajectory.profile(0).duration, 0.0);
+}
+
+// ... but not where another axis' motion would carry it off its target: 1.8e-11 s past a target
+// at vmax beside an axis that takes 0.106 s, it comes back (NumericRange, problem 1970).
+TEST(LongRunRegressions, AStartJustPastAMovingTargetComesBackBesideALongerMotion) {
+  const AxisProblem past{{0, 725.47535750686109, 0},
+                         {-1.3364366644691845e-08, 725.47535750686109, 0},
+                         {725.47535750686109, -227.26184823643644, 2.1809500578789969,
+                          -0.73008350028731916, 2.9468398339347903}};
+  const AxisProblem longer{{0, 0, 0},
+                           {-253.96368351723922, 0, 0},
+                           {296338.03063675744, -250187.34008348113, 286.57404788103605,
+                            -71.128242242536217, 75418.204931280197}};
+  std::vector<double> minima;
+  EXPECT_GT(synchronized({past, longer}, &minima), 1.0);
+  EXPECT_GT(minima[0], 1.0);
+}
+
 }  // namespace
 }  // namespace otgen::testing

@@ -11,9 +11,12 @@
 namespace otgen::testing::bellman {
 
 namespace {
+// (At least the smallest denormals' spacing: a position sampled 1e-109 s into a motion at
+// 1e-214 m/s underflows to zero, and the remainder's duration goes with what it lost.)
 double resolution_ulp(const AxisProblem& p) {
   const double magnitude = std::max(std::abs(p.start.p), std::abs(p.target.p));
-  return kResolutionUlps * std::numeric_limits<double>::epsilon() * magnitude;
+  return std::max(kResolutionUlps * std::numeric_limits<double>::epsilon() * magnitude,
+                  kResolutionDenormals * std::numeric_limits<double>::denorm_min());
 }
 }  // namespace
 

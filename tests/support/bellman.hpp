@@ -24,8 +24,9 @@ constexpr std::size_t kReplanKinds = 3;
 constexpr const char* kReplanKindNames[kReplanKinds] = {"random t", "1e-4 T left", "1e-7 T left"};
 
 // How far the minimum duration from `problem` moves when its start or its target moves by
-// kResolutionUlps ulps of the positions (either way), or its start's velocity or acceleration
-// by kResolutionDenormals of the smallest denormals: the sampled state is rounded there.
+// kResolutionUlps ulps of the positions (either way; at least kResolutionDenormals of the
+// smallest denormals), or its start's velocity or acceleration by kResolutionDenormals of the
+// smallest denormals: the sampled state is rounded there.
 // The spread of those four solves among themselves, so that a miss of the solve under test
 // does not widen its own allowance.
 double duration_spread(AxisProblem problem);
