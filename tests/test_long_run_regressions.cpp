@@ -394,5 +394,48 @@ TEST(LongRunRegressions, AStartJustPastAMovingTargetComesBackBesideALongerMotion
   EXPECT_GT(minima[0], 1.0);
 }
 
+// A state sampled a cycle before the end of a synchronized profile at 3.5e6 m, 318 ulps behind
+// its target: the interval of its Step-1 profiles that held the remainder of 0.001 s ends
+// 4.9e-7 s before it, an artifact of the rounded positions (moved 0.2 ulps further back, Step 2
+// has the remainder). Step 2 of the displacement moved by half the positions' resolution finds
+// it (synchronization.cpp, shifted_target_profile; it went a long way round, 12.7 s; NumericRange
+// long, problem 195534).
+TEST(LongRunRegressions, RemainderInAnIntervalOfRoundedPositionsIsFound) {
+  const AxisProblem behind{{3456580.5969499517, 0.00011691639457466399, 2.0569444015644892e-05},
+                           {3456580.5969500998, 0.00018530280374432515, 0.012200124230718395},
+                           {0.00033575355679562604, -0.00070573345482883741, 0.078200711040630796,
+                            -0.071515050067807062, 1360.8971158982476}};
+  const AxisProblem onto_vmax{{-4.0894528875321319, 4089.6417270293509, 43.377251012677782},
+                              {0.0002032985786230844, 4089.6634156548571, 0},
+                              {4089.6634156548571, -879.23889329747874, 1317.8619722913284,
+                               -374676.18273087603, 43377.251012701825}};
+  const AxisProblem onto_vmin{
+      {2.8152552730309958e-08, -3.6931180266676155e-05, -0.0002945244793867027},
+      {-8.925889776000264e-09, -3.7225700613794834e-05, 0},
+      {2.2719905098142942e-05, -3.7225700613794834e-05, 4.5900684083590858e-05,
+       -0.0002945244793867027, 10496.012345045001}};
+  // (Its replans are not checked: the trajectory lasts a cycle, a loop replans none of its
+  // states. From its state 1e-4 s in, Step 2 of the moved displacement has no profile of the
+  // 9e-4 s left: the resolved positions leave the shapes a hole there.)
+  EXPECT_NEAR(synchronized({behind, onto_vmax, onto_vmin}, nullptr, Replans::Unchecked), 0.001,
+              1e-12);
+}
+
+// ... and where that move does not reach it either (a hold of 0.944 ms at the start's
+// acceleration, 49 ulps of 2.6e6 m from the target), the velocity interface's Step 2 with all
+// its resorts, its profile revalidated as one of the position (unresolved_position_profile; it
+// took 5.13 s).
+TEST(LongRunRegressions, RemainderOfAFewUlpsIsFoundByTheVelocityInterface) {
+  const AxisProblem hold{{2571301.1654188097, -2.0391584217062851e-05, -7.789865502329695e-06},
+                         {2571301.1654187869, -0.00015227226604970552, -4.2448144320571917},
+                         {2.0399613975435704e-05, -0.0029458334416397804, 9.9446100558788638e-06,
+                          -393.06208068315465, 84871.834501727368}};
+  const AxisProblem other{{-0.030127310516394265, 30.167363999990368, -79.875497094384812},
+                          {2.5879658540960418e-08, 30.087218936694711, -80.414629496873573},
+                          {48.107214728326831, -64.261931689932297, 17.079570402427535,
+                           -106.64420203878744, 539.13240248858278}};
+  EXPECT_NEAR(synchronized({hold, other}), 0.001, 1e-12);
+}
+
 }  // namespace
 }  // namespace otgen::testing

@@ -370,23 +370,58 @@ bool stretched_nearest(const AxisProblem& problem, const AxisSolution& s, double
 // Where the positions do not resolve the motion (kUnresolvedMotion: a remainder of 0.001 s at
 // 3e-6 m/s, 1e7 m from the origin, moves 1.5 ulps), the position equation Step 2 solves with the
 // others is rounding: the problem's Step 2 with the velocity interface (the same limits, the end
-// velocity and acceleration of exactly `duration`), kept where its profile validates as one of the
-// position problem (revalidated). A hold at 1.7e-9 m/s^2 before the final ramp of such a
-// remainder had no position profile of its duration.
+// velocity and acceleration of exactly `duration`; all its resorts: a hold of 0.944 ms at the
+// start's acceleration, 49 ulps of 2.6e6 m from the target, needed them), kept where its profile
+// validates as one of the position problem (revalidated). A hold at 1.7e-9 m/s^2 before the final
+// ramp of such a remainder had no position profile of its duration.
 bool unresolved_position_profile(const AxisProblem& problem, double duration, Direction first,
-                                 detail::Step2Resorts resorts, std::size_t& shapes_evaluated,
-                                 Profile& out) noexcept {
+                                 std::size_t& shapes_evaluated, Profile& out) noexcept {
   if (problem.interface != Interface::Position || problem.free.any()) return false;
   const double resolution = tolerance::kPositionUlps * tolerance::kEpsilon *
                             std::max(std::abs(problem.start.p), std::abs(problem.target.p));
   const double covered = (std::abs(problem.start.v) + std::abs(problem.target.v)) / 2 * duration;
-  if (!(resolution >= tolerance::kUnresolvedMotion * covered)) return false;
+  const double dp = problem.target.p - problem.start.p;
+  if (!(resolution >= tolerance::kUnresolvedMotion * std::max(std::abs(dp), covered))) return false;
   AxisProblem velocity = problem;
   velocity.interface = Interface::Velocity;
   Profile profile;
   return !is_error(detail::solve_fixed_duration(velocity, duration, profile, first, -1,
-                                                &shapes_evaluated, nullptr, resorts)) &&
+                                                &shapes_evaluated, nullptr,
+                                                detail::Step2Resorts::All)) &&
          detail::revalidated(problem, profile, detail::kNowhere, 0.0, out);
+}
+
+// Where the positions resolve the motion only to a share of it (kUnresolvedMotion), the
+// duration can lie in an inoperative interval of the rounded state alone: a state sampled a
+// cycle before the end of a synchronized profile, 3.5e6 m from the origin, is 318 ulps behind
+// its target, and the interval of its Step-1 profiles that held the remainder of 0.001 s ended
+// 4.9e-7 s before it; moved 0.2 ulps further back, Step 2 has the remainder. So Step 2 of the
+// displacement moved by half the positions' resolution, either way (computed relative to the
+// start, where that is resolved), is kept where its profile validates as one of the problem
+// itself (revalidated: it ends within the resolution). Bounded: two searches.
+bool shifted_target_profile(const AxisProblem& problem, double duration, Direction first,
+                            detail::Step2Resorts resorts, std::size_t& shapes_evaluated,
+                            Profile& out) noexcept {
+  if (problem.interface != Interface::Position || problem.free.any()) return false;
+  const double resolution = tolerance::kPositionUlps * tolerance::kEpsilon *
+                            std::max(std::abs(problem.start.p), std::abs(problem.target.p));
+  const double dp = problem.target.p - problem.start.p;
+  const double covered = (std::abs(problem.start.v) + std::abs(problem.target.v)) / 2 * duration;
+  if (!(resolution >= tolerance::kUnresolvedMotion * std::max(std::abs(dp), covered))) {
+    return false;
+  }
+  AxisProblem relative = problem;
+  relative.start.p = 0.0;
+  Profile profile;
+  for (const double shift : {resolution / 2, -resolution / 2}) {
+    relative.target.p = dp + shift;
+    if (!is_error(detail::solve_fixed_duration(relative, duration, profile, first, -1,
+                                               &shapes_evaluated, nullptr, resorts)) &&
+        detail::revalidated(problem, profile, detail::kNowhere, 0.0, out)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 // One enabled axis' profile of exactly `duration`.
@@ -448,7 +483,9 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
     return Result::Working;
   }
   if (stretched_nearest(problem, s, duration, p) ||
-      unresolved_position_profile(problem, duration, s.optimal.direction, resorts,
+      shifted_target_profile(problem, duration, s.optimal.direction, resorts,
+                             axes.solutions[k].shapes_evaluated, p) ||
+      unresolved_position_profile(problem, duration, s.optimal.direction,
                                   axes.solutions[k].shapes_evaluated, p)) {
     return Result::Working;
   }

@@ -34,11 +34,15 @@ inline constexpr double kResidualDenormals = 4.0;
 // target: the target stands for half an ulp around it, and the sum p0 + dp rounds by another
 // half (the distance travelled can be far smaller: a sub-cycle remainder far from zero).
 inline constexpr double kPositionUlps = 2.0;
-// The velocity interface's Step 2 stands in for the position's only where the positions' own
-// resolution (kPositionUlps of their magnitude) is at least this share of the distance the
-// start and target velocities cover over the duration: elsewhere its profile would meet the
-// target position by chance alone (synchronization.cpp, unresolved_position_profile).
-inline constexpr double kUnresolvedMotion = 1e-3;
+// Where Step 2 has no profile of a duration, it is searched again with the displacement moved
+// by half the positions' own resolution (kPositionUlps of their magnitude), then the velocity
+// interface's Step 2 stands in for the position's, each revalidated as a profile of the problem
+// (synchronization.cpp, shifted_target_profile and unresolved_position_profile), but only where
+// that resolution is at least this share of the motion (the larger of the displacement and the
+// distance the start and target velocities cover over the duration): a million times the
+// rounding of positions near the origin. Elsewhere the positions resolve the motion, and the
+// searches would cost the failing tries of every blocked minimum three more Step-2 searches.
+inline constexpr double kUnresolvedMotion = 1e-9;
 // A state read back within this many ulps of the one commanded (each of position, velocity and
 // acceleration, of its magnitude) cannot be told from it: the trajectory being followed may
 // continue from it where the reading's difference, carried to the end, is all it misses by

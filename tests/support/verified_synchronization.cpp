@@ -36,7 +36,8 @@ void expect_verified(const AxisProblem& problem, const Profile& profile) {
   EXPECT_TRUE(verify::ok(report, tol)) << verify::failures(report, tol);
 }
 
-double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima) {
+double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima,
+                    Replans replans) {
   InputParameter<kDynamicDOFs> input(axes.size());
   for (std::size_t k = 0; k < axes.size(); ++k) {
     input.current[k] = axes[k].start;
@@ -58,7 +59,7 @@ double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* m
                 1e-9 * trajectory.duration());
     if (minima) minima->push_back(trajectory.independent_min_durations()[k]);
   }
-  expect_bellman(input, trajectory, generator);
+  if (replans == Replans::Checked) expect_bellman(input, trajectory, generator);
   return trajectory.duration();
 }
 

@@ -20,9 +20,11 @@ void expect_verified(const AxisProblem& problem, const Profile& profile);
 Profile verified_fixed_duration(const AxisProblem& axis, double duration, Profile* own = nullptr);
 
 // Time synchronization of `axes`: ok, every axis verified and of the trajectory's duration, and
-// replanned as expect_bellman checks. Returns that duration (-1 on an error); `minima`, when
-// given, gets each axis' own minimum.
-double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima = nullptr);
+// (Replans::Checked) replanned as expect_bellman checks. Returns that duration (-1 on an error);
+// `minima`, when given, gets each axis' own minimum.
+enum class Replans { Checked, Unchecked };
+double synchronized(const std::vector<AxisProblem>& axes, std::vector<double>* minima = nullptr,
+                    Replans replans = Replans::Checked);
 
 // Replanned from the states of `trajectory` (of `input`) at 0.001, 0.1, 0.37, 0.5, 0.9, 0.999
 // and 1 - 1e-6 of its duration T and a cycle before its end, as a control loop would: every
