@@ -22,6 +22,27 @@ Result fixed_duration(const AxisProblem& problem, double duration, Profile& prof
                               &own.optimal);
 }
 
+// The time-synchronized trajectory of `axes` (`first`), its states at t (`replan.current`) and
+// the trajectory planned anew from them (`again`), as a control loop would replan.
+struct Replanned {
+  InputParameter<kDynamicDOFs> replan;
+  Trajectory<kDynamicDOFs> first, again;
+};
+void plan_and_replan(const std::vector<AxisProblem>& axes, double t, Replanned& out) {
+  InputParameter<kDynamicDOFs> input(axes.size());
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    input.current[k] = axes[k].start;
+    input.target[k] = axes[k].target;
+    input.limits[k] = axes[k].limits;
+  }
+  input.synchronization = Synchronization::Time;
+  Generator<kDynamicDOFs> generator(0.001);
+  ASSERT_EQ(generator.calculate(input, out.first), Result::Working);
+  out.replan = input;
+  out.first.at_time(t, out.replan.current);
+  ASSERT_EQ(generator.calculate(out.replan, out.again), Result::Working);
+}
+
 // A start beyond the velocity envelope only (v0 and a0 inside) meets its moving target directly
 // within [2.94, 3.11] s; later arrivals brake first (10.3 s), from 41.8 s on. The braked
 // profiles follow the direct ones, so (3.11, 41.8) is inoperative: the other axis' 18.5 s is
@@ -356,44 +377,6 @@ TEST(LongRunRegressions, EarlyArrivalOffTheTargetNeedsAMeasuredResolution) {
   EXPECT_NEAR(synchronized({slowest, onto_vmin}), 51.045804073715082, 1e-7);
 }
 
-// An axis that arrived at its moving target early (by the 1.6e-158 s the other axis' denormal
-// residual took) moves on with the target's motion; replanned 1e-164 s before the end, it is
-// 3.6e-159 m past its target. Planned anew from there it would come back (44 s); it holds its
-// motion, and the replan takes the other axis' remainder (NumericRange long, problem 388906).
-TEST(LongRunRegressions, AStartJustPastAMovingTargetHoldsItsMotion) {
-  InputParameter<kDynamicDOFs> input(2);
-  input.current[0] = {3.6455969942456964e-159, 0.2252392146320942, 0};
-  input.target[0] = {0, 0.2252392146320942, 0};
-  input.limits[0] = {0.2252392146320942, -1.1221804570352893, 0.41390767929428079,
-                     -0.010462472418247623, 70.658906223680106};
-  input.current[1] = {0.94081205981427551, 0, 1.7839214267971522e-166};
-  input.target[1] = {0.94081205981427551, 0, 0};
-  input.limits[1] = {1.1988140742913581e-05, -2.4729729423259502e-05, 0.2470477735772359,
-                     -0.039304321546432139, 0.011021751991182596};
-  input.synchronization = Synchronization::Time;
-  Generator<kDynamicDOFs> generator(0.001);
-  Trajectory<kDynamicDOFs> trajectory;
-  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
-  EXPECT_LT(trajectory.duration(), 1e-150);
-  EXPECT_EQ(trajectory.profile(0).duration, 0.0);
-}
-
-// ... but not where another axis' motion would carry it off its target: 1.8e-11 s past a target
-// at vmax beside an axis that takes 0.106 s, it comes back (NumericRange, problem 1970).
-TEST(LongRunRegressions, AStartJustPastAMovingTargetComesBackBesideALongerMotion) {
-  const AxisProblem past{{0, 725.47535750686109, 0},
-                         {-1.3364366644691845e-08, 725.47535750686109, 0},
-                         {725.47535750686109, -227.26184823643644, 2.1809500578789969,
-                          -0.73008350028731916, 2.9468398339347903}};
-  const AxisProblem longer{{0, 0, 0},
-                           {-253.96368351723922, 0, 0},
-                           {296338.03063675744, -250187.34008348113, 286.57404788103605,
-                            -71.128242242536217, 75418.204931280197}};
-  std::vector<double> minima;
-  EXPECT_GT(synchronized({past, longer}, &minima), 1.0);
-  EXPECT_GT(minima[0], 1.0);
-}
-
 // A state sampled a cycle before the end of a synchronized profile at 3.5e6 m, 318 ulps behind
 // its target: the interval of its Step-1 profiles that held the remainder of 0.001 s ends
 // 4.9e-7 s before it, an artifact of the rounded positions (moved 0.2 ulps further back, Step 2
@@ -462,24 +445,63 @@ TEST(LongRunRegressions, CruiseAfterTheLastRampKeepsTheTargetAcceleration) {
                       {288.63250339079201, -188.90417017470003, 0.022628500227667488,
                        -0.0064839998884021061, 0.77864401898492897}};
   EXPECT_NEAR(synchronized({a, b, cruise, d}), 19369.292306641401, 1e-6);
-  InputParameter<kDynamicDOFs> input(4);
-  const AxisProblem axes[] = {a, b, cruise, d};
-  for (std::size_t k = 0; k < 4; ++k) {
-    input.current[k] = axes[k].start;
-    input.target[k] = axes[k].target;
-    input.limits[k] = axes[k].limits;
-  }
-  input.synchronization = Synchronization::Time;
-  Generator<kDynamicDOFs> generator(0.001);
-  Trajectory<kDynamicDOFs> trajectory;
-  ASSERT_EQ(generator.calculate(input, trajectory), Result::Working);
   const double t = 14526.406391997849;
-  trajectory.at_time(t, input.current);
-  EXPECT_LE(input.current[2].v, cruise.limits.vmax);
-  EXPECT_EQ(input.current[2].a, 0.0);
-  Trajectory<kDynamicDOFs> replanned;
-  ASSERT_EQ(generator.calculate(input, replanned), Result::Working);
-  EXPECT_NEAR(replanned.duration(), trajectory.duration() - t, 1e-9 * trajectory.duration());
+  Replanned r;
+  plan_and_replan({a, b, cruise, d}, t, r);
+  EXPECT_LE(r.replan.current[2].v, cruise.limits.vmax);
+  EXPECT_EQ(r.replan.current[2].a, 0.0);
+  EXPECT_NEAR(r.again.duration(), r.first.duration() - t, 1e-9 * r.first.duration());
+}
+
+// Step 2 of the displacement moved by half the positions' resolution is solved relative to the
+// start (shifted_target_profile), and the profile revalidated from the problem's own start took
+// the relative one's: at p = -5.4e8 m the trajectory began at 0 (a wrong ok, 5.4e8 m off its
+// target; Generator::calculate now also refuses a profile that does not start at its axis'
+// state). (NumericRange long, problem 1017942.)
+TEST(LongRunRegressions, ShiftedTargetProfileStartsAtTheAxisState) {
+  const AxisProblem a{{-1.1012288669676563e-07, 0, 0},
+                      {-5.2615051699764727e-07, 1.4801316292658458e-06, 0},
+                      {9.6342038822634323e-05, -3.5194490003457794e-05, 146.92136389862333,
+                       -34.766314453040025, 0.00080951855928652113}};
+  const AxisProblem b{{-222360.23041233688, -4.9110125196619906e-321, 0},
+                      {-222360.23041233688, 0, 0},
+                      {0.066760361749232111, -0.016153376611507172, 0.12692060123708118,
+                       -0.029154941671594083, 0.083975547692133543}};
+  const AxisProblem c{{-541555136.14484453, -9.9999999999999995e-07, 0},
+                      {-541555136.14484441, 3.1523416350751761e-10, -2.1602024607201532e-09},
+                      {1.6751586936642761e-06, -9.9999999999999995e-07, 7.7460409744340271e-06,
+                       -2.0439238642652923e-05, 0.34436494678300494}};
+  EXPECT_NEAR(synchronized({a, b, c}), 0.29320000563622856, 1e-12);
+}
+
+// A brake ramps from 2231 m/s^2 onto amin = -4.3e-6 m/s^2 and holds it for 7.1e5 s: sampled in
+// that hold, the state's acceleration was a + j t after the ramp, 2.7e-8 of amin beyond it, and
+// the replan braked again (1,473,033.017 s for 1,473,033.049). The hold is measured back from
+// the brake's end, which the brake put on the limit (Profile::brake_second_start; NumericRange
+// long, problem 318306).
+TEST(LongRunRegressions, BrakeHoldKeepsItsLimit) {
+  const AxisProblem a{{-1.6267409681578735, 1.861324714346285, -350.96544586595076},
+                      {-2.7735118099066725, -4.0098223125100496, 24.938708823450668},
+                      {7.8073721691243403, -11.456615030865965, 44.800236948060025,
+                       -366.85117215178457, 5066.5271331606718}};
+  const AxisProblem b{{0, -0.00015462636858715951, -0.4882797296863523},
+                      {5.8769435083169826e-08, -0.013432452097797158, 0},
+                      {0.0034385760750460259, -0.027485045586486682, 2226.1842175287006,
+                       -6209.9622948950664, 54.137338448353546}};
+  const AxisProblem c{{-4980.9335409219584, 0, 0},
+                      {-4980.9338816987793, 0.00032099167777814184, -0.025418481915999158},
+                      {0.0036251814413765958, -0.0037236937770156442, 0.035286029800417527,
+                       -0.1521537474313541, 0.33218728664023778}};
+  const AxisProblem d{{-2179800.2043408458, 1.4300591620500853, 2231.0978483952667},
+                      {-2179800.2104265438, 0, 0},
+                      {1.5839349766833155, -5.2224356050734251, 5101.9933235331901,
+                       -4.2714704007353464e-06, 777791.90843893553}};
+  EXPECT_NEAR(synchronized({a, b, c, d}), 2167878.2051613024, 1e-6);
+  const double t = 694845.15663710341;
+  Replanned r;
+  plan_and_replan({a, b, c, d}, t, r);
+  EXPECT_EQ(r.replan.current[3].a, d.limits.amin);
+  EXPECT_NEAR(r.again.duration(), r.first.duration() - t, 1e-9 * r.first.duration());
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ bool revalidated(const AxisProblem& problem, const Profile& near, std::size_t pl
     out.brake_t = near.brake_t;
     out.brake_j = near.brake_j;
   }
-  out.start = near.start;
+  out.start = problem.start;
   out.duration += place == kBeforeFirst ? by : brake;
   out.limits = near.limits;
   out.direction = near.direction;

@@ -14,7 +14,7 @@ inline constexpr std::size_t kNowhere = kPhases + 1;
 // `near` (of any interface) with `by` added at `place`, validated as a profile of `problem`
 // from its start, after the brake, as Step 1 validates its candidates (the end state with the
 // positions' own resolution, the limits), and built into `out` as Step 1 builds its profiles
-// (its end anchored on the target). False where it does not validate.
+// (its start the problem's, its end anchored on the target). False where it does not validate.
 bool revalidated(const AxisProblem& problem, const Profile& near, std::size_t place, double by,
                  Profile& out) noexcept;
 

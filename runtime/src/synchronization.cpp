@@ -11,8 +11,6 @@
 
 namespace otgen {
 
-static_assert(tolerance::kSynchronizationArrival == kEarlyArrivalSeconds);
-
 AxisDurations reachable_durations(const AxisSolution& solution) noexcept {
   AxisDurations d;
   if (solution.valid_count == 0) return d;

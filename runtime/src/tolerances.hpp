@@ -137,7 +137,7 @@ inline constexpr double kSynchronizationRounding = 1e-10;
 // off lets the axes' arrivals drift apart by what that leaves unresolved (1.2e-10 s after 172
 // cycles of seven axes), while the synchronization's relative rounding shrinks with the
 // remainder. A nanosecond is below any control cycle's resolution.
-inline constexpr double kSynchronizationArrival = 1e-9;  // = kEarlyArrivalSeconds
+inline constexpr double kSynchronizationArrival = 1e-9;
 // ... and a valid Step-1 profile within this many ulps of the synchronization time is of that
 // time (the slowest axis' minimum, an interval's end; a few operations apart).
 inline constexpr double kSameDurationUlps = 4.0;

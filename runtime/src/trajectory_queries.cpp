@@ -32,12 +32,8 @@ std::size_t pieces_of(const Profile& p, double horizon, std::array<Piece, kPiece
     if (clipped > 0.0) out[n++] = {begin, clipped, jerk, start};
     begin += length;
   };
-  State s = p.start;
-  for (std::size_t k = 0; k < kBrakePhases; ++k) {
-    add(s, p.brake_t[k], p.brake_j[k]);
-    const double h = p.brake_t[k], j = p.brake_j[k];
-    s = {s.p + h * (s.v + h * (s.a / 2 + h * j / 6)), s.v + h * (s.a + h * j / 2), s.a + h * j};
-  }
+  add(p.start, p.brake_t[0], p.brake_j[0]);
+  add(p.brake_second_start(), p.brake_t[1], p.brake_j[1]);
   for (std::size_t k = 0; k < kPhases; ++k) add(p.boundary[k], p.t[k], p.j[k]);
   if (horizon > begin) add(p.boundary[kPhases], horizon - begin, 0.0);
   return n;

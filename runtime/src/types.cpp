@@ -78,6 +78,11 @@ State advance(const State& s, double h, double j) noexcept {
 }
 }  // namespace
 
+State Profile::brake_second_start() const noexcept {
+  if (brake_j[1] == 0.0 && brake_t[1] > 0.0) return advance(boundary[0], -brake_t[1], 0.0);
+  return advance(start, brake_t[0], brake_j[0]);
+}
+
 State Profile::at_time(double time, double* jerk) const noexcept {
   if (time <= 0.0) {
     if (jerk) *jerk = brake_t[0] > 0.0 ? brake_j[0] : brake_t[1] > 0.0 ? brake_j[1] : j[0];
@@ -92,15 +97,17 @@ State Profile::at_time(double time, double* jerk) const noexcept {
   }
   const double left = duration - time;  // (exact in the second half of the profile)
   // Inside the brake pre-trajectory.
-  State s = start;
-  for (std::size_t k = 0; k < kBrakePhases; ++k) {
-    if (time < brake_t[k]) {
-      if (jerk) *jerk = brake_j[k];
-      return advance(s, time, brake_j[k]);
-    }
-    s = advance(s, brake_t[k], brake_j[k]);
-    time -= brake_t[k];
+  if (time < brake_t[0]) {
+    if (jerk) *jerk = brake_j[0];
+    return advance(start, time, brake_j[0]);
   }
+  time -= brake_t[0];
+  if (time < brake_t[1]) {
+    if (jerk) *jerk = brake_j[1];
+    return brake_j[1] == 0.0 ? advance(boundary[0], time - brake_t[1], 0.0)
+                             : advance(brake_second_start(), time, brake_j[1]);
+  }
+  time -= brake_t[1];
   const detail::PhaseMiddle middle = detail::phase_middle(t);
   if (time >= middle.begin) {
     // From the phase holding the middle on, the time is measured back from the end and the

@@ -99,6 +99,13 @@ void replan_synchronized_at(const Trajectory<kDynamicDOFs>& first, double t,
   r.T = first.duration();
   r.replan = r.input;
   first.at_time(t, r.replan.current);
+  // An axis whose own profile ended before t arrived early (the synchronization lets it, at a
+  // moving target: it moves on with the target's motion) and is past its target: it is left out
+  // of the replan, as a loop holds it (Generator::update, passed_target). Planned anew it would
+  // come back (44 s from 3.6e-159 m past a target at 0.23 m/s, 1e-164 s before the end).
+  for (std::size_t k = 0; k < r.replan.size(); ++k) {
+    if (first.profile(k).duration < t) r.replan.enabled[k] = false;
+  }
   Trajectory<kDynamicDOFs> again;
   r.result = generator.calculate(r.replan, again);
   r.duration = 0.0;
@@ -110,6 +117,7 @@ void replan_synchronized_at(const Trajectory<kDynamicDOFs>& first, double t,
   // shorter than that is no resolved motion: the solver does not see it).
   double spread = 0.0;
   for (std::size_t k = 0; k < r.replan.size(); ++k) {
+    if (!r.replan.enabled[k]) continue;
     const AxisProblem p{r.replan.current[k], r.replan.target[k], r.replan.limits[k],
                         r.replan.interface[k]};
     spread = std::max({spread, duration_spread(p), position_rounding_time(p)});

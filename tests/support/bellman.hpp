@@ -61,7 +61,7 @@ void replan(const AxisProblem& problem, const AxisSolution& first, std::size_t k
             OneAxisReplan& out);
 
 // One replan of time-synchronized axes (Generator::calculate) from the states at t of the
-// first synchronized trajectory.
+// first synchronized trajectory (the axes that arrived before t left out: held, as in a loop).
 struct SynchronizedReplan {
   std::size_t index = 0;  // the problem
   std::size_t axes = 0;

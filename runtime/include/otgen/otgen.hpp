@@ -231,8 +231,14 @@ class Generator {
     using Clock = std::chrono::steady_clock;
     const Clock::time_point begin = Clock::now();
     Result r = plan(input, trajectory);
+    // Never a wrong ok: every profile finite and starting from its axis' current state (a
+    // profile built in another frame that kept that frame's start would command a jump).
     for (std::size_t k = 0; !is_error(r) && k < trajectory.size(); ++k) {
-      if (!trajectory.profiles_[k].finite()) r = Result::ErrorNoProfile;
+      const Profile& p = trajectory.profiles_[k];
+      const State& s = input.current[k];
+      if (!p.finite() || p.start.p != s.p || p.start.v != s.v || p.start.a != s.a) {
+        r = Result::ErrorNoProfile;
+      }
     }
     trajectory.calculation_duration_ =
         std::chrono::duration<double, std::micro>(Clock::now() - begin).count();
@@ -487,7 +493,7 @@ class Generator {
   }
 
   Result plan_fixed(const InputParameter<DOFs>& input, Trajectory<DOFs>& trajectory,
-                    const bool* moving = nullptr, bool hold_passed = true) noexcept {
+                    const bool* moving = nullptr) noexcept {
     static_assert(kCapacity <= kMaxSynchronizedAxes);
     const std::size_t n = input.size();
     if (n > kCapacity) return Result::ErrorInvalidInput;
@@ -504,15 +510,12 @@ class Generator {
     const Synchronization sync = input.synchronization;
     const bool phase = sync == Synchronization::Phase || sync == Synchronization::StraightLine;
 
-    // Which axes are synchronized; the others (free) take their own optimum; disabled ones and
-    // those that have passed their moving target (passed_target: by what an early arrival may
-    // take, kEarlyArrivalSeconds, or in a replan of a loop its arrival slack) hold their
+    // Which axes are synchronized; the others (free) take their own optimum; disabled ones and,
+    // in a replan of a loop, those that have passed their target (passed_target) hold their
     // motion.
     std::array<AxisProblem, kCapacity> problems;
     std::array<bool, kCapacity> synchronized{};
     std::array<bool, kCapacity> held{};
-    std::array<double, kCapacity> past;  // time_past_target
-    past.fill(-1.0);
     std::size_t synchronized_count = 0;
     for (std::size_t k = 0; k < n; ++k) {
       problems[k] = {input.current[k], input.target[k], input.limits[k], input.interface[k],
@@ -522,8 +525,7 @@ class Generator {
       const Result r = complete_limits(problems[k]);
       if (is_error(r)) return r;
       // (Not in an interception's frame, `moving`, where a met target is at rest.)
-      past[k] = moving ? -1.0 : time_past_target(problems[k]);
-      held[k] = passed_target_held(past[k], hold_passed);
+      held[k] = arrival_slack_ > 0.0 && !moving && passed_target(problems[k], arrival_slack_);
       if (held[k]) continue;
       synchronized[k] = is_synchronized(input, k, moving);
       synchronized_count += synchronized[k] ? 1 : 0;
@@ -617,13 +619,6 @@ class Generator {
       if (free_minimum[k] >= 0.0) trajectory.min_durations_[k] = free_minimum[k];
       trajectory.duration_ = std::max(trajectory.duration_, trajectory.profiles_[k].duration);
     }
-    // An axis held past its target that the others' motion would carry beyond an early arrival:
-    // planned again, every axis planned (bounded: once).
-    for (std::size_t k = 0; k < n && hold_passed && arrival_slack_ == 0.0; ++k) {
-      if (held[k] && input.enabled[k] && past[k] + trajectory.duration_ > kEarlyArrivalSeconds) {
-        return plan_fixed(input, trajectory, moving, false);
-      }
-    }
     return r;
   }
 
@@ -666,22 +661,20 @@ class Generator {
             std::span<double>(trajectory.min_durations_.data() + first, count)};
   }
 
-  // How long the start has been past its moving target (the target continued with its
-  // acceleration, to kPassedTargetUlps of each component's magnitude), or -1 where it is not on
-  // that continuation: an axis that arrived early in the plan being followed (the
-  // synchronization lets it), read back past its target. Planned anew it would have to come back
-  // (105 s for 3.2e-11 s left; 44 s for 1.6e-158 s past, a plan 1e-164 s before the end of one
-  // that lasted 1.6e-158 s); held, it keeps its motion (passed_target_held).
-  static double time_past_target(const AxisProblem& p) noexcept {
+  // Whether the start is the target continued with its acceleration for at most `slack`
+  // seconds, to kPassedTargetUlps of each component's magnitude: an axis that arrived early in
+  // the plan being followed (the synchronization lets it), read back past its target. Planned
+  // anew it would have to come back (105 s for 3.2e-11 s left); it holds its motion instead.
+  static bool passed_target(const AxisProblem& p, double slack) noexcept {
     const State& s = p.start;
     const State& f = p.target;
-    if (p.free.any() || (f.v == 0.0 && f.a == 0.0)) return -1.0;
+    if (p.free.any() || (f.v == 0.0 && f.a == 0.0)) return false;
     const double ulps = kPassedTargetUlps * std::numeric_limits<double>::epsilon();
     const bool position = p.interface == Interface::Position;
     // The time past the target: from the velocity where the target accelerates, else from the
     // position.
     const double tau = f.a != 0.0 ? (s.v - f.v) / f.a : position ? (s.p - f.p) / f.v : 0.0;
-    if (!(tau >= 0.0)) return -1.0;
+    if (!(tau >= 0.0 && tau <= slack)) return false;
     const auto near = [ulps](double x, double y, double scale) {
       return std::abs(x - y) <= ulps * std::max({std::abs(x), std::abs(y), scale});
     };
@@ -691,21 +684,9 @@ class Generator {
     // position moves at the velocity meanwhile: 4e-16 m at 193 m/s, 3.2e-12 s past.)
     const double timing =
         f.a != 0.0 ? ulps * std::max(std::abs(s.v), std::abs(f.v)) / std::abs(f.a) : 0.0;
-    const bool on =
-        near(s.a, f.a, 0.0) && near(s.v, v, std::abs(f.v)) &&
-        (!position || std::abs(s.p - p_past) <=
-                          ulps * std::max(std::abs(s.p), std::abs(f.p)) + std::abs(v) * timing);
-    return on ? tau : -1.0;
-  }
-
-  // Whether an axis `tau` past its moving target holds its motion: in a replan of a loop up to
-  // the arrival slack; else where it is past (not on the target itself: Step 1's zero duration,
-  // then its loops) by at most what an early arrival may take, kEarlyArrivalSeconds, and
-  // (`drift_checked`) the trajectory then ends within that too (else it is planned again
-  // without: held through another axis' long motion it would drift off its target).
-  bool passed_target_held(double tau, bool drift_checked) const noexcept {
-    if (arrival_slack_ > 0.0) return tau >= 0.0 && tau <= arrival_slack_;
-    return drift_checked && tau > 0.0 && tau <= kEarlyArrivalSeconds;
+    return near(s.a, f.a, 0.0) && near(s.v, v, std::abs(f.v)) &&
+           (!position || std::abs(s.p - p_past) <=
+                             ulps * std::max(std::abs(s.p), std::abs(f.p)) + std::abs(v) * timing);
   }
 
   static Profile hold(const State& s) noexcept {

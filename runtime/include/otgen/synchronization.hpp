@@ -63,12 +63,6 @@ struct DurationRequest {
   double arrival_slack = 0.0;
 };
 
-// Seconds by which an axis that has no profile of the synchronization time may always arrive
-// early (tolerances.hpp, kSynchronizationArrival): below any control cycle's resolution. At a
-// moving target it then moves on with the target's motion, so a plan from its state after that
-// (Generator::calculate) finds it past its target by as long, and holds its motion as arrived.
-inline constexpr double kEarlyArrivalSeconds = 1e-9;
-
 // The smallest duration, at least every axis' minimum and request.minimum, a multiple of
 // request.step when that is positive, in no axis' inoperative interval. A multiple that falls
 // into an interval is replaced by the first multiple at or after the interval's end.

@@ -141,6 +141,12 @@ struct Profile {
   // profile is then known to the rounding of the remainder, not of the time elapsed.
   State at_time(double time, double* jerk = nullptr) const noexcept;
   State final_state() const noexcept { return boundary[kPhases]; }
+  // The state where the brake's second piece begins. A hold (a brake that ramps onto an
+  // acceleration limit and holds it) is integrated back from where the phases begin,
+  // boundary[0], whose acceleration the brake ended on the limit exactly: a + j t after the ramp
+  // is the limit only to its rounding (4.3e-13 m/s^2 off amin = -4.3e-6 after a ramp from 2231
+  // m/s^2, which a hold of 7e5 s carried to 8e-8 m/s). Otherwise the first piece's end.
+  State brake_second_start() const noexcept;
   // Every duration, jerk and boundary state finite (never true of a profile returned as ok
   // with a value that overflowed: the solve answers ErrorNoProfile instead).
   bool finite() const noexcept;
