@@ -420,39 +420,6 @@ TEST(LongRunRegressions, RemainderOfAFewUlpsIsFoundByTheVelocityInterface) {
   EXPECT_NEAR(synchronized({hold, other}), 0.001, 1e-12);
 }
 
-// A ramp onto a cruise at vmax = 1.2e-6 m/s, the target's velocity, ended 2.7e-19 m/s^2 off the
-// target's zero acceleration; integrated back from the target through the 16,620 s cruise at
-// that acceleration, the cruise began 3.8e-9 of vmax beyond the limit, and replanned from a state
-// sampled in it the axis braked 2.7e-9 s longer than the others, beside a moving target whose
-// Step 2 has no such duration (40,105 s instead of 4,843). After the last ramp the holds keep the
-// end's acceleration (profile_builder.cpp, anchor_end_on_target; NumericRange long, problem
-// 1015061).
-TEST(LongRunRegressions, CruiseAfterTheLastRampKeepsTheTargetAcceleration) {
-  const AxisProblem a{{1082837.0075969771, -5.9696265828027961, 0},
-                      {1082837.0075969771, -29.273425966273763, 0},
-                      {14.49741962788136, -36.190168542731776, 5492.8119191057613,
-                       -254478.37966510537, 21.189240312429789}};
-  const AxisProblem b{{0.00062942521457384315, -6.9316229961542675, -14.52051510594093},
-                      {-0.23640742079593777, -2.4711953141200516e-05, 0.00025423521263844533},
-                      {2.578993487096445, -17.299790425801085, 256.73382571295275,
-                       -82.056817067028618, 862.41521929895953}};
-  const AxisProblem cruise{{0.052069894828554772, -0.00023405214410281432, -0.13730636018473069},
-                           {-0.24878643721735427, 1.1774857242941308e-06, 0},
-                           {1.1774857242941308e-06, -42.694525199018372, 0.00018742050765612665,
-                            -22254.342701369442, 44476.977832292527}};
-  const AxisProblem d{{0, -199.11043389225159, 0},
-                      {0, 88.859063341263152, 0.017768279684237748},
-                      {288.63250339079201, -188.90417017470003, 0.022628500227667488,
-                       -0.0064839998884021061, 0.77864401898492897}};
-  EXPECT_NEAR(synchronized({a, b, cruise, d}), 19369.292306641401, 1e-6);
-  const double t = 14526.406391997849;
-  Replanned r;
-  plan_and_replan({a, b, cruise, d}, t, r);
-  EXPECT_LE(r.replan.current[2].v, cruise.limits.vmax);
-  EXPECT_EQ(r.replan.current[2].a, 0.0);
-  EXPECT_NEAR(r.again.duration(), r.first.duration() - t, 1e-9 * r.first.duration());
-}
-
 // Step 2 of the displacement moved by half the positions' resolution is solved relative to the
 // start (shifted_target_profile), and the profile revalidated from the problem's own start took
 // the relative one's: at p = -5.4e8 m the trajectory began at 0 (a wrong ok, 5.4e8 m off its

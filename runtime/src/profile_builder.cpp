@@ -39,13 +39,6 @@ void anchor_end_on_target(const AxisProblem& problem, Profile& p) noexcept {
   if (problem.interface == Interface::Position) end.p = problem.target.p;
   if (!problem.free.velocity) end.v = problem.target.v;  // (a free one ends as integrated)
   if (!problem.free.acceleration) end.a = problem.target.a;
-  // After the last ramp the acceleration is the end's: the holds there keep it exactly, as the
-  // chain integrated back from the end assumes. (Their forward values are the last ramp's end,
-  // rounded: integrated back through a hold of 16 620 s at -2.7e-19 m/s^2, a cruise onto
-  // vmax = 1.2e-6 m/s at its target's zero acceleration lay 3.8e-9 of vmax beyond it.)
-  for (std::size_t k = kPhases; k-- > 0 && !(p.j[k] != 0.0 && p.t[k] > 0.0);) {
-    p.boundary[k].a = end.a;
-  }
   const std::size_t middle = phase_middle(p.t).phase;
   // The velocity's rounding scale: the durations come from the case's equations in units where
   // the whole swing is O(1), so a phase's velocity change is known to a few ulps of that swing,
