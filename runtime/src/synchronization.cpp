@@ -365,6 +365,19 @@ bool stretched_nearest(const AxisProblem& problem, const AxisSolution& s, double
   return false;
 }
 
+// The positions' own resolution (kPositionUlps of their magnitude) where it is at least
+// kUnresolvedMotion of the motion (the larger of the displacement and the distance the start
+// and target velocities cover over `duration`), else 0: the positions resolve the motion.
+double unresolved_resolution(const AxisProblem& problem, double duration) noexcept {
+  if (problem.interface != Interface::Position || problem.free.any()) return 0.0;
+  const double resolution = tolerance::kPositionUlps * tolerance::kEpsilon *
+                            std::max(std::abs(problem.start.p), std::abs(problem.target.p));
+  const double dp = problem.target.p - problem.start.p;
+  const double covered = (std::abs(problem.start.v) + std::abs(problem.target.v)) / 2 * duration;
+  return resolution >= tolerance::kUnresolvedMotion * std::max(std::abs(dp), covered) ? resolution
+                                                                                      : 0.0;
+}
+
 // Where the positions do not resolve the motion (kUnresolvedMotion: a remainder of 0.001 s at
 // 3e-6 m/s, 1e7 m from the origin, moves 1.5 ulps), the position equation Step 2 solves with the
 // others is rounding: the problem's Step 2 with the velocity interface (the same limits, the end
@@ -374,12 +387,7 @@ bool stretched_nearest(const AxisProblem& problem, const AxisSolution& s, double
 // ramp of such a remainder had no position profile of its duration.
 bool unresolved_position_profile(const AxisProblem& problem, double duration, Direction first,
                                  std::size_t& shapes_evaluated, Profile& out) noexcept {
-  if (problem.interface != Interface::Position || problem.free.any()) return false;
-  const double resolution = tolerance::kPositionUlps * tolerance::kEpsilon *
-                            std::max(std::abs(problem.start.p), std::abs(problem.target.p));
-  const double covered = (std::abs(problem.start.v) + std::abs(problem.target.v)) / 2 * duration;
-  const double dp = problem.target.p - problem.start.p;
-  if (!(resolution >= tolerance::kUnresolvedMotion * std::max(std::abs(dp), covered))) return false;
+  if (!(unresolved_resolution(problem, duration) > 0.0)) return false;
   AxisProblem velocity = problem;
   velocity.interface = Interface::Velocity;
   Profile profile;
@@ -400,14 +408,9 @@ bool unresolved_position_profile(const AxisProblem& problem, double duration, Di
 bool shifted_target_profile(const AxisProblem& problem, double duration, Direction first,
                             detail::Step2Resorts resorts, std::size_t& shapes_evaluated,
                             Profile& out) noexcept {
-  if (problem.interface != Interface::Position || problem.free.any()) return false;
-  const double resolution = tolerance::kPositionUlps * tolerance::kEpsilon *
-                            std::max(std::abs(problem.start.p), std::abs(problem.target.p));
+  const double resolution = unresolved_resolution(problem, duration);
+  if (!(resolution > 0.0)) return false;
   const double dp = problem.target.p - problem.start.p;
-  const double covered = (std::abs(problem.start.v) + std::abs(problem.target.v)) / 2 * duration;
-  if (!(resolution >= tolerance::kUnresolvedMotion * std::max(std::abs(dp), covered))) {
-    return false;
-  }
   AxisProblem relative = problem;
   relative.start.p = 0.0;
   Profile profile;

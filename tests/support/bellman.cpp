@@ -100,9 +100,11 @@ void replan_synchronized_at(const Trajectory<kDynamicDOFs>& first, double t,
   r.replan = r.input;
   first.at_time(t, r.replan.current);
   // An axis whose own profile ended before t arrived early (the synchronization lets it, at a
-  // moving target: it moves on with the target's motion) and is past its target: it is left out
-  // of the replan, as a loop holds it (Generator::update, passed_target). Planned anew it would
-  // come back (44 s from 3.6e-159 m past a target at 0.23 m/s, 1e-164 s before the end).
+  // moving target: it moves on with the target's motion) and is past its target, or holds its
+  // target at rest: it has no remainder to replan, and is left out (held). Planned anew from past
+  // a moving target it would come back (44 s from 3.6e-159 m past a target at 0.23 m/s, 1e-164 s
+  // before the end); a loop holds such an axis within its arrival slack (Generator::update,
+  // passed_target).
   for (std::size_t k = 0; k < r.replan.size(); ++k) {
     if (first.profile(k).duration < t) r.replan.enabled[k] = false;
   }
