@@ -145,10 +145,11 @@ bool try_case(const Family& family, const AxisProblem& problem, const detail::Sc
 // then the other direction; where none does, again with refinement (only the cases that had
 // a plausible candidate), then with the polynomials' touching points. Counts every case
 // tried in `tried`: at most 6 * cases (2 * cases per pass; the preferred case replaces its
-// plain try).
+// plain try). `first_plain_only`: the preferred case and the plain pass toward `first` only
+// (Step2Resorts::FirstPlainPass), at most cases + 1.
 bool search(const AxisProblem& problem, double duration, Profile& out, Direction first,
-            int preferred_slot, const detail::PositionShapeOrder& order,
-            std::size_t& tried) noexcept {
+            int preferred_slot, const detail::PositionShapeOrder& order, std::size_t& tried,
+            bool first_plain_only = false) noexcept {
   const detail::Scale scale = detail::scale_of(problem, duration);
   const Family& family =
       problem.interface == Interface::Velocity ? kVelocityFamily : kPositionFamily;
@@ -177,7 +178,9 @@ bool search(const AxisProblem& problem, double duration, Profile& out, Direction
   // A refined candidate is second choice: its long holds keep less of the final state's
   // accuracy than a candidate that validates as it is, so every case is tried plain first.
   for (const Pass pass : {Pass::Plain, Pass::Refined, Pass::Touching}) {
+    if (first_plain_only && pass != Pass::Plain) break;
     for (const Direction direction : {first, second}) {
+      if (first_plain_only && direction == second) break;
       for (int n = 0; n < cases; ++n) {
         const int i = order[static_cast<std::size_t>(n)];
         bool& may_refine = refinable[side(direction)][i];
@@ -431,15 +434,17 @@ bool wait_then_depart(const AxisProblem& problem, double duration, const Profile
 // crosses its limit) and braked.
 bool search_shapes(const AxisProblem& problem, double duration, Profile& out, Direction first,
                    int preferred_slot, const detail::PositionShapeOrder& order, std::size_t& tried,
-                   bool settle = true) noexcept {
+                   detail::Step2Resorts resorts = detail::Step2Resorts::All) noexcept {
+  const bool settle = resorts == detail::Step2Resorts::All;
+  const bool first_plain_only = resorts == detail::Step2Resorts::FirstPlainPass;
   if (!detail::start_outside_limits(problem)) {
-    return search(problem, duration, out, first, preferred_slot, order, tried) ||
+    return search(problem, duration, out, first, preferred_slot, order, tried, first_plain_only) ||
            final_piece(problem, duration, out, tried) ||
            (settle &&
             settle_then_search(problem, duration, out, first, preferred_slot, order, tried));
   }
   return (!detail::start_beyond_limits(problem) &&
-          search(problem, duration, out, first, preferred_slot, order, tried)) ||
+          search(problem, duration, out, first, preferred_slot, order, tried, first_plain_only)) ||
          braked_search(problem, duration, out, first, preferred_slot, order, tried);
 }
 
@@ -523,8 +528,7 @@ Result solve_fixed_duration(const AxisProblem& problem, double duration, Profile
           : kPositionIndexOrder;
   std::size_t unused = 0;
   std::size_t& tried = shapes_tried ? *shapes_tried : unused;
-  return search_shapes(problem, duration, out, first, preferred_slot, order, tried,
-                       resorts == Step2Resorts::All) ||
+  return search_shapes(problem, duration, out, first, preferred_slot, order, tried, resorts) ||
                  arrive_and_wait(problem, duration, own_optimum, out) ||
                  wait_then_depart(problem, duration, own_optimum, out) ||
                  (resorts == Step2Resorts::All &&

@@ -603,12 +603,20 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     // The axes whose valid profiles block that minimum go first: they are the ones that
     // usually have no profile of it.
     std::array<bool, kMaxSynchronizedAxes> blocked{};
+    bool sliver = false;  // (tolerance::kSliverInterval)
     for (std::size_t i = 0; i < active; ++i) {
-      blocked[axis_of[i]] = blocking(slowest, {&reachable[i], 1}) != nullptr;
+      const Interval* z = blocking(slowest, {&reachable[i], 1});
+      blocked[axis_of[i]] = z != nullptr;
+      if (z &&
+          std::min(slowest - z->begin, z->end - slowest) <= tolerance::kSliverInterval * slowest) {
+        sliver = true;
+      }
     }
-    // (On the chance that it works: without Step 2's second searches, fixed_duration.hpp.)
-    if (!is_error(profiles_of_duration(axes, slowest, blocked, nullptr,
-                                       detail::Step2Resorts::WithoutSecondSearch, early))) {
+    // (On the chance that it works: without Step 2's second searches, fixed_duration.hpp; deep
+    // inside wide intervals with its first plain pass only.)
+    const detail::Step2Resorts resorts =
+        sliver ? detail::Step2Resorts::WithoutSecondSearch : detail::Step2Resorts::FirstPlainPass;
+    if (!is_error(profiles_of_duration(axes, slowest, blocked, nullptr, resorts, early))) {
       duration = slowest;
       return Result::Working;
     }

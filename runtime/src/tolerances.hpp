@@ -138,6 +138,14 @@ inline constexpr double kSynchronizationRounding = 1e-10;
 // cycles of seven axes), while the synchronization's relative rounding shrinks with the
 // remainder. A nanosecond is below any control cycle's resolution.
 inline constexpr double kSynchronizationArrival = 1e-9;
+// ... and the slowest axis' minimum that another axis' inoperative interval holds is searched for
+// with every shape and pass (the chance that the interval is no real one) where it lies within
+// this of the interval's nearer end, relative: there a tangent root split by rounding into two
+// valid profiles leaves a sliver (in the default tests 399 of 400 minima this close had a
+// profile). Deeper inside, only the previous cycle's shape and the plain pass toward the
+// optimum's direction are tried (Step2Resorts::FirstPlainPass): of 640 minima there that had a
+// profile, 639 had it by those, and of the reference sets' 372, none had one.
+inline constexpr double kSliverInterval = 1e-6;
 // ... and a valid Step-1 profile within this many ulps of the synchronization time is of that
 // time (the slowest axis' minimum, an interval's end; a few operations apart).
 inline constexpr double kSameDurationUlps = 4.0;
