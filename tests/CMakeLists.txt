@@ -41,6 +41,13 @@ add_executable(otgen_bellman_census tools/bellman_census.cpp support/bellman.cpp
 target_include_directories(otgen_bellman_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(otgen_bellman_census PRIVATE otgen_runtime otgen_verifier)
 
+# Diagnostic program, not a test: census of the Step-2 shapes that give time synchronization's
+# profiles, for the order of runtime/src/step2_order.hpp (tools/step2_shape_census.cpp).
+add_executable(otgen_step2_census tools/step2_shape_census.cpp support/sync_property.cpp)
+target_include_directories(otgen_step2_census PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${OTGEN_GENERATED_ROOT})
+target_link_libraries(otgen_step2_census PRIVATE otgen_runtime otgen_verifier)
+
 # libFuzzer target of the problem-file path (clang only; see tests/fuzz/CMakeLists.txt).
 option(OTGEN_BUILD_FUZZ "Build the libFuzzer target in tests/fuzz (needs clang)" OFF)
 if(OTGEN_BUILD_FUZZ)
