@@ -8,20 +8,23 @@
 #include "generated/case_types.hpp"
 #include "generated/velocity_step1_ud_acc0.hpp"
 #include "generated/velocity_step1_ud_none.hpp"
+#include "generated/velocity_step1_ud_none_negative_peak.hpp"
 
 namespace otgen::generated {
 
-inline constexpr int kVelocityStep1CaseCount = 2;
+inline constexpr int kVelocityStep1CaseCount = 3;
 
 // The cases by name; the value is the case index.
 enum class VelocityStep1Case : std::uint8_t {
   UdAcc0 = 0,
   UdNone = 1,
+  UdNoneNegativePeak = 2,
 };
 
-inline constexpr std::array<CaseInfo, 2> kVelocityStep1Cases = {{
+inline constexpr std::array<CaseInfo, 3> kVelocityStep1Cases = {{
     {"velocity_step1_ud_acc0", "UD", "ACC0", CaseSigns::UD, {true, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}, false},
     {"velocity_step1_ud_none", "UD", "NONE", CaseSigns::UD, {false, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}, false},
+    {"velocity_step1_ud_none_negative_peak", "UD", "NONE_NEGATIVE_PEAK", CaseSigns::UD, {false, false, false}, FinalPiece::None, 0, {1, 0, -1, 0, 0, 0, 0}, false, {}, false},
 }};
 
 // Fills the case's polynomial and returns its degree; 0 for explicit cases.
@@ -34,9 +37,10 @@ inline int velocity_step1_polynomial([[maybe_unused]] int index, [[maybe_unused]
 
 // The cases' durations by case index: a table, not a switch, which would inline every
 // case into one function whose register saves each call would pay.
-inline constexpr std::array<DurationsFunction, 2> kVelocityStep1Durations = {{
+inline constexpr std::array<DurationsFunction, 3> kVelocityStep1Durations = {{
     &velocity_step1_ud_acc0_durations,
     &velocity_step1_ud_none_durations,
+    &velocity_step1_ud_none_negative_peak_durations,
 }};
 
 // Durations for the root u (ignored by explicit cases); false where singular.

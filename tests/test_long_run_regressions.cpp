@@ -471,5 +471,39 @@ TEST(LongRunRegressions, BrakeHoldKeepsItsLimit) {
   EXPECT_NEAR(r.again.duration(), r.first.duration() - t, 1e-9 * r.first.duration());
 }
 
+// A velocity axis accelerating toward a target that accelerates too (a0 = 1.09, af = 0.80 m/s^2,
+// from -0.297 to -0.196 m/s): besides its optimum (a ramp up to a peak of 1.30 and down,
+// 0.0922 s) it meets the target by a ramp down to a low of +0.379 and up again (0.148 s) or to
+// -0.379 and up (0.345 s). The velocity interface's Step 1 had only the positive root of the
+// peak, which in the Down direction is the long profile: (0.0922, 0.345) looked inoperative.
+// A loop that followed the 0.148 s profile, synchronized with two position axes, got
+// ErrorSynchronization once Step 2 no longer searched every pass at the slowest minimum inside
+// that interval (ClosedLoop.MeasuredThreeAxes long, loop 16995). The ramp to a negative peak is
+// derived now (UD NONE_NEGATIVE_PEAK, Down: the ramp down to the positive low).
+TEST(LongRunRegressions, VelocityAxisRampsDownToAPositiveLowToo) {
+  const AxisProblem v{{-0.92777943260096585, -0.29665951981467131, 1.0948382825754968},
+                      {-0.92777943260096585, -0.19560930456950021, 0.80230178520588957},
+                      {0.73550231872502436, -0.51677716856617484, 2.2234950166121785,
+                       -1.9484090593194923, 7.6969430414702904},
+                      Interface::Velocity};
+  AxisSolution solution;
+  ASSERT_EQ(solve_axis(v, solution), Result::Working);
+  ASSERT_EQ(solution.valid_count, 3u);
+  // The ramp down to the low and up: (a0 - low) / j + (af - low) / j, the low from the velocity
+  // change, (a0^2 + af^2) / 2 - low^2 = j (vf - v0).
+  const double j = v.limits.jmax, a0 = v.start.a, af = v.target.a;
+  const double low = std::sqrt((a0 * a0 + af * af) / 2 - j * (v.target.v - v.start.v));
+  const Profile& down = solution.valid[1];
+  EXPECT_EQ(down.direction, Direction::Down);
+  EXPECT_NEAR(down.duration, (a0 - low + af - low) / j, 1e-12);
+  EXPECT_NEAR(down.final_state().v, v.target.v, 1e-12);
+  EXPECT_NEAR(down.final_state().a, v.target.a, 1e-12);
+  // Synchronized with a position axis whose minimum (0.129 s) lies between the optimum and it.
+  const AxisProblem p{{-0.54267780063019011, 0.00082130901349861455, -0.026673699948066114},
+                      {-0.54272, 0, 0},
+                      {2.2550467704482484, -1.9839893314648458, 2.1731090211642443,
+                       -1.6266335689923639, 0.88986797831890774}};
+  EXPECT_NEAR(synchronized({p, v}), 0.12912698220152782, 1e-9);
+}
 }  // namespace
 }  // namespace otgen::testing

@@ -180,6 +180,21 @@ bool kroeger_scaled_limits_hold(const std::vector<AxisProblem>& axes, const Phas
 // ---------------------------------------------------------------------------------------
 // Names
 
+// A phase of no duration carries no jerk once scaled: the reference's jmax on it, times a ratio
+// of 5.13, exceeded the other axis' jmax in a segment the limits' check skips (the independent
+// verifier does not; ClosedLoop.MeasuredTwoAxes long, loop 10954, straight-line).
+TEST(PhaseSynchronization, ScaledPhasesOfNoDurationCarryNoJerk) {
+  Profile reference;
+  reference.t = {0.5, 0.25, 0.5, 0.0, 0.0, 0.0, 0.0};
+  reference.j = {1.0, 0.0, -1.0, 0.0, -1.0, 0.0, 1.0};
+  reference.duration = 1.25;
+  Profile scaled;
+  scale_profile(reference, 0.0, 5.13, State{0.0, 0.0, 0.0}, 1.0, scaled);
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    EXPECT_EQ(scaled.j[k], reference.t[k] > 0.0 ? 5.13 * reference.j[k] : 0.0) << "phase " << k;
+  }
+}
+
 TEST(PhaseSynchronization, Names) {
   EXPECT_STREQ(synchronization_name(Synchronization::None), "none");
   EXPECT_STREQ(synchronization_name(Synchronization::Time), "time");

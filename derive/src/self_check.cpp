@@ -56,7 +56,9 @@ struct Instance {
 
 Instance step1_instance(const CaseDerivation& c, const Symbols& s) {
   Instance in;
-  const ex a0 = numeric(1, 4), v0 = numeric(-1, 3);
+  // (A negative peak: the ramp up from a0 = -1 ends at -1/2, the ramp down at -7/4.)
+  const bool negative_peak = c.limits.find("NEGATIVE_PEAK") != std::string::npos;
+  const ex a0 = negative_peak ? ex(-1) : ex(numeric(1, 4)), v0 = numeric(-1, 3);
   in.t = true_durations(c, a0);
   if (c.family == "velocity_step1") {
     for (std::size_t k = 3; k < 7; ++k) in.t[k] = 0;  // one ramp up, a plateau, one down

@@ -146,7 +146,11 @@ void scale_profile(const Profile& reference, double reference_target_p, double r
   out.brake_t = {};
   out.brake_j = {};
   out.start = start;
-  for (std::size_t i = 0; i < kPhases; ++i) out.j[i] = ratio * reference.j[i];
+  // (A phase of no duration carries no jerk: scaled, the reference's could exceed the axis'
+  // jmax in a segment that the limits' check skips and a verifier does not.)
+  for (std::size_t i = 0; i < kPhases; ++i) {
+    out.j[i] = reference.t[i] > 0.0 ? ratio * reference.j[i] : 0.0;
+  }
   for (std::size_t i = 0; i <= kPhases; ++i) {
     const State& r = reference.boundary[i];
     out.boundary[i] = {target_p + ratio * (r.p - reference_target_p), ratio * r.v, ratio * r.a};

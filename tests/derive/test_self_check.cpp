@@ -21,7 +21,8 @@ TEST(SelfCheck, EveryStep1CasePasses) {
 TEST(SelfCheck, EveryCaseOfEveryFamilyPasses) {
   const Symbols s;
   const auto all = derive_all(s);
-  ASSERT_EQ(all.size(), 22u + 2u + 7u + derive_position_step2(s).size() +
+  // (The velocity interface's Step 1: ACC0, NONE and NONE with a negative peak.)
+  ASSERT_EQ(all.size(), 22u + 3u + 7u + derive_position_step2(s).size() +
                             derive_velocity_step2(s).size() + derive_free_step1(s).size());
   for (const auto& c : all) EXPECT_EQ(self_check(c, s), "") << c.solver_name();
 }
