@@ -27,8 +27,11 @@ namespace otgen {
 
 namespace {
 
-// Slots of the velocity interface: its two cases in both directions (all evaluated).
+// Slots of the velocity interface: its cases in both directions (all evaluated but the negative
+// peak where it cannot be valid: evaluate_velocity).
 constexpr std::size_t kVelocityCases = generated::kVelocityStep1CaseCount;
+constexpr int kNegativePeakCase =
+    static_cast<int>(generated::VelocityStep1Case::UdNoneNegativePeak);
 
 // Position slots: the UDDU cases in both directions (0 .. kCaseSlots - 1), the UDUD ones
 // (kCaseSlots .. 2 kCaseSlots - 1), then the lone final ramp, hold and cruise, the final
@@ -645,6 +648,10 @@ struct Search {
   // The velocity interface: explicit cases only.
   void evaluate_velocity(std::uint8_t slot, const generated::CaseInput& in) noexcept {
     const int case_index = static_cast<int>(slot % kVelocityCases);
+    // The ramp up to a negative peak -s and down (t1 = -s - a0, t3 = -s - af) needs a0 and af
+    // below zero; elsewhere its durations are negative, or, with a0 or af at zero, both roots are
+    // zero and UD NONE has the same profile.
+    if (case_index == kNegativePeakCase && !(in.a0 < 0.0 && in.af < 0.0)) return;
     ++solution.cases_evaluated;
     generated::Durations t;
     if (generated::velocity_step1_durations(case_index, in, 0.0, t) &&
