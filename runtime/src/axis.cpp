@@ -314,6 +314,9 @@ static_assert(generated::kPositionStep1CaseCount <= 32);
 // Masks of generated case indices: the UDDU templates (the first kStep1Cases), and the UDUD ones
 // with explicit durations (the next kStep1Cases, degree 0).
 constexpr std::uint32_t kUdduTemplateCases = (std::uint32_t{1} << kStep1Cases) - 1;
+// The lone final pieces (kFinalRampCase .. kFinalRampCase + kFinalCases - 1).
+constexpr std::uint32_t kFinalPieceCases = ((std::uint32_t{1} << kFinalCases) - 1)
+                                           << kFinalRampCase;
 constexpr std::uint32_t kUdudExplicitCases = [] {
   std::uint32_t mask = 0;
   for (std::size_t c = kStep1Cases; c < 2 * kStep1Cases; ++c) {
@@ -682,7 +685,16 @@ struct Search {
       if (every_case) {
         admissible[d] &= ~generated::position_step1_impossible_cases(both[d], margins.input_margin);
       }
+      if (at_rest_to_rest(both[d])) admissible[d] &= ~kFinalPieceCases;
     }
+  }
+
+  // From rest to rest elsewhere (v0 = a0 = vf = af = 0 exactly, dp != 0) no final piece is valid:
+  // each keeps its acceleration of one sign (the lone ramp, empty here; the ramp pair; the ramp,
+  // hold and ramp onto a limit), so its velocity does not come back to zero, or at zero (the lone
+  // hold and cruise, the hold and ramp, whose ramp is empty here), so at v0 = 0 it does not move.
+  static bool at_rest_to_rest(const generated::CaseInput& in) noexcept {
+    return in.v0 == 0.0 && in.a0 == 0.0 && in.vf == 0.0 && in.af == 0.0 && in.dp != 0.0;
   }
 
   // A slot of the fixed-target search, in the direction `side` (0: Up, 1: Down; set_inputs).
