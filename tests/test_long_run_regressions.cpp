@@ -505,5 +505,35 @@ TEST(LongRunRegressions, VelocityAxisRampsDownToAPositiveLowToo) {
                        -1.6266335689923639, 0.88986797831890774}};
   EXPECT_NEAR(synchronized({p, v}), 0.12912698220152782, 1e-9);
 }
+// A start beyond the velocity envelope (v0 = 0.025, a0 = 2.43 m/s^2: ramped to zero acceleration
+// it would pass vmax = 0.494) in the last ramp onto a target that accelerates (af = 3.28 at
+// vf = 0.448): its only direct profile is that lone ramp, 0.148 s, a point of its own. The braked
+// profiles (from 1.90 s on) were not appended because the direct count was odd, so every duration
+// after 0.148 s looked reachable, and a synchronization at the velocity axis' 0.345 s got
+// ErrorSynchronization (no shape has a profile from 0.2 to 1 s). The point now counts as [T, T].
+TEST(LongRunRegressions, LoneRampBeforeTheEnvelopesEdgeIsAPointOfItsOwn) {
+  const AxisProblem a{{-0.54267780063019011, 0.00082130901349861455, -0.026673699948066114},
+                      {-0.54275398430851451, 0, 0},
+                      {2.2550467704482484, -1.9839893314648458, 2.1731090211642443,
+                       -1.6266335689923639, 0.88986797831890774}};
+  const AxisProblem ramp{{-0.058849941027864366, 0.025024213420121337, 2.4255062842878945},
+                         {-0.025421581274010806, 0.44756462010987452, 3.2811594165634315},
+                         {0.49356276003273847, -0.49356276003273847, 10.269829816127711,
+                          -10.269829816127711, 5.7780585057372447}};
+  const AxisProblem v{{-0.92777943260096585, -0.29665951981467131, 1.0948382825754968},
+                      {-0.92777943260096585, -0.19560930456950021, 0.80230178520588957},
+                      {0.73550231872502436, -0.51677716856617484, 2.2234950166121785,
+                       -1.9484090593194923, 7.6969430414702904},
+                      Interface::Velocity};
+  AxisSolution solution;
+  ASSERT_EQ(solve_axis(ramp, solution), Result::Working);
+  ASSERT_EQ(solution.valid_count, 3u);
+  EXPECT_EQ(solution.valid[0].duration, solution.valid[1].duration);
+  // The lone ramp at jmax from a0 to af.
+  EXPECT_NEAR(solution.valid[0].duration, (ramp.target.a - ramp.start.a) / ramp.limits.jmax, 1e-12);
+  EXPECT_GT(solution.valid[2].brake_duration(), 0.0);
+  EXPECT_NEAR(synchronized({a, ramp, v}), solution.valid[2].duration, 1e-9);
+}
+
 }  // namespace
 }  // namespace otgen::testing

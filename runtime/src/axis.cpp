@@ -1018,8 +1018,17 @@ void prepend_brake(const detail::Brake& brake, const State& start, Profile& p) n
 // optimum stays the optimum. Bounded: one more Step-1 search.
 void append_braked(const AxisProblem& rest, const detail::Brake& brake, const State& start,
                    AxisSolution& direct, Step1Cases cases) noexcept {
-  const std::size_t n = direct.valid_count;
-  if (n % 2 != 0 || (rest.target.v == 0.0 && rest.target.a == 0.0)) return;
+  if (rest.target.v == 0.0 && rest.target.a == 0.0) return;
+  std::size_t n = direct.valid_count;
+  // An odd count: the last direct profile is a point of its own, a rigid piece (a lone final ramp
+  // onto a target that accelerates, from a start that then passes vmax: no other direct profile
+  // meets it), [Tn, Tn]; counted twice, so that the braked profiles follow as above (without them
+  // every later duration looked reachable, and none of 0.2 to 1 s had a profile).
+  if (n % 2 != 0) {
+    if (n == kMaxValidProfiles) return;
+    direct.valid[n] = direct.valid[n - 1];
+    ++n;
+  }
   AxisSolution braked;
   if (is_error(solve_inside(rest, braked, nullptr, cases))) return;
   direct.cases_evaluated += braked.cases_evaluated;
