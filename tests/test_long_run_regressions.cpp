@@ -471,6 +471,14 @@ TEST(LongRunRegressions, BrakeHoldKeepsItsLimit) {
   EXPECT_NEAR(r.again.duration(), r.first.duration() - t, 1e-9 * r.first.duration());
 }
 
+// The velocity axis of ClosedLoop.MeasuredThreeAxes long, loop 16995 (the two tests below).
+const AxisProblem kAcceleratingVelocityAxis{
+    {-0.92777943260096585, -0.29665951981467131, 1.0948382825754968},
+    {-0.92777943260096585, -0.19560930456950021, 0.80230178520588957},
+    {0.73550231872502436, -0.51677716856617484, 2.2234950166121785, -1.9484090593194923,
+     7.6969430414702904},
+    Interface::Velocity};
+
 // A velocity axis accelerating toward a target that accelerates too (a0 = 1.09, af = 0.80 m/s^2,
 // from -0.297 to -0.196 m/s): besides its optimum (a ramp up to a peak of 1.30 and down,
 // 0.0922 s) it meets the target by a ramp down to a low of +0.379 and up again (0.148 s) or to
@@ -481,11 +489,7 @@ TEST(LongRunRegressions, BrakeHoldKeepsItsLimit) {
 // that interval (ClosedLoop.MeasuredThreeAxes long, loop 16995). The ramp to a negative peak is
 // derived now (UD NONE_NEGATIVE_PEAK, Down: the ramp down to the positive low).
 TEST(LongRunRegressions, VelocityAxisRampsDownToAPositiveLowToo) {
-  const AxisProblem v{{-0.92777943260096585, -0.29665951981467131, 1.0948382825754968},
-                      {-0.92777943260096585, -0.19560930456950021, 0.80230178520588957},
-                      {0.73550231872502436, -0.51677716856617484, 2.2234950166121785,
-                       -1.9484090593194923, 7.6969430414702904},
-                      Interface::Velocity};
+  const AxisProblem& v = kAcceleratingVelocityAxis;
   AxisSolution solution;
   ASSERT_EQ(solve_axis(v, solution), Result::Working);
   ASSERT_EQ(solution.valid_count, 3u);
@@ -505,6 +509,7 @@ TEST(LongRunRegressions, VelocityAxisRampsDownToAPositiveLowToo) {
                        -1.6266335689923639, 0.88986797831890774}};
   EXPECT_NEAR(synchronized({p, v}), 0.12912698220152782, 1e-9);
 }
+
 // A start beyond the velocity envelope (v0 = 0.025, a0 = 2.43 m/s^2: ramped to zero acceleration
 // it would pass vmax = 0.494) in the last ramp onto a target that accelerates (af = 3.28 at
 // vf = 0.448): its only direct profile is that lone ramp, 0.148 s, a point of its own. The braked
@@ -520,11 +525,7 @@ TEST(LongRunRegressions, LoneRampBeforeTheEnvelopesEdgeIsAPointOfItsOwn) {
                          {-0.025421581274010806, 0.44756462010987452, 3.2811594165634315},
                          {0.49356276003273847, -0.49356276003273847, 10.269829816127711,
                           -10.269829816127711, 5.7780585057372447}};
-  const AxisProblem v{{-0.92777943260096585, -0.29665951981467131, 1.0948382825754968},
-                      {-0.92777943260096585, -0.19560930456950021, 0.80230178520588957},
-                      {0.73550231872502436, -0.51677716856617484, 2.2234950166121785,
-                       -1.9484090593194923, 7.6969430414702904},
-                      Interface::Velocity};
+  const AxisProblem& v = kAcceleratingVelocityAxis;
   AxisSolution solution;
   ASSERT_EQ(solve_axis(ramp, solution), Result::Working);
   ASSERT_EQ(solution.valid_count, 3u);
