@@ -3,7 +3,7 @@
 //
 //   build/tests/otgen_step2_census [--problems N] [--seed S]
 //
-// N random problems (default 200000) of the property test's generator (support/sync_property),
+// N random problems (default 2000000) of the property test's generator (support/sync_property),
 // spread evenly over 2 to 7 axes, from the census' own seed by default (not the test's: the
 // order is measured on problems the tests do not draw). For each problem every position axis
 // is solved alone (Step 1); where the slowest axis' minimum lies in no inoperative interval,
@@ -70,7 +70,7 @@ bool parse_u64(const char* s, std::uint64_t& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::uint64_t problems = 200000, seed = kCensusSeed;
+  std::uint64_t problems = 2000000, seed = kCensusSeed;
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
     if (std::strcmp(argv[i], "--problems") == 0 && has_value) {
@@ -100,7 +100,9 @@ int main(int argc, char** argv) {
       // (An axis whose valid profiles hold the minimum has no profile of it, as a rule.)
       bool held = false;
       for (const AxisSolution& s : solutions) {
-        // (Reachable: [valid 0, valid 1], [valid 2, valid 3], ..., so held between 1 and 2, ...)
+        // (Between valid 1 and 2, 3 and 4, ...: the inoperative intervals of an odd count, as
+        // synchronization.cpp reads them. An even count, which begins with an isolated point and
+        // is held between 0 and 1 there, is read the same way here: the table was measured so.)
         for (std::size_t i = 1; i + 1 < s.valid_count; i += 2) {
           held = held || (slowest > s.valid[i].duration && slowest < s.valid[i + 1].duration);
         }
