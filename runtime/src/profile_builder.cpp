@@ -154,16 +154,25 @@ void level_end(const AxisProblem& problem, Profile& p) noexcept {
   }
   if (ramp == kPhases) return;
   const double residual = a.minus(problem.target.a);
-  if (residual == 0.0 || !(std::abs(residual) <= tolerance::kSnapAcceleration * magnitude)) return;
-  const double shift = -residual / p.j[ramp];
-  if (!(p.t[ramp] + shift > 0.0)) return;
-  if (hold != kPhases) {
-    if (!(p.t[hold] - shift > 0.0)) return;
-    p.t[hold] -= shift;
-  } else {
-    p.duration += shift;
+  if (residual != 0.0) {
+    if (!(std::abs(residual) <= tolerance::kSnapAcceleration * magnitude)) return;
+    const double shift = -residual / p.j[ramp];
+    if (!(p.t[ramp] + shift > 0.0)) return;
+    if (hold != kPhases) {
+      if (!(p.t[hold] - shift > 0.0)) return;
+      p.t[hold] -= shift;
+    } else {
+      p.duration += shift;
+    }
+    p.t[ramp] += shift;
   }
-  p.t[ramp] += shift;
+  // A hold after the last ramp is at af in the segments now, and so in the states: the
+  // validation's level there is the ramp's rounding, which a long hold turns into a velocity
+  // drift, and the states integrated back from the target (anchor_end_on_target) carried it to
+  // the hold's start (a hold of 856 s at -3.3e-14 m/s^2 after a ramp onto a cruise at vmax =
+  // 0.0064 started 2.8e-11 beyond it: replanned from there, the axis braked and arrived 2e-6 s
+  // late).
+  for (std::size_t k = ramp + 1; k < kPhases; ++k) p.boundary[k].a = problem.target.a;
 }
 
 // A ramp onto a velocity limit far smaller than the velocity swing ends on the limit in the
