@@ -110,8 +110,19 @@ bool integrate_candidate(const generated::CaseInput& in, const JerkSigns& jerk_s
   for (std::size_t k = 0; k < kPhases; ++k) {
     out.boundary[k] = s;
     const double h = out.t[k];
-    if (h == 0.0) continue;
     const double j = jerk_signs[k];
+    if (h == 0.0) {
+      // A hold clamped from below zero is rounding only where the velocity it stood for is:
+      // some ulps of the swing, not the wider allowance of the durations' test (1e-10 of a
+      // velocity of 5.1e9 units forgave a hold of -0.19 at aMin, a drop of 0.036 that the
+      // final velocity's tolerance then forgave too: a cruise 2.98e-8 m/s beyond vmax that a
+      // replan braked from).
+      if (any_negative && j == 0.0 && durations[k] < 0.0 &&
+          std::abs(s.a * durations[k]) > tolerance::kSnapVelocity * v_swing) {
+        return false;
+      }
+      continue;
+    }
     const double v_start = s.v, a_start = s.a;
     // The velocity is known to the rounding of its swing, which can be far larger than a
     // small limit's own tolerance (vmax / |vmin| = 1e5: a ramp from 0.45 onto vmin = -8e-6).
