@@ -214,6 +214,19 @@ bool stays_on_target(const AxisProblem& problem, const Profile& p, double early)
          (problem.free.velocity || drift_v <= tolerance::kFinalVelocity * scales.swing);
 }
 
+// The boundaries of `out` after its phase `at` (or, `before_first`, a hold in the brake's place)
+// was lengthened by a time in which the axis moves `moved` (negative: shortened), as the
+// profile's chains move (profile_middle.hpp): those integrated forward from the start by that
+// distance after the change, those integrated back from the target by it before.
+void shift_boundaries(Profile& out, bool before_first, std::size_t at, double moved) noexcept {
+  const std::size_t middle = detail::phase_middle(out.t).phase;
+  for (std::size_t m = 0; m <= kPhases; ++m) {
+    const bool after = before_first || m > at;  // boundary m follows the change
+    if (m < middle && after) out.boundary[m].p += moved;
+    if (m >= middle && !after) out.boundary[m].p -= moved;
+  }
+}
+
 // `shorter`, `by` shorter than `duration`, lengthened to it at zero acceleration: in a phase of
 // zero jerk that starts there (the cruise between the pulses), or before its first phase where
 // it starts at rest in acceleration without a brake (a hold in the brake's place). Of those, the
@@ -222,9 +235,7 @@ bool stays_on_target(const AxisProblem& problem, const Profile& p, double early)
 // and acceleration, which a profile continued with its final acceleration (stays_on_target) is
 // not: an axis at 9.5e7 m, whose minimum is 0.0156 s shorter than the others', an interval its
 // position does not resolve at 1.9e-6 m/s, toward a target accelerating at -8e-6 m/s^2, arrived
-// so 8% of its target's velocity off. The boundaries move as the lengthened profile's chains do
-// (profile_middle.hpp): those integrated forward from the start by that distance after the
-// insertion, those integrated back from the target by it before. False where no such place is.
+// so 8% of its target's velocity off. False where no such place is.
 bool lengthen_at_rest(const AxisProblem& problem, const Profile& shorter, double duration,
                       double by, Profile& out) noexcept {
   constexpr std::size_t kBeforeFirst = kPhases + 1;  // (the brake's place)
@@ -253,12 +264,32 @@ bool lengthen_at_rest(const AxisProblem& problem, const Profile& shorter, double
   }
   out.duration = duration;
   const double moved = (at == kBeforeFirst ? shorter.start.v : shorter.boundary[at].v) * by;
-  const std::size_t middle = detail::phase_middle(out.t).phase;
-  for (std::size_t m = 0; m <= kPhases; ++m) {
-    const bool after = at == kBeforeFirst || m > at;  // boundary m follows the insertion
-    if (m < middle && after) out.boundary[m].p += moved;
-    if (m >= middle && !after) out.boundary[m].p -= moved;
+  shift_boundaries(out, at == kBeforeFirst, at, moved);
+  return true;
+}
+
+// `optimum`, the axis' own, shortened by `by` to `duration` at zero acceleration: its cruise of
+// the least speed lasts `by` less, where the distance it then misses by, that speed times `by`,
+// is within what the validation accepts of a final position (position_within). For a minimum
+// that the rounding of the sampled positions leaves that uncertain (see synchronize_time_solved).
+// False where no cruise is longer than `by`.
+bool shorten_at_rest(const AxisProblem& problem, const Profile& optimum, double duration, double by,
+                     Profile& out) noexcept {
+  std::size_t at = kPhases;
+  double speed = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    if (optimum.j[k] != 0.0 || optimum.boundary[k].a != 0.0 || !(optimum.t[k] > by)) continue;
+    if (std::abs(optimum.boundary[k].v) < speed) {
+      at = k;
+      speed = std::abs(optimum.boundary[k].v);
+    }
   }
+  if (at == kPhases) return false;
+  if (!position_within(problem, final_state_scales(problem, optimum), speed * by)) return false;
+  out = optimum;
+  out.t[at] -= by;
+  out.duration = duration;
+  shift_boundaries(out, false, at, -optimum.boundary[at].v * by);
   return true;
 }
 
@@ -447,6 +478,13 @@ Result profile_of_duration(const SynchronizationAxes& axes, std::size_t k, doubl
   const AxisSolution& s = axes.solutions[k];
   const AxisProblem& problem = axes.problems[k];
   const double rounding = tolerance::kSynchronizationRounding * std::max(1.0, duration);
+  // (Shorter than the axis' own minimum by more than the rounding only where the minimum is
+  // unresolved by as much: synchronize_time_solved.)
+  if (duration < s.optimal.duration - rounding) {
+    return shorten_at_rest(problem, s.optimal, duration, s.optimal.duration - duration, p)
+               ? Result::Working
+               : Result::ErrorSynchronization;
+  }
   const double same = tolerance::kSameDurationUlps * tolerance::kEpsilon * duration;
   const Profile* within = nullptr;  // the nearest valid profile within the rounding
   for (std::size_t i = 0; i < s.valid_count; ++i) {
@@ -619,6 +657,28 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     if (!is_error(profiles_of_duration(axes, slowest, blocked, nullptr, resorts, early))) {
       duration = slowest;
       return Result::Working;
+    }
+    // Where the slowest minimum lies just past the last duration another axis reaches before
+    // its interval (a sliver), that duration, with the slowest axis' cruise shortened to it
+    // where the distance that misses is within what the validation accepts of a final position
+    // (shorten_at_rest). Replanned 1e-6 T before the end, a cruise at vmax = 3.9e-5 m/s at 238 m
+    // came out 4.6e-9 s (six ulps of the position) longer than what remained, past another
+    // axis' only duration before 95 s, and the axes arrived 6.9e5 s later.
+    if (sliver && !request.exact && slowest_axis < count) {
+      double end = -1.0;
+      for (std::size_t i = 0; i < active; ++i) {
+        const Interval* z = blocking(slowest, {&reachable[i], 1});
+        if (z) end = std::max(end, z->begin);
+      }
+      bool reached = end > 0.0 && !blocking(end, {reachable.data(), active});
+      for (std::size_t i = 0; i < active && reached; ++i) {
+        reached = axis_of[i] == slowest_axis || reachable[i].t_min <= end;
+      }
+      if (reached && !is_error(profiles_of_duration(axes, end, blocked, nullptr,
+                                                    detail::Step2Resorts::WithoutSecondSearch))) {
+        duration = end;
+        return Result::Working;
+      }
     }
   }
   if (duration < 0.0) return Result::ErrorSynchronization;
