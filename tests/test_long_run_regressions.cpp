@@ -536,5 +536,25 @@ TEST(LongRunRegressions, LoneRampBeforeTheEnvelopesEdgeIsAPointOfItsOwn) {
   EXPECT_NEAR(synchronized({a, ramp, v}), solution.valid[2].duration, 1e-9);
 }
 
+// One axis on its target at vmax = 0.022 m/s, the other 2 ulps from its target at rest (3.3e-24 m
+// at 7.5e-9 m): that motion took 1.2e-7 s, and the first axis, which has no profile of that
+// duration but the long way round, arrived early and left its target by 2.7e-9 m. Both are on
+// their targets to the rounding of their positions: no axis moves (synchronization.cpp,
+// on_target_to_rounding; NumericRange synchronized long, problem 616889).
+TEST(LongRunRegressions, EveryAxisOnItsTargetToRoundingIsNoMotion) {
+  const AxisProblem on_target =
+      position_axis({-1.0083341902631579e-11, 0.02162945236430976, 0},
+                    {-1.0083341902631579e-11, 0.02162945236430976, 0},
+                    {0.02162945236430976, -0.044937396853145455, 1.1615017298421644,
+                     -5.7262258605911995, 2.6860982719257556});
+  const AxisProblem two_ulps_off =
+      position_axis({7.4802221836621203e-09, 0, 0}, {7.4802221836621236e-09, 0, 0},
+                    {0.44976254713834668, -0.052495289568924158, 717.13697525869122,
+                     -0.19884341960082327, 0.056741348323166879});
+  std::vector<double> minima;
+  EXPECT_EQ(synchronized({on_target, two_ulps_off}, &minima), 0.0);
+  EXPECT_GT(minima[1], 1e-7);  // (alone it moves)
+}
+
 }  // namespace
 }  // namespace otgen::testing

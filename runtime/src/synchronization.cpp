@@ -201,6 +201,17 @@ bool position_within(const AxisProblem& problem, const FinalStateScales& scales,
          drift <= tolerance::kFinalPosition * scales.path + rounding;
 }
 
+// Whether the axis is at its target but for a position within the positions' rounding (the
+// validation's kPositionUlps of their magnitude), its velocity and acceleration exactly the
+// target's: what is left of a plan after its last ulps.
+bool on_target_to_rounding(const AxisProblem& p) noexcept {
+  if (p.interface != Interface::Position || p.free.any()) return false;
+  if (p.start.v != p.target.v || p.start.a != p.target.a) return false;
+  const double rounding = tolerance::kPositionUlps * tolerance::kEpsilon *
+                          std::max(std::abs(p.start.p), std::abs(p.target.p));
+  return std::abs(p.target.p - p.start.p) <= rounding;
+}
+
 // Whether `p`, ended `early` before the synchronization time and continued with its final
 // acceleration until then, is still on the target as the validation judges a final state: the
 // position as position_within says, the velocity within kFinalVelocity of its swing. At a target
@@ -620,6 +631,26 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     if (solutions[k].optimal.duration > slowest) {
       slowest = solutions[k].optimal.duration;
       slowest_axis = k;
+    }
+  }
+  // Every axis on its target, exactly or to the rounding of its position: none moves. (Else an
+  // axis 2 ulps from its target at rest took 1.2e-7 s, and another, on its target at 0.022 m/s,
+  // left it by 2.7e-9 m meanwhile: an axis on a moving target has no profile of that duration.)
+  if (slowest > 0.0 && !request.exact && !(request.minimum > 0.0)) {
+    bool none_moves = true;
+    for (std::size_t k = 0; k < count && none_moves; ++k) {
+      none_moves = !axes.enabled[k] || solutions[k].optimal.duration == 0.0 ||
+                   on_target_to_rounding(axes.problems[k]);
+    }
+    if (none_moves) {
+      for (std::size_t k = 0; k < count; ++k) {
+        Profile& p = axes.profiles[k];
+        p = Profile{};
+        p.start = axes.problems[k].start;
+        p.boundary.fill(p.start);
+      }
+      duration = 0.0;
+      return Result::Working;
     }
   }
   duration = synchronization_time({reachable.data(), active}, request);
