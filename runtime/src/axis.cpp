@@ -375,8 +375,10 @@ struct Search {
     return &solution.valid[solution.valid_count++];
   }
 
-  // Adds a valid normalized profile (see entry_for).
-  void add(const detail::Candidate& c, std::uint8_t slot) noexcept {
+  // Adds a valid normalized profile (see entry_for), its cruise timed on the target position
+  // first (detail::time_cruise_on_position).
+  void add(detail::Candidate& c, std::uint8_t slot) noexcept {
+    if (problem.interface == Interface::Position) detail::time_cruise_on_position(c);
     const double duration = c.duration * scale.time;
     Profile* target = entry_for(c, slot, duration);
     if (!target) return;

@@ -267,6 +267,27 @@ bool may_meet_position(const generated::CaseInput& in, const JerkSigns& jerk_sig
            2 * most + tolerance::kQuickPositionMargin * (path + v_swing * duration));
 }
 
+void time_cruise_on_position(Candidate& c) noexcept {
+  if (!(c.position_error != 0.0)) return;
+  std::size_t cruise = kPhases;
+  for (std::size_t k = 0; k < kPhases; ++k) {
+    const State& s = c.boundary[k];
+    if (!(c.t[k] > 0.0) || s.a != 0.0 || c.boundary[k + 1].a != 0.0 || s.v == 0.0) continue;
+    if (s.v != c.boundary[k + 1].v) continue;  // (a ramp: its velocity changes)
+    if (cruise == kPhases || c.t[k] > c.t[cruise]) cruise = k;
+  }
+  if (cruise == kPhases) return;
+  const double v = c.boundary[cruise].v;
+  const double shift = -c.position_error / v;
+  if (!(std::abs(shift) <= tolerance::kCruiseTiming * c.duration) || !(c.t[cruise] + shift > 0.0))
+    return;
+  c.t[cruise] += shift;
+  c.duration += shift;
+  const double moved = v * shift;
+  for (std::size_t m = cruise + 1; m <= kPhases; ++m) c.boundary[m].p += moved;
+  c.position_error += moved;
+}
+
 double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept {
   if (problem.interface != Interface::Position) return 0.0;
   const double magnitude = std::max(std::abs(problem.start.p), std::abs(problem.target.p));

@@ -114,6 +114,15 @@ inline bool validate_candidate(const generated::CaseInput& in, const JerkSigns& 
                              free);
 }
 
+// A valid candidate's end position is the target's only to the validation's tolerance (1e-10 of
+// the path): its durations come from the case's equations, rounded in units of the whole
+// motion, so a cruise on a velocity limit after a ramp of 1e-7 s can be 3e-12 of the duration
+// off where the exact minimum is known to 1e-15 of it (the exact reference). Its longest cruise
+// (a phase at zero jerk and acceleration) is lengthened or shortened by the position it misses
+// by over its velocity, where that is at most kCruiseTiming of the duration (a refinement, not
+// another shape); the states after it move by that distance. Bounded: one pass.
+void time_cruise_on_position(Candidate& c) noexcept;
+
 // The position_resolution of a problem in normalized units.
 double position_resolution(const AxisProblem& problem, const Scale& scale) noexcept;
 

@@ -107,6 +107,9 @@ inline constexpr double kRootAtEnd = 1e-8;
 inline constexpr double kPolishPosition = 1e-13;
 // Two valid profiles whose durations agree to this are the same profile.
 inline constexpr double kSameDuration = 1e-12;
+// A valid Step-1 candidate's cruise is retimed onto the target position by at most this share
+// of its duration (time_cruise_on_position: ten times the validation's kFinalPosition).
+inline constexpr double kCruiseTiming = 1e-9;
 // A Step-1 case is skipped where a necessary condition of its valid profiles fails by more
 // than this, relative to the condition's magnitudes (axis.cpp, may_be_valid): far beyond what
 // the validation forgives (its clamped durations, limit and end-state tolerances, rounding), so
