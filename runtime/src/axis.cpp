@@ -1082,12 +1082,9 @@ Result solve_axis(const AxisProblem& given, AxisSolution& solution, CaseOrder* o
       loops = std::min(loops, kMaxValidProfiles - 2);  // (and at most as many intervals)
       for (std::size_t i = loops; i > 0; --i) solution.valid[i] = solution.valid[i - 1];
     }
-    Profile& p = solution.valid[0];
-    p = Profile{};
-    p.start = problem.start;
-    p.boundary.fill(problem.start);
+    solution.valid[0] = Profile::standing_at(problem.start);
     solution.valid_count = 1 + loops;
-    solution.optimal = p;
+    solution.optimal = solution.valid[0];
     return Result::Working;
   }
   if (!detail::start_outside_limits(problem)) return solve_inside(problem, solution, order, cases);

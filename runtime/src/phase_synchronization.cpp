@@ -45,13 +45,6 @@ double component(const AxisProblem& p, int vector) noexcept {
   }
 }
 
-Profile hold(const State& s) noexcept {
-  Profile p;
-  p.start = s;
-  p.boundary.fill(s);
-  return p;
-}
-
 bool above(double x, double limit) noexcept { return x > limit * (1 + tolerance::kLimit); }
 
 }  // namespace
@@ -239,7 +232,7 @@ bool scale_all(const Profile& reference, std::size_t ref, const AxisProblem* pro
   bool fits = true;
   for (std::size_t k = 0; k < count; ++k) {
     if (!enabled[k]) {
-      profiles[k] = hold(problems[k].start);
+      profiles[k] = Profile::standing_at(problems[k].start);
       continue;
     }
     // Velocity interface: no target position, so the positions follow from the starts
@@ -328,7 +321,7 @@ Result synchronize_phase(const SynchronizationAxes& axes, PhaseMode mode, double
   // Nothing to synchronize: no axis, one axis (a line in one dimension), or none moves.
   const auto own_optima = [&]() {
     for (std::size_t k = 0; k < count; ++k) {
-      profiles[k] = enabled[k] ? solutions[k].optimal : hold(problems[k].start);
+      profiles[k] = enabled[k] ? solutions[k].optimal : Profile::standing_at(problems[k].start);
       outcome.ratios[k] = enabled[k] && k == ref ? 1.0 : 0.0;
     }
     duration = ref == count ? 0.0 : min_durations[ref];

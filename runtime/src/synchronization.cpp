@@ -207,9 +207,8 @@ bool position_within(const AxisProblem& problem, const FinalStateScales& scales,
 bool on_target_to_rounding(const AxisProblem& p) noexcept {
   if (p.interface != Interface::Position || p.free.any()) return false;
   if (p.start.v != p.target.v || p.start.a != p.target.a) return false;
-  const double rounding = tolerance::kPositionUlps * tolerance::kEpsilon *
-                          std::max(std::abs(p.start.p), std::abs(p.target.p));
-  return std::abs(p.target.p - p.start.p) <= rounding;
+  // (No path: the positions' rounding alone.)
+  return position_within(p, FinalStateScales{0.0, 0.0}, std::abs(p.target.p - p.start.p));
 }
 
 // Whether `p`, ended `early` before the synchronization time and continued with its final
@@ -592,11 +591,7 @@ Result profiles_of_duration(const SynchronizationAxes& axes, double duration,
                             const EarlyArrival& early = EarlyArrival{}) noexcept {
   const std::span<const AxisProblem> problems = axes.problems;
   for (std::size_t k = 0; k < problems.size(); ++k) {
-    if (axes.enabled[k]) continue;
-    Profile& p = axes.profiles[k];
-    p = Profile{};
-    p.start = problems[k].start;
-    p.boundary.fill(problems[k].start);
+    if (!axes.enabled[k]) axes.profiles[k] = Profile::standing_at(problems[k].start);
   }
   for (const bool marked : {true, false}) {
     for (std::size_t k = 0; k < problems.size(); ++k) {
@@ -644,10 +639,7 @@ Result synchronize_time_solved(const SynchronizationAxes& axes, const DurationRe
     }
     if (none_moves) {
       for (std::size_t k = 0; k < count; ++k) {
-        Profile& p = axes.profiles[k];
-        p = Profile{};
-        p.start = axes.problems[k].start;
-        p.boundary.fill(p.start);
+        axes.profiles[k] = Profile::standing_at(axes.problems[k].start);
       }
       duration = 0.0;
       return Result::Working;

@@ -535,7 +535,7 @@ class Generator {
       Profile& p = trajectory.profiles_[k];
       trajectory.min_durations_[k] = 0.0;
       if (held[k]) {
-        p = hold(input.current[k]);
+        p = Profile::standing_at(input.current[k]);
       } else if (!synchronized[k]) {
         const Result r = solve_axis(problems[k], solutions_[k], &orders_[k]);
         if (is_error(r)) return r;
@@ -687,13 +687,6 @@ class Generator {
     return near(s.a, f.a, 0.0) && near(s.v, v, std::abs(f.v)) &&
            (!position || std::abs(s.p - p_past) <=
                              ulps * std::max(std::abs(s.p), std::abs(f.p)) + std::abs(v) * timing);
-  }
-
-  static Profile hold(const State& s) noexcept {
-    Profile p;
-    p.start = s;
-    p.boundary.fill(s);
-    return p;
   }
 
   static constexpr bool kAxisEnabled[1] = {true};

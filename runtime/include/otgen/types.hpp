@@ -150,6 +150,13 @@ struct Profile {
   // Every duration, jerk and boundary state finite (never true of a profile returned as ok
   // with a value that overflowed: the solve answers ErrorNoProfile instead).
   bool finite() const noexcept;
+  // The profile of zero duration that stays at `s` (an axis held, or on its target).
+  static Profile standing_at(const State& s) noexcept {
+    Profile p;
+    p.start = s;
+    p.boundary.fill(s);
+    return p;
+  }
 };
 
 // Fixed bound on the number of valid profiles of one axis (cases x roots x directions,
